@@ -1,0 +1,113 @@
+//! The command line (DESIGN.md section 4): parsing, and the headless subcommands.
+
+use std::path::{Path, PathBuf};
+
+use clap::{Parser, Subcommand};
+use kamiori_core::{Document, fold_file};
+
+/// Kamiori: fold virtual paper, record the steps, export crease patterns, models and pictures.
+#[derive(Debug, Parser)]
+#[command(name = "kamiori", version, about)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Option<Command>,
+    /// Play a fold script in the window, step by step, animated.
+    #[arg(long, value_name = "SCRIPT")]
+    pub demo: Option<PathBuf>,
+    /// With --demo: save the window's last frame to this PNG and exit.
+    #[arg(long, value_name = "OUT.png", requires = "demo")]
+    pub screenshot: Option<PathBuf>,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Open a fold script or a FOLD file in the app.
+    Open { file: PathBuf },
+    /// Replay a fold script headless and write FOLD.
+    Fold {
+        script: PathBuf,
+        #[arg(short, long, value_name = "OUT.fold")]
+        output: PathBuf,
+    },
+    /// Draw a crease pattern (PNG or SVG, by the output's extension).
+    Cp(CpArgs),
+    /// Draw the folded paper in 3D (wgpu, offscreen) to a PNG.
+    Render(RenderArgs),
+}
+
+/// Arguments of `kamiori cp`.
+#[derive(Debug, clap::Args)]
+pub struct CpArgs {
+    /// A fold script, a Kamiori FOLD file, or any FOLD crease pattern.
+    pub input: PathBuf,
+    #[arg(short, long, value_name = "OUT.png|OUT.svg")]
+    pub output: PathBuf,
+    /// Image side in pixels (PNG).
+    #[arg(long, default_value_t = 1024)]
+    pub size: u32,
+    /// The crease pattern as it was at the end of step N (from 1); default the final one.
+    #[arg(long)]
+    pub step: Option<usize>,
+    /// `colors` (ORIPA / Origami Simulator) or `diagram` (Yoshizawa-Randlett lines).
+    #[arg(long, default_value = "colors")]
+    pub style: String,
+    /// Transparent background instead of white.
+    #[arg(long)]
+    pub transparent: bool,
+}
+
+/// Arguments of `kamiori render`.
+#[derive(Debug, clap::Args)]
+pub struct RenderArgs {
+    /// A fold script or a Kamiori FOLD file.
+    pub input: PathBuf,
+    #[arg(short, long, value_name = "OUT.png")]
+    pub output: PathBuf,
+    /// The model as it was at the end of step N (from 1); default the final state.
+    #[arg(long)]
+    pub step: Option<usize>,
+    /// Image size, WIDTHxHEIGHT.
+    #[arg(long, default_value = "1024x1024")]
+    pub size: String,
+    /// `top`, `bottom` or `iso`.
+    #[arg(long, default_value = "top")]
+    pub view: String,
+}
+
+/// A failed command: bad input (exit 2) or an internal failure (exit 1), with the one line to print.
+#[derive(Debug)]
+pub enum Failure {
+    BadInput(String),
+    Internal(String),
+}
+
+impl Failure {
+    pub fn exit_code(&self) -> i32 {
+        match self {
+            Failure::BadInput(_) => 2,
+            Failure::Internal(_) => 1,
+        }
+    }
+    pub fn message(&self) -> &str {
+        match self {
+            Failure::BadInput(m) | Failure::Internal(m) => m,
+        }
+    }
+}
+
+/// Reads a fold script or a Kamiori FOLD file into a document.
+pub fn load_document(path: &Path) -> Result<Document, Failure> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| Failure::BadInput(format!("{}: {e}", path.display())))?;
+    fold_file::read_document(&text)
+        .map_err(|e| Failure::BadInput(format!("{}: {e}", path.display())))
+}
+
+/// `kamiori fold SCRIPT -o OUT.fold`.
+pub fn run_fold(script: &Path, output: &Path) -> Result<(), Failure> {
+    let doc = load_document(script)?;
+    let json = serde_json::to_string_pretty(&fold_file::to_fold(&doc))
+        .map_err(|e| Failure::Internal(e.to_string()))?;
+    std::fs::write(output, json + "\n")
+        .map_err(|e| Failure::BadInput(format!("{}: {e}", output.display())))
+}

@@ -1,0 +1,398 @@
+//! The state an operation changes: the mesh, the pins and the solver's velocities; and how each op changes it.
+
+use std::collections::BTreeSet;
+
+use glam::{DVec2, DVec3};
+
+use crate::crease::cut;
+use crate::error::{FoldError, OpError};
+use crate::fold::{FoldPlan, Rotation, plan_fold, rotate};
+use crate::geom::in_convex;
+use crate::ids::FaceId;
+use crate::mesh::Mesh;
+use crate::op::{Op, TurnAxis};
+use crate::pick::pick_top;
+use crate::solver::{DragTarget, SolverMode, SolverParams, settle};
+use crate::tolerance::{PIN_PICK_RADIUS, WELD_EPS};
+
+/// A finger holding the paper: the material point under it and the face around it keep their place.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pin {
+    /// The held material point, in sheet space.
+    pub sheet: DVec2,
+    /// Where it is, in world space.
+    pub world: DVec3,
+}
+
+/// The paper as it is now.
+#[derive(Clone, Debug)]
+pub struct Model {
+    pub mesh: Mesh,
+    pub pins: Vec<Pin>,
+    /// Per-vertex velocities of the `furuta2006` solver (zero for the default solver).
+    pub velocities: Vec<DVec3>,
+}
+
+/// What a successful operation has to say (a drag that fell short, a settle that ran out of steps).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct OpReport {
+    pub notes: Vec<String>,
+    /// For a drag: how far the material point stayed from its target.
+    pub drag_shortfall: Option<f64>,
+}
+
+/// How far a dragged point may stay from its target (times the sheet size) and still count as there.
+const DRAG_REACHED: f64 = 1e-6;
+/// The `furuta2006` fold drives the touched face in increments of this many degrees ...
+const FURUTA_INCREMENT_DEG: f64 = 2.0;
+/// ... with this many solver steps after each.
+const FURUTA_STEPS_PER_INCREMENT: usize = 20;
+
+/// Settings an operation runs under.
+#[derive(Clone, Copy, Debug)]
+pub struct OpContext<'a> {
+    pub mode: SolverMode,
+    pub params: &'a SolverParams,
+    /// The step (0-based) new creases are recorded in.
+    pub step: usize,
+}
+
+impl Model {
+    /// The flat sheet.
+    pub fn new(mesh: Mesh) -> Self {
+        let velocities = vec![DVec3::ZERO; mesh.vertex_count()];
+        Self {
+            mesh,
+            pins: Vec::new(),
+            velocities,
+        }
+    }
+
+    /// Faces held by pins (every face whose sheet outline contains a pinned point).
+    pub fn pinned_faces(&self) -> BTreeSet<FaceId> {
+        let eps = WELD_EPS * self.mesh.size();
+        let mut held = BTreeSet::new();
+        for pin in &self.pins {
+            held.extend(
+                self.mesh
+                    .face_ids()
+                    .filter(|&f| in_convex(&self.mesh.face_sheet(f), pin.sheet, eps)),
+            );
+        }
+        held
+    }
+
+    /// Per vertex: whether a pin holds it.
+    pub fn held_vertices(&self) -> Vec<bool> {
+        let mut held = vec![false; self.mesh.vertex_count()];
+        for f in self.pinned_faces() {
+            for v in &self.mesh.face(f).vertices {
+                held[v.index()] = true;
+            }
+        }
+        held
+    }
+
+    /// Applies one op. On error the model may be half-changed: callers apply to a copy (see `Document::apply`).
+    pub fn apply(&mut self, op: &Op, cx: OpContext) -> Result<OpReport, OpError> {
+        let report = match *op {
+            Op::Crease { from, to, layers } => {
+                cut(
+                    &mut self.mesh,
+                    DVec2::from(from),
+                    DVec2::from(to),
+                    layers,
+                    cx.step,
+                )?;
+                OpReport::default()
+            }
+            Op::Fold {
+                at,
+                angle,
+                axis,
+                layers,
+                unfold,
+            } => {
+                let axis = axis.map(|[a, b]| [DVec2::from(a), DVec2::from(b)]);
+                let plan = plan_fold(
+                    &self.mesh,
+                    finite2(at, "`at`")?,
+                    axis,
+                    layers,
+                    &self.pinned_faces(),
+                )?;
+                if !angle.is_finite() {
+                    return Err(FoldError::BadAngle.into());
+                }
+                if !unfold {
+                    self.fold(&plan, angle.to_radians(), cx)?;
+                }
+                OpReport::default()
+            }
+            Op::TurnOver { axis } => {
+                self.turn_over(axis);
+                OpReport::default()
+            }
+            Op::RotateModel { degrees } => {
+                if !degrees.is_finite() {
+                    return Err(OpError::NotFinite("`degrees`"));
+                }
+                self.rotate_in_view(degrees.to_radians());
+                OpReport::default()
+            }
+            Op::Pin { at } => self.pin(finite2(at, "`at`")?)?,
+            Op::Unpin { at } => self.unpin(finite2(at, "`at`")?)?,
+            Op::UnpinAll => {
+                self.pins.clear();
+                OpReport::default()
+            }
+            Op::Drag { at, to } => self.drag(finite2(at, "`at`")?, finite3(to)?, cx)?,
+            Op::Settle { steps } => self.settle(steps.unwrap_or(cx.params.max_settle_steps), cx)?,
+        };
+        self.velocities
+            .resize(self.mesh.vertex_count(), DVec3::ZERO);
+        self.refresh_pins();
+        Ok(report)
+    }
+
+    fn fold(&mut self, plan: &FoldPlan, angle_rad: f64, cx: OpContext) -> Result<(), OpError> {
+        match cx.mode {
+            SolverMode::Default => rotate(&mut self.mesh, plan, angle_rad),
+            SolverMode::Furuta2006 => self.fold_by_springs(plan, angle_rad, cx)?,
+        }
+        restack_flap(&mut self.mesh, &plan.moving, angle_rad > 0.0);
+        Ok(())
+    }
+
+    /// The paper's way: only the touched face is driven, in small turns; springs carry the rest along.
+    fn fold_by_springs(
+        &mut self,
+        plan: &FoldPlan,
+        angle_rad: f64,
+        cx: OpContext,
+    ) -> Result<(), OpError> {
+        let touched: Vec<usize> = self
+            .mesh
+            .face(plan.touched.face)
+            .vertices
+            .iter()
+            .map(|v| v.index())
+            .collect();
+        let start: Vec<DVec3> = touched
+            .iter()
+            .map(|&v| self.mesh.world_positions()[v])
+            .collect();
+        let mut fixed = self.held_vertices();
+        for &v in &touched {
+            fixed[v] = true;
+        }
+        let increments = (angle_rad.abs().to_degrees() / FURUTA_INCREMENT_DEG)
+            .ceil()
+            .max(1.0) as usize;
+        for k in 1..=increments {
+            let rotation = Rotation::about(plan.axis_dir, angle_rad * k as f64 / increments as f64);
+            for (&v, &p) in touched.iter().zip(&start) {
+                let id = crate::ids::VertexId::from_index(v);
+                self.mesh
+                    .set_world(id, plan.axis_origin + rotation.apply(p - plan.axis_origin));
+            }
+            settle(
+                &mut self.mesh,
+                &mut self.velocities,
+                cx.mode,
+                cx.params,
+                &fixed,
+                None,
+                FURUTA_STEPS_PER_INCREMENT,
+            )?;
+        }
+        let held = self.held_vertices();
+        settle(
+            &mut self.mesh,
+            &mut self.velocities,
+            cx.mode,
+            cx.params,
+            &held,
+            None,
+            cx.params.max_settle_steps,
+        )?;
+        Ok(())
+    }
+
+    fn turn_over(&mut self, axis: TurnAxis) {
+        let centre = self.centre();
+        let positions: Vec<DVec3> = self
+            .mesh
+            .world_positions()
+            .into_iter()
+            .map(|p| match axis {
+                TurnAxis::Vertical => DVec3::new(2.0 * centre.x - p.x, p.y, 2.0 * centre.z - p.z),
+                TurnAxis::Horizontal => DVec3::new(p.x, 2.0 * centre.y - p.y, 2.0 * centre.z - p.z),
+            })
+            .collect();
+        self.mesh.set_world_positions(&positions);
+        for f in self.mesh.face_ids() {
+            let s = self.mesh.face(f).stack;
+            self.mesh.set_stack(f, -s);
+        }
+        self.velocities.iter_mut().for_each(|v| *v = DVec3::ZERO);
+    }
+
+    fn rotate_in_view(&mut self, angle_rad: f64) {
+        let centre = self.centre();
+        let rotation = Rotation::about(DVec3::Z, angle_rad);
+        let positions: Vec<DVec3> = self
+            .mesh
+            .world_positions()
+            .into_iter()
+            .map(|p| centre + rotation.apply(p - centre))
+            .collect();
+        self.mesh.set_world_positions(&positions);
+    }
+
+    /// Centre of the model's world bounding box.
+    pub fn centre(&self) -> DVec3 {
+        let (lo, hi) = self
+            .mesh
+            .vertices()
+            .fold((DVec3::MAX, DVec3::MIN), |(lo, hi), (_, v)| {
+                (lo.min(v.world), hi.max(v.world))
+            });
+        (lo + hi) / 2.0
+    }
+
+    fn pin(&mut self, at: DVec2) -> Result<OpReport, OpError> {
+        let hit = pick_top(&self.mesh, at).ok_or(OpError::NothingUnder(at.x, at.y))?;
+        self.pins.push(Pin {
+            sheet: hit.sheet,
+            world: hit.world,
+        });
+        Ok(OpReport::default())
+    }
+
+    fn unpin(&mut self, at: DVec2) -> Result<OpReport, OpError> {
+        let radius = PIN_PICK_RADIUS * self.mesh.size();
+        let nearest = (0..self.pins.len())
+            .map(|i| (i, (self.pins[i].world.truncate() - at).length()))
+            .filter(|&(_, d)| d <= radius)
+            .min_by(|a, b| a.1.total_cmp(&b.1));
+        let (i, _) = nearest.ok_or(OpError::NoPinThere(at.x, at.y))?;
+        self.pins.remove(i);
+        Ok(OpReport::default())
+    }
+
+    fn drag(&mut self, at: DVec2, to: DVec3, cx: OpContext) -> Result<OpReport, OpError> {
+        let hit = pick_top(&self.mesh, at).ok_or(OpError::NothingUnder(at.x, at.y))?;
+        let target = DragTarget::new(&self.mesh, hit.face, hit.sheet, to)
+            .ok_or(OpError::NothingUnder(at.x, at.y))?;
+        let held = self.held_vertices();
+        let max = cx.params.max_settle_steps;
+        settle(
+            &mut self.mesh,
+            &mut self.velocities,
+            cx.mode,
+            cx.params,
+            &held,
+            Some(target),
+            max,
+        )?;
+        // Let go: the paper rests where the pull left it, faces exactly rigid again.
+        settle(
+            &mut self.mesh,
+            &mut self.velocities,
+            cx.mode,
+            cx.params,
+            &held,
+            None,
+            max,
+        )?;
+        let shortfall = (target.current(&self.mesh.world_positions()) - to).length();
+        let mut report = OpReport {
+            drag_shortfall: Some(shortfall),
+            ..OpReport::default()
+        };
+        if shortfall > DRAG_REACHED * self.mesh.size() {
+            report.notes.push(format!("the paper could not reach the target without stretching; it stayed {shortfall:.6} from it"));
+        }
+        Ok(report)
+    }
+
+    fn settle(&mut self, steps: usize, cx: OpContext) -> Result<OpReport, OpError> {
+        let held = self.held_vertices();
+        let result = settle(
+            &mut self.mesh,
+            &mut self.velocities,
+            cx.mode,
+            cx.params,
+            &held,
+            None,
+            steps,
+        )?;
+        let mut report = OpReport::default();
+        if !result.settled && steps >= cx.params.max_settle_steps {
+            report.notes.push(format!(
+                "the solver was still moving after {} steps",
+                result.steps
+            ));
+        }
+        Ok(report)
+    }
+
+    /// Moves each pin's world point with its face.
+    fn refresh_pins(&mut self) {
+        let eps = WELD_EPS * self.mesh.size();
+        for pin in &mut self.pins {
+            let face = self
+                .mesh
+                .face_ids()
+                .find(|&f| in_convex(&self.mesh.face_sheet(f), pin.sheet, eps));
+            if let Some(map) = face.and_then(|f| self.mesh.face_map(f)) {
+                pin.world = map.world_of(pin.sheet);
+            }
+        }
+    }
+}
+
+/// A flap turned toward the viewer lands on top of everything, away from the viewer underneath, and in both
+/// cases its own layers come out in reverse order.
+fn restack_flap(mesh: &mut Mesh, flap: &[FaceId], toward_viewer: bool) {
+    if flap.is_empty() {
+        return;
+    }
+    let all: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
+    let (lo, hi) = (
+        all.iter().copied().min().unwrap_or(0),
+        all.iter().copied().max().unwrap_or(0),
+    );
+    let flap_stacks: Vec<i64> = flap.iter().map(|f| mesh.face(*f).stack).collect();
+    let (flo, fhi) = (
+        flap_stacks.iter().copied().min().unwrap_or(0),
+        flap_stacks.iter().copied().max().unwrap_or(0),
+    );
+    for (&f, &s) in flap.iter().zip(&flap_stacks) {
+        let new = if toward_viewer {
+            hi + 1 + (fhi - s)
+        } else {
+            lo - 1 - (s - flo)
+        };
+        mesh.set_stack(f, new);
+    }
+}
+
+fn finite2(p: [f64; 2], what: &'static str) -> Result<DVec2, OpError> {
+    let v = DVec2::from(p);
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(OpError::NotFinite(what))
+    }
+}
+
+fn finite3(p: [f64; 3]) -> Result<DVec3, OpError> {
+    let v = DVec3::from(p);
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(OpError::NotFinite("`to`"))
+    }
+}

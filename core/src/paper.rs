@@ -1,0 +1,345 @@
+//! The sheet a document starts from: its shape in sheet space, its two colours, and its split into convex faces.
+
+use glam::DVec2;
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+use crate::error::PaperError;
+use crate::geom::{cross2, signed_area};
+
+/// The `paper` object of a fold script.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PaperSpec {
+    /// Square (default), rectangle or polygon.
+    #[serde(default)]
+    pub shape: PaperShape,
+    /// Side of a square, or [width, height] of a rectangle, in sheet units. Default 1.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub size: Option<PaperSize>,
+    /// Corners of a `polygon` sheet, in sheet space (either orientation, simple).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub points: Option<Vec<[f64; 2]>>,
+    /// Colour of the front (the side facing +z before any turn).
+    #[serde(default = "Color::default_front")]
+    pub front: Color,
+    /// Colour of the back.
+    #[serde(default = "Color::default_back")]
+    pub back: Color,
+}
+
+impl Default for PaperSpec {
+    fn default() -> Self {
+        Self {
+            shape: PaperShape::Square,
+            size: None,
+            points: None,
+            front: Color::default_front(),
+            back: Color::default_back(),
+        }
+    }
+}
+
+/// The outline kinds of DESIGN.md section 3.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PaperShape {
+    #[default]
+    Square,
+    Rect,
+    Polygon,
+}
+
+/// `size`: one number (square side) or two (rectangle width and height).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum PaperSize {
+    Side(f64),
+    Dims([f64; 2]),
+}
+
+/// An sRGB colour, written `#rrggbb` in files.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Color(pub [u8; 3]);
+
+impl Color {
+    fn default_front() -> Self {
+        Self([0xc8, 0x10, 0x2e])
+    }
+    fn default_back() -> Self {
+        Self([0xf4, 0xf1, 0xea])
+    }
+    /// Parses `#rrggbb`.
+    pub fn parse(text: &str) -> Option<Self> {
+        let hex = text.strip_prefix('#')?;
+        if hex.len() != 6 || !hex.is_ascii() {
+            return None;
+        }
+        let byte = |i: usize| u8::from_str_radix(&hex[i..i + 2], 16).ok();
+        Some(Self([byte(0)?, byte(2)?, byte(4)?]))
+    }
+    /// The `#rrggbb` form.
+    pub fn to_hex(self) -> String {
+        format!("#{:02x}{:02x}{:02x}", self.0[0], self.0[1], self.0[2])
+    }
+}
+
+impl Serialize for Color {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(&self.to_hex())
+    }
+}
+
+impl<'de> Deserialize<'de> for Color {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let text = String::deserialize(d)?;
+        Color::parse(&text)
+            .ok_or_else(|| serde::de::Error::custom(format!("colour `{text}` is not #rrggbb")))
+    }
+}
+
+impl PaperSpec {
+    /// The sheet outline, counter-clockwise in sheet space, or why the spec describes no paper.
+    pub fn outline(&self) -> Result<Vec<DVec2>, PaperError> {
+        let finite_positive = |x: f64| x.is_finite() && x > 0.0;
+        match self.shape {
+            PaperShape::Square => {
+                let side = match self.size {
+                    None => 1.0,
+                    Some(PaperSize::Side(s)) => s,
+                    Some(PaperSize::Dims(_)) => {
+                        return Err(PaperError::SizeKind("square", "one number"));
+                    }
+                };
+                if !finite_positive(side) {
+                    return Err(PaperError::BadSize(side));
+                }
+                Ok(rectangle(side, side))
+            }
+            PaperShape::Rect => {
+                let [w, h] = match self.size {
+                    Some(PaperSize::Dims(d)) => d,
+                    _ => return Err(PaperError::SizeKind("rect", "[width, height]")),
+                };
+                if !finite_positive(w) || !finite_positive(h) {
+                    return Err(PaperError::BadSize(if finite_positive(w) { h } else { w }));
+                }
+                Ok(rectangle(w, h))
+            }
+            PaperShape::Polygon => {
+                let points = self.points.as_ref().ok_or(PaperError::MissingPoints)?;
+                simple_polygon(points)
+            }
+        }
+    }
+}
+
+fn rectangle(w: f64, h: f64) -> Vec<DVec2> {
+    vec![
+        DVec2::ZERO,
+        DVec2::new(w, 0.0),
+        DVec2::new(w, h),
+        DVec2::new(0.0, h),
+    ]
+}
+
+/// Checks a polygon is simple with area, drops collinear corners and orients it counter-clockwise.
+fn simple_polygon(points: &[[f64; 2]]) -> Result<Vec<DVec2>, PaperError> {
+    if points.iter().flatten().any(|c| !c.is_finite()) {
+        return Err(PaperError::NotFinite);
+    }
+    let mut poly: Vec<DVec2> = points.iter().map(|&p| DVec2::from(p)).collect();
+    poly.dedup_by(|a, b| (*a - *b).length() == 0.0);
+    if poly.len() > 1 && poly[0] == poly[poly.len() - 1] {
+        poly.pop();
+    }
+    let extent = poly
+        .iter()
+        .fold(0.0f64, |m, p| m.max(p.abs().max_element()))
+        .max(f64::MIN_POSITIVE);
+    let mut i = 0;
+    while poly.len() >= 3 && i < poly.len() {
+        let n = poly.len();
+        let (a, b, c) = (poly[(i + n - 1) % n], poly[i], poly[(i + 1) % n]);
+        if cross2(b - a, c - b).abs() <= 1e-14 * extent * extent && (b - a).dot(c - b) >= 0.0 {
+            poly.remove(i);
+        } else {
+            i += 1;
+        }
+    }
+    if poly.len() < 3 || signed_area(&poly).abs() <= 1e-12 * extent * extent {
+        return Err(PaperError::NoArea);
+    }
+    if let Some((i, j)) = first_crossing(&poly) {
+        return Err(PaperError::SelfIntersecting(i, j));
+    }
+    if signed_area(&poly) < 0.0 {
+        poly.reverse();
+    }
+    Ok(poly)
+}
+
+/// The first pair of non-adjacent outline sides that touch, if any.
+fn first_crossing(poly: &[DVec2]) -> Option<(usize, usize)> {
+    let n = poly.len();
+    for i in 0..n {
+        for j in i + 1..n {
+            if j == i + 1 || (i == 0 && j == n - 1) {
+                continue;
+            }
+            if segments_touch(poly[i], poly[(i + 1) % n], poly[j], poly[(j + 1) % n]) {
+                return Some((i, j));
+            }
+        }
+    }
+    None
+}
+
+fn segments_touch(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> bool {
+    let (d1, d2) = (cross2(b - a, c - a), cross2(b - a, d - a));
+    let (d3, d4) = (cross2(d - c, a - c), cross2(d - c, b - c));
+    if d1 * d2 < 0.0 && d3 * d4 < 0.0 {
+        return true;
+    }
+    let on = |p: DVec2, q: DVec2, r: DVec2| {
+        cross2(q - p, r - p) == 0.0
+            && r.x >= p.x.min(q.x)
+            && r.x <= p.x.max(q.x)
+            && r.y >= p.y.min(q.y)
+            && r.y <= p.y.max(q.y)
+    };
+    on(a, b, c) || on(a, b, d) || on(c, d, a) || on(c, d, b)
+}
+
+/// Splits a counter-clockwise simple polygon into convex pieces (indices into `poly`, each counter-clockwise):
+/// ear-clipping triangulation, then Hertel–Mehlhorn merging of triangles across diagonals while convex.
+pub fn convex_pieces(poly: &[DVec2]) -> Vec<Vec<usize>> {
+    if is_convex(poly, &(0..poly.len()).collect::<Vec<_>>()) {
+        return vec![(0..poly.len()).collect()];
+    }
+    let mut pieces = ear_clip(poly);
+    let mut merged = true;
+    while merged {
+        merged = false;
+        'search: for a in 0..pieces.len() {
+            for b in a + 1..pieces.len() {
+                if let Some(joined) = join_across_shared_side(&pieces[a], &pieces[b])
+                    && is_convex(poly, &joined)
+                {
+                    pieces[a] = joined;
+                    pieces.remove(b);
+                    merged = true;
+                    break 'search;
+                }
+            }
+        }
+    }
+    pieces
+}
+
+fn is_convex(poly: &[DVec2], piece: &[usize]) -> bool {
+    let n = piece.len();
+    (0..n).all(|i| {
+        let (a, b, c) = (
+            poly[piece[i]],
+            poly[piece[(i + 1) % n]],
+            poly[piece[(i + 2) % n]],
+        );
+        cross2(b - a, c - b) >= 0.0
+    })
+}
+
+fn ear_clip(poly: &[DVec2]) -> Vec<Vec<usize>> {
+    let mut ring: Vec<usize> = (0..poly.len()).collect();
+    let mut triangles = Vec::new();
+    while ring.len() > 3 {
+        let n = ring.len();
+        let ear = (0..n).find(|&i| {
+            let (a, b, c) = (ring[(i + n - 1) % n], ring[i], ring[(i + 1) % n]);
+            cross2(poly[b] - poly[a], poly[c] - poly[b]) > 0.0
+                && ring.iter().all(|&p| {
+                    p == a
+                        || p == b
+                        || p == c
+                        || !crate::geom::in_convex(&[poly[a], poly[b], poly[c]], poly[p], 0.0)
+                })
+        });
+        let Some(i) = ear else { break };
+        triangles.push(vec![ring[(i + n - 1) % n], ring[i], ring[(i + 1) % n]]);
+        ring.remove(i);
+    }
+    triangles.push(ring);
+    triangles
+}
+
+/// Joins two counter-clockwise pieces that share one side (traversed in opposite directions).
+fn join_across_shared_side(a: &[usize], b: &[usize]) -> Option<Vec<usize>> {
+    let (na, nb) = (a.len(), b.len());
+    for i in 0..na {
+        let (p, q) = (a[i], a[(i + 1) % na]);
+        if let Some(j) = (0..nb).find(|&j| b[j] == q && b[(j + 1) % nb] == p) {
+            // a up to p, then b's vertices after p around to q (exclusive), then a from q on.
+            let mut joined: Vec<usize> = (0..na).map(|k| a[(i + 1 + k) % na]).collect(); // starts at q, ends at p
+            joined.extend((2..nb).map(|k| b[(j + k) % nb]));
+            return Some(joined);
+        }
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn l_shape_splits_into_two_convex_pieces_covering_it() {
+        let pts = [
+            [0.0, 0.0],
+            [2.0, 0.0],
+            [2.0, 1.0],
+            [1.0, 1.0],
+            [1.0, 2.0],
+            [0.0, 2.0],
+        ];
+        let spec = PaperSpec {
+            shape: PaperShape::Polygon,
+            points: Some(pts.to_vec()),
+            ..PaperSpec::default()
+        };
+        let poly = spec.outline().expect("valid L");
+        let pieces = convex_pieces(&poly);
+        assert_eq!(pieces.len(), 2);
+        let area: f64 = pieces
+            .iter()
+            .map(|p| signed_area(&p.iter().map(|&i| poly[i]).collect::<Vec<_>>()))
+            .sum();
+        assert!((area - 3.0).abs() < 1e-12);
+        assert!(pieces.iter().all(|p| is_convex(&poly, p)));
+    }
+
+    #[test]
+    fn clockwise_polygon_is_reoriented_and_bowtie_refused() {
+        let cw = [[0.0, 0.0], [0.0, 1.0], [1.0, 1.0], [1.0, 0.0]];
+        let spec = PaperSpec {
+            shape: PaperShape::Polygon,
+            points: Some(cw.to_vec()),
+            ..PaperSpec::default()
+        };
+        assert!(signed_area(&spec.outline().expect("square")) > 0.0);
+        let bowtie = [[0.0, 0.0], [2.0, 1.0], [2.0, 0.0], [0.0, 2.0]];
+        let spec = PaperSpec {
+            points: Some(bowtie.to_vec()),
+            ..spec
+        };
+        assert!(matches!(
+            spec.outline(),
+            Err(PaperError::SelfIntersecting(..))
+        ));
+    }
+
+    #[test]
+    fn colours_parse_and_print() {
+        assert_eq!(Color::parse("#c8102e"), Some(Color([200, 16, 46])));
+        assert_eq!(Color([1, 2, 255]).to_hex(), "#0102ff");
+        assert_eq!(Color::parse("red"), None);
+    }
+}

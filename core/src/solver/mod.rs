@@ -1,0 +1,176 @@
+//! The solvers that move the paper between and during operations, behind one interface.
+//!
+//! - [`SolverMode::Furuta2006`]: the 2006 paper's model, equations (1)-(3) exactly: springs between every pair of a
+//!   face's vertices, explicit Euler. The reference its claims are checked against; faces may flex and unfolded
+//!   creases flop, as the paper's do.
+//! - [`SolverMode::Default`]: quasi-static position-based projection. Every face is matched to its sheet shape
+//!   (rigid and planar), every crease remembers the angle it had when the operation began (soft, so a drag can
+//!   bend creases and nothing else), pinned faces do not move, and a dragged point is pulled to its target.
+//!   Folds themselves are exact rigid rotations (see [`crate::fold`]), so the solver only settles after them.
+
+mod furuta;
+mod rigid;
+
+pub use furuta::{FurutaParams, FurutaSolver};
+pub use rigid::{RigidParams, RigidSolver};
+
+use glam::{DVec2, DVec3};
+use serde::{Deserialize, Serialize};
+
+use crate::error::SolverError;
+use crate::geom::widest_triangle;
+use crate::ids::FaceId;
+use crate::mesh::Mesh;
+
+/// Which solver runs a document.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SolverMode {
+    /// Rigid planar faces, crease memory, pins and drag targets (position-based projection).
+    #[default]
+    Default,
+    /// The 2006 paper's all-pairs springs with explicit Euler.
+    #[serde(rename = "furuta2006")]
+    Furuta2006,
+}
+
+/// Every tunable of both solvers, with the settle criterion.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SolverParams {
+    pub furuta: FurutaParams,
+    pub rigid: RigidParams,
+    /// Settled when no vertex moves more than this per step (times the sheet size) ...
+    pub settle_velocity: f64,
+    /// ... and no face is further than this from its sheet shape (times the sheet size).
+    pub settle_residual: f64,
+    /// While a point is dragged, still means moving less than this per step (times the sheet size).
+    pub drag_settle_velocity: f64,
+    /// A settle gives up after this many steps (and says so).
+    pub max_settle_steps: usize,
+    /// A position farther than this (times the sheet size) from the origin counts as a blow-up.
+    pub blowup_distance: f64,
+}
+
+impl Default for SolverParams {
+    fn default() -> Self {
+        Self {
+            furuta: FurutaParams::default(),
+            rigid: RigidParams::default(),
+            settle_velocity: 1e-12,
+            settle_residual: 1e-10,
+            drag_settle_velocity: 1e-10,
+            max_settle_steps: 20_000,
+            blowup_distance: 1e3,
+        }
+    }
+}
+
+/// What one solver step did, for the settle criterion.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StepStats {
+    /// Largest distance a vertex moved in the step.
+    pub max_move: f64,
+    /// Largest distance between a face's vertex and where the face's sheet shape puts it (or spring strain).
+    pub residual: f64,
+}
+
+/// A material point pulled toward a world target: three face corners and their barycentric weights.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DragTarget {
+    pub corners: [usize; 3],
+    pub weights: [f64; 3],
+    pub target: DVec3,
+}
+
+impl DragTarget {
+    /// The target for the material point `sheet` of `face`; `None` for a face without area.
+    pub fn new(mesh: &Mesh, face: FaceId, sheet: DVec2, target: DVec3) -> Option<Self> {
+        let verts = &mesh.face(face).vertices;
+        let pts = mesh.face_sheet(face);
+        let (i, j, k) = widest_triangle(&pts)?;
+        let (e1, e2, d) = (pts[j] - pts[i], pts[k] - pts[i], sheet - pts[i]);
+        let det = crate::geom::cross2(e1, e2);
+        let (a, b) = (
+            crate::geom::cross2(d, e2) / det,
+            crate::geom::cross2(e1, d) / det,
+        );
+        Some(Self {
+            corners: [verts[i].index(), verts[j].index(), verts[k].index()],
+            weights: [1.0 - a - b, a, b],
+            target,
+        })
+    }
+
+    /// Where the material point is now.
+    pub fn current(&self, positions: &[DVec3]) -> DVec3 {
+        (0..3)
+            .map(|c| positions[self.corners[c]] * self.weights[c])
+            .sum()
+    }
+}
+
+/// How a settle ended.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SettleReport {
+    pub steps: usize,
+    pub settled: bool,
+    pub last: StepStats,
+}
+
+/// Runs a solver until it is still or `max_steps` have run, on a working copy; writes back only a good result.
+/// `fixed[v]` holds vertex v in place; `drag` pulls a material point. A NaN or blow-up leaves the mesh as it was.
+pub fn settle(
+    mesh: &mut Mesh,
+    velocities: &mut Vec<DVec3>,
+    mode: SolverMode,
+    params: &SolverParams,
+    fixed: &[bool],
+    drag: Option<DragTarget>,
+    max_steps: usize,
+) -> Result<SettleReport, SolverError> {
+    let mut positions = mesh.world_positions();
+    let mut vel = velocities.clone();
+    vel.resize(positions.len(), DVec3::ZERO);
+    let size = mesh.size();
+    let mut step_fn: Box<dyn FnMut(&mut [DVec3], &mut [DVec3]) -> StepStats> = match mode {
+        SolverMode::Default => {
+            let mut solver = RigidSolver::new(mesh, params.rigid);
+            Box::new(move |p, _v| solver.step(p, fixed, drag.as_ref()))
+        }
+        SolverMode::Furuta2006 => {
+            let mut solver = FurutaSolver::new(mesh, params.furuta);
+            Box::new(move |p, v| solver.step(p, v, fixed, drag.as_ref()))
+        }
+    };
+    let mut report = SettleReport {
+        steps: 0,
+        settled: false,
+        last: StepStats::default(),
+    };
+    while report.steps < max_steps {
+        report.last = step_fn(&mut positions, &mut vel);
+        report.steps += 1;
+        if !report.last.max_move.is_finite()
+            || positions
+                .iter()
+                .any(|p| !p.is_finite() || p.length() > params.blowup_distance * size)
+        {
+            return Err(SolverError::Diverged(report.steps));
+        }
+        // A drag toward an unreachable target never loses its residual: it is still once nothing moves.
+        let still = match drag {
+            Some(_) => report.last.max_move <= params.drag_settle_velocity * size,
+            None => {
+                report.last.max_move <= params.settle_velocity * size
+                    && report.last.residual <= params.settle_residual * size
+            }
+        };
+        if still {
+            report.settled = true;
+            break;
+        }
+    }
+    mesh.set_world_positions(&positions);
+    *velocities = vel;
+    Ok(report)
+}

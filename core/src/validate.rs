@@ -1,0 +1,93 @@
+//! The mesh invariants, checked in tests and debug builds after every operation.
+
+use crate::error::MeshError;
+use crate::geom::{cross2, segment_distance, signed_area};
+use crate::ids::EdgeId;
+use crate::mesh::{EdgeKind, Mesh};
+use crate::tolerance::{AREA_EPS, CONVEX_EPS, WELD_EPS};
+
+impl Mesh {
+    /// Checks that faces are convex and counter-clockwise, every face side is an edge, edges conform (a border edge
+    /// has one face and lies on the outline, an interior edge has one face on each side, so no T-junction), positions
+    /// are finite, and the sheet areas of the faces add up to the sheet.
+    pub fn validate(&self) -> Result<(), MeshError> {
+        for (id, v) in self.vertices() {
+            if !v.world.is_finite() || !v.sheet.is_finite() {
+                return Err(MeshError::NotFinite(id.0));
+            }
+        }
+        let size2 = self.size() * self.size();
+        let mut counts = vec![[0usize; 2]; self.edge_count()];
+        for (fid, face) in self.faces() {
+            let n = face.vertices.len();
+            if n < 3 {
+                return Err(MeshError::TooFewCorners(fid.0));
+            }
+            let pts = self.face_sheet(fid);
+            let convex = (0..n).all(|i| {
+                cross2(
+                    pts[(i + 1) % n] - pts[i],
+                    pts[(i + 2) % n] - pts[(i + 1) % n],
+                ) >= -CONVEX_EPS * size2
+            });
+            if !convex || signed_area(&pts) <= 0.0 {
+                return Err(MeshError::NotConvex(fid.0));
+            }
+            for k in 0..n {
+                let (a, b) = (face.vertices[k], face.vertices[(k + 1) % n]);
+                let e = self
+                    .edge_between(a, b)
+                    .ok_or(MeshError::MissingEdge(fid.0, a.0, b.0))?;
+                let side = usize::from(self.edge(e).ends[0] != a);
+                counts[e.index()][side] += 1;
+            }
+        }
+        for (i, [left, right]) in counts.iter().copied().enumerate() {
+            self.check_edge_use(EdgeId::from_index(i), left, right)?;
+        }
+        let total: f64 = self.face_ids().map(|f| self.face_area(f)).sum();
+        let sheet = signed_area(self.outline());
+        if (total - sheet).abs() > AREA_EPS * sheet {
+            return Err(MeshError::AreaMismatch(total, sheet));
+        }
+        Ok(())
+    }
+
+    fn check_edge_use(&self, id: EdgeId, left: usize, right: usize) -> Result<(), MeshError> {
+        if left > 1 || right > 1 {
+            return Err(MeshError::EdgeOveruse(id.0, left.max(right)));
+        }
+        let edge = self.edge(id);
+        let used = left + right;
+        match edge.kind {
+            EdgeKind::Border => {
+                if used != 1 {
+                    return Err(MeshError::EdgeFaceCount(id.0, "border", used));
+                }
+                let outline = self.outline();
+                let n = outline.len();
+                let on_outline = |p| {
+                    (0..n).any(|i| {
+                        segment_distance(p, outline[i], outline[(i + 1) % n])
+                            <= WELD_EPS * self.size()
+                    })
+                };
+                let [a, b] = edge.ends.map(|v| self.vertex(v).sheet);
+                if !on_outline(a) || !on_outline(b) || !on_outline((a + b) / 2.0) {
+                    return Err(MeshError::BorderOffOutline(id.0));
+                }
+            }
+            EdgeKind::Crease | EdgeKind::Facet => {
+                if used != 2 {
+                    let kind = if edge.kind == EdgeKind::Crease {
+                        "crease"
+                    } else {
+                        "facet"
+                    };
+                    return Err(MeshError::EdgeFaceCount(id.0, kind, used));
+                }
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,1 @@
+//! Crease-pattern images (tiny-skia PNG, SVG).
