@@ -1,1 +1,82 @@
-fn main() {}
+//! Solver and creasing speed: one step of each solver mode on N×N crease grids and on a crane-sized model,
+//! and one crease cut through the crane-sized model.
+
+use std::hint::black_box;
+
+use criterion::{BatchSize, BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use glam::{DVec2, DVec3};
+use kamiori_core::crease::cut;
+use kamiori_core::solver::{FurutaParams, FurutaSolver, RigidParams, RigidSolver};
+use kamiori_core::{Document, Layers, Mesh, Op, PaperSpec};
+
+/// A unit sheet creased into an n×n grid of square faces.
+fn grid(n: usize) -> Document {
+    let mut doc = Document::new(PaperSpec::default()).expect("square");
+    for i in 1..n {
+        let t = i as f64 / n as f64;
+        doc.apply(Op::Crease { from: [t, -0.1], to: [t, 1.1], layers: Layers::All }).expect("vertical");
+        doc.apply(Op::Crease { from: [-0.1, t], to: [1.1, t], layers: Layers::All }).expect("horizontal");
+    }
+    doc
+}
+
+/// About 300 faces in several layers: a 12×12 grid with both diagonals, folded in half twice.
+fn crane_sized() -> Document {
+    let mut doc = grid(12);
+    doc.apply(Op::Crease { from: [0.0, 0.0], to: [1.0, 1.0], layers: Layers::All }).expect("diagonal");
+    doc.apply(Op::Crease { from: [0.0, 1.0], to: [1.0, 0.0], layers: Layers::All }).expect("diagonal");
+    let axis = Some([[0.0, 0.5], [1.0, 0.5]]);
+    doc.apply(Op::Fold { at: [0.3, 0.95], angle: 180.0, axis, layers: Layers::All, unfold: false }).expect("fold");
+    let axis = Some([[0.5, 0.0], [0.5, 1.0]]);
+    doc.apply(Op::Fold { at: [0.95, 0.3], angle: 150.0, axis, layers: Layers::All, unfold: false }).expect("fold");
+    doc
+}
+
+fn models() -> Vec<(String, Mesh)> {
+    let mut out: Vec<(String, Mesh)> =
+        [10, 32, 100].iter().map(|&n| (format!("grid{}", n * n), grid(n).model().mesh.clone())).collect();
+    let crane = crane_sized().model().mesh.clone();
+    out.push((format!("crane{}", crane.face_count()), crane));
+    out
+}
+
+fn solver_steps(c: &mut Criterion) {
+    let models = models();
+    let mut group = c.benchmark_group("default_step");
+    for (name, mesh) in &models {
+        let mut positions = mesh.world_positions();
+        let fixed = vec![false; positions.len()];
+        let mut solver = RigidSolver::new(mesh, RigidParams::default());
+        group.throughput(Throughput::Elements(mesh.face_count() as u64));
+        group.bench_function(BenchmarkId::from_parameter(name), |b| {
+            b.iter(|| black_box(solver.step(&mut positions, &fixed, None)))
+        });
+    }
+    group.finish();
+    let mut group = c.benchmark_group("furuta_step");
+    for (name, mesh) in &models {
+        let mut positions = mesh.world_positions();
+        let mut velocities = vec![DVec3::ZERO; positions.len()];
+        let fixed = vec![false; positions.len()];
+        let mut solver = FurutaSolver::new(mesh, FurutaParams::default());
+        group.throughput(Throughput::Elements(solver.spring_count() as u64));
+        group.bench_function(BenchmarkId::from_parameter(name), |b| {
+            b.iter(|| black_box(solver.step(&mut positions, &mut velocities, &fixed, None)))
+        });
+    }
+    group.finish();
+}
+
+fn crease_cut(c: &mut Criterion) {
+    let crane = crane_sized().model().mesh.clone();
+    c.bench_function(&format!("crease_cut/crane{}", crane.face_count()), |b| {
+        b.iter_batched(
+            || crane.clone(),
+            |mut mesh| black_box(cut(&mut mesh, DVec2::new(-0.1, 0.23), DVec2::new(1.1, 0.61), Layers::All, 9)),
+            BatchSize::SmallInput,
+        )
+    });
+}
+
+criterion_group!(benches, solver_steps, crease_cut);
+criterion_main!(benches);

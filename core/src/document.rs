@@ -59,13 +59,12 @@ impl Document {
         for (s, step) in script.steps.iter().enumerate() {
             doc.begin_step(&step.title);
             for (o, op) in step.ops.iter().enumerate() {
-                doc.apply(op.clone())
-                    .map_err(|source| ScriptError::Failed {
-                        step: s + 1,
-                        op: o + 1,
-                        name: op.name(),
-                        source,
-                    })?;
+                doc.apply(op.clone()).map_err(|source| ScriptError::Failed {
+                    step: s + 1,
+                    op: o + 1,
+                    name: op.name(),
+                    source,
+                })?;
             }
         }
         Ok(doc)
@@ -86,9 +85,7 @@ impl Document {
         self.script.solver = Some(mode);
     }
     pub fn thickness(&self) -> f64 {
-        self.script
-            .thickness
-            .unwrap_or(DEFAULT_THICKNESS * self.model.mesh.size())
+        self.script.thickness.unwrap_or(DEFAULT_THICKNESS * self.model.mesh.size())
     }
     pub fn params(&self) -> &SolverParams {
         &self.params
@@ -104,10 +101,7 @@ impl Document {
 
     /// Starts a new step; the ops applied next belong to it.
     pub fn begin_step(&mut self, title: &str) {
-        self.script.steps.push(ScriptStep {
-            title: title.to_string(),
-            ops: Vec::new(),
-        });
+        self.script.steps.push(ScriptStep { title: title.to_string(), ops: Vec::new() });
     }
 
     /// Renames step `index` (from 0).
@@ -120,21 +114,27 @@ impl Document {
     /// Applies an op to the current step (starting "Step 1" if there is none). Validated on a copy: on error the
     /// document is exactly as it was. Clears the redo list.
     pub fn apply(&mut self, op: Op) -> Result<OpReport, OpError> {
-        if self.script.steps.is_empty() {
+        let first_step = self.script.steps.is_empty();
+        if first_step {
             self.begin_step("Step 1");
         }
-        let report = self.apply_in(self.script.steps.len() - 1, op)?;
-        self.undone.clear();
-        Ok(report)
+        match self.apply_in(self.script.steps.len() - 1, op) {
+            Ok(report) => {
+                self.undone.clear();
+                Ok(report)
+            }
+            Err(e) => {
+                if first_step {
+                    self.script.steps.pop();
+                }
+                Err(e)
+            }
+        }
     }
 
     fn apply_in(&mut self, step: usize, op: Op) -> Result<OpReport, OpError> {
         let mut next = self.model.clone();
-        let cx = OpContext {
-            mode: self.solver(),
-            params: &self.params,
-            step,
-        };
+        let cx = OpContext { mode: self.solver(), params: &self.params, step };
         let report = next.apply(&op, cx)?;
         if cfg!(debug_assertions) {
             next.mesh.validate()?;
@@ -159,11 +159,7 @@ impl Document {
         if step.ops.is_empty() && last.step + 1 == self.script.steps.len() {
             self.script.steps.pop();
         }
-        self.undone.push(Undone {
-            step: last.step,
-            title,
-            op,
-        });
+        self.undone.push(Undone { step: last.step, title, op });
         true
     }
 
@@ -186,10 +182,6 @@ impl Document {
 
     /// The model as it was at the end of step `index` (from 0); the current model for the last step.
     pub fn model_after_step(&self, index: usize) -> &Model {
-        self.applied
-            .iter()
-            .find(|a| a.step > index)
-            .map(|a| &a.before)
-            .unwrap_or(&self.model)
+        self.applied.iter().find(|a| a.step > index).map(|a| &a.before).unwrap_or(&self.model)
     }
 }

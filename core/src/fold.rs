@@ -47,40 +47,22 @@ pub fn plan_fold(
     let [a, b] = mesh.edge(axis_edge).ends.map(|v| mesh.vertex(v).world);
     let axis_origin = a;
     let axis_dir = (b - a).normalize();
-    let on_axis = |v: VertexId| {
-        line_distance3(mesh.vertex(v).world, axis_origin, axis_dir) <= AXIS_EPS * mesh.size()
-    };
+    let on_axis = |v: VertexId| line_distance3(mesh.vertex(v).world, axis_origin, axis_dir) <= AXIS_EPS * mesh.size();
     let mut seeds = vec![touched.face];
     if layers == Layers::All {
-        let touches_axis = |f: FaceId| {
-            mesh.face(f)
-                .vertices
-                .iter()
-                .filter(|&&v| on_axis(v))
-                .count()
-                >= 2
-        };
-        seeds.extend(
-            under
-                .iter()
-                .map(|h| h.face)
-                .filter(|&f| f != touched.face && touches_axis(f)),
-        );
+        let touches_axis = |f: FaceId| mesh.face(f).vertices.iter().filter(|&&v| on_axis(v)).count() >= 2;
+        seeds.extend(under.iter().map(|h| h.face).filter(|&f| f != touched.face && touches_axis(f)));
     }
     let moving = flood_without_crossing(mesh, &seeds, &on_axis);
+    if wraps_around_axis(mesh, &moving, &on_axis) {
+        return Err(FoldError::WouldTear);
+    }
     let moving_vertices = moving_off_axis(mesh, &moving, &on_axis)?;
     if moving.iter().any(|f| pinned.contains(f)) {
         return Err(FoldError::MovesPinned);
     }
     let axis_dir = orient_toward_viewer(mesh, &touched, axis_edge, axis_origin, axis_dir);
-    Ok(FoldPlan {
-        touched,
-        axis_edge,
-        axis_origin,
-        axis_dir,
-        moving,
-        moving_vertices,
-    })
+    Ok(FoldPlan { touched, axis_edge, axis_origin, axis_dir, moving, moving_vertices })
 }
 
 /// The paper's rule: the plane through the face centre and the touch, perpendicular to the face, crosses some of
@@ -106,23 +88,14 @@ fn choose_axis(mesh: &Mesh, touched: &Hit) -> Result<EdgeId, FoldError> {
     let crossed = if dir.length() > AXIS_EPS * mesh.size() {
         creases
             .iter()
-            .filter_map(|&(e, a, b)| {
-                line_meets_segment(centre, dir, a, b).map(|x| (e, (x - p).length()))
-            })
+            .filter_map(|&(e, a, b)| line_meets_segment(centre, dir, a, b).map(|x| (e, (x - p).length())))
             .max_by(|x, y| x.1.total_cmp(&y.1))
     } else {
         None
     };
-    let farthest = || {
-        creases
-            .iter()
-            .map(|&(e, a, b)| (e, segment_distance(p, a, b)))
-            .max_by(|x, y| x.1.total_cmp(&y.1))
-    };
-    crossed
-        .or_else(farthest)
-        .map(|(e, _)| e)
-        .ok_or(FoldError::NoCrease)
+    let farthest =
+        || creases.iter().map(|&(e, a, b)| (e, segment_distance(p, a, b))).max_by(|x, y| x.1.total_cmp(&y.1));
+    crossed.or_else(farthest).map(|(e, _)| e).ok_or(FoldError::NoCrease)
 }
 
 /// Where the infinite line through `o` along `dir` meets the segment `a`-`b`, if it does.
@@ -160,19 +133,11 @@ fn named_axis(mesh: &Mesh, touched: FaceId, line: [DVec2; 2]) -> Result<EdgeId, 
 }
 
 fn edge_height(mesh: &Mesh, e: EdgeId) -> f64 {
-    mesh.edge(e)
-        .ends
-        .iter()
-        .map(|&v| mesh.vertex(v).world.z)
-        .sum()
+    mesh.edge(e).ends.iter().map(|&v| mesh.vertex(v).world.z).sum()
 }
 
 /// Faces reachable from the seeds through shared edges that do not lie on the axis.
-fn flood_without_crossing(
-    mesh: &Mesh,
-    seeds: &[FaceId],
-    on_axis: &dyn Fn(VertexId) -> bool,
-) -> Vec<FaceId> {
+fn flood_without_crossing(mesh: &Mesh, seeds: &[FaceId], on_axis: &dyn Fn(VertexId) -> bool) -> Vec<FaceId> {
     let sides = mesh.edge_faces();
     let mut neighbours: Vec<Vec<FaceId>> = vec![Vec::new(); mesh.face_count()];
     for (e, edge) in mesh.edges() {
@@ -190,14 +155,25 @@ fn flood_without_crossing(
         if std::mem::replace(&mut seen[f.index()], true) {
             continue;
         }
-        stack.extend(
-            neighbours[f.index()]
-                .iter()
-                .copied()
-                .filter(|g| !seen[g.index()]),
-        );
+        stack.extend(neighbours[f.index()].iter().copied().filter(|g| !seen[g.index()]));
     }
     mesh.face_ids().filter(|f| seen[f.index()]).collect()
+}
+
+/// Whether the moving faces reach both sides of an axis edge (around its end): the axis does not divide them.
+fn wraps_around_axis(mesh: &Mesh, moving: &[FaceId], on_axis: &dyn Fn(VertexId) -> bool) -> bool {
+    let mut is_moving = vec![false; mesh.face_count()];
+    for &f in moving {
+        is_moving[f.index()] = true;
+    }
+    let sides = mesh.edge_faces();
+    mesh.edges().any(|(e, edge)| {
+        let s = sides[e.index()];
+        on_axis(edge.ends[0])
+            && on_axis(edge.ends[1])
+            && s.left.is_some_and(|f| is_moving[f.index()])
+            && s.right.is_some_and(|f| is_moving[f.index()])
+    })
 }
 
 /// The moving faces' vertices that leave the axis; refused when one of them is shared with paper that stays.
@@ -221,21 +197,12 @@ fn moving_off_axis(
             return Err(FoldError::WouldTear);
         }
     }
-    Ok((0..moves.len())
-        .filter(|&i| moves[i])
-        .map(VertexId::from_index)
-        .collect())
+    Ok((0..moves.len()).filter(|&i| moves[i]).map(VertexId::from_index).collect())
 }
 
 /// Flips the axis so a positive right-handed turn lifts the touched face toward the viewer (+z). For a face
 /// seen edge-on, positive is the valley direction of the touched face instead.
-fn orient_toward_viewer(
-    mesh: &Mesh,
-    touched: &Hit,
-    axis_edge: EdgeId,
-    origin: DVec3,
-    dir: DVec3,
-) -> DVec3 {
+fn orient_toward_viewer(mesh: &Mesh, touched: &Hit, axis_edge: EdgeId, origin: DVec3, dir: DVec3) -> DVec3 {
     let world = mesh.face_world(touched.face);
     let centre = world.iter().copied().sum::<DVec3>() / world.len() as f64;
     let lift = dir.cross(centre - origin).z;

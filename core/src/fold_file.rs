@@ -24,44 +24,24 @@ pub struct EdgeFold {
 /// Creases made after `step` (when given) are `J`. The angle is measured from the front: the faces' front sides
 /// closing toward each other is a valley. A crease folded flat has faces in one plane and no sign there; the
 /// faces' stack order (`stacks`, per face) tells which lies on the other's front side.
-pub fn edge_folds(
-    mesh: &Mesh,
-    positions: &[DVec3],
-    stacks: &[i64],
-    step: Option<usize>,
-) -> Vec<EdgeFold> {
+pub fn edge_folds(mesh: &Mesh, positions: &[DVec3], stacks: &[i64], step: Option<usize>) -> Vec<EdgeFold> {
     let sides = mesh.edge_faces();
     let normal = |f: crate::ids::FaceId| {
-        let pts: Vec<DVec3> = mesh
-            .face(f)
-            .vertices
-            .iter()
-            .map(|v| positions[v.index()])
-            .collect();
+        let pts: Vec<DVec3> = mesh.face(f).vertices.iter().map(|v| positions[v.index()]).collect();
         let n = pts.len();
-        (0..n)
-            .map(|i| pts[i].cross(pts[(i + 1) % n]))
-            .sum::<DVec3>()
-            .normalize_or_zero()
+        (0..n).map(|i| pts[i].cross(pts[(i + 1) % n])).sum::<DVec3>().normalize_or_zero()
     };
     mesh.edges()
         .map(|(e, edge)| {
             if edge.born_step.zip(step).is_some_and(|(born, s)| born > s) {
-                return EdgeFold {
-                    assignment: 'J',
-                    angle_deg: 0.0,
-                };
+                return EdgeFold { assignment: 'J', angle_deg: 0.0 };
             }
             let s = sides[e.index()];
             let (Some(l), Some(r)) = (s.left, s.right) else {
-                return EdgeFold {
-                    assignment: 'B',
-                    angle_deg: 0.0,
-                };
+                return EdgeFold { assignment: 'B', angle_deg: 0.0 };
             };
             let (nl, nr) = (normal(l), normal(r));
-            let dir = (positions[edge.ends[1].index()] - positions[edge.ends[0].index()])
-                .normalize_or_zero();
+            let dir = (positions[edge.ends[1].index()] - positions[edge.ends[0].index()]).normalize_or_zero();
             let mut angle_deg = (-nl.cross(nr).dot(dir)).atan2(nl.dot(nr)).to_degrees();
             if (angle_deg.abs() - 180.0).abs() < FLAT_ANGLE_EPS_DEG
                 && nl.z.abs() > 0.5
@@ -80,10 +60,7 @@ pub fn edge_folds(
                 EdgeKind::Crease => 'M',
             };
             let angle_deg = if assignment == 'F' { 0.0 } else { angle_deg };
-            EdgeFold {
-                assignment,
-                angle_deg,
-            }
+            EdgeFold { assignment, angle_deg }
         })
         .collect()
 }
@@ -100,11 +77,8 @@ pub fn positions_in(final_mesh: &Mesh, earlier: &Mesh) -> Vec<DVec3> {
             if id.index() < earlier.vertex_count() {
                 return earlier.vertex(id).world;
             }
-            let face = (0..sheets.len())
-                .find(|&f| maps[f].is_some() && in_convex(&sheets[f], v.sheet, eps));
-            face.and_then(|f| maps[f])
-                .map(|m| m.world_of(v.sheet))
-                .unwrap_or(v.sheet.extend(0.0))
+            let face = (0..sheets.len()).find(|&f| maps[f].is_some() && in_convex(&sheets[f], v.sheet, eps));
+            face.and_then(|f| maps[f]).map(|m| m.world_of(v.sheet)).unwrap_or(v.sheet.extend(0.0))
         })
         .collect()
 }
@@ -118,9 +92,7 @@ pub fn stacks_in(final_mesh: &Mesh, earlier: &Mesh) -> Vec<i64> {
             let pts = final_mesh.face_sheet(f);
             let centre = pts.iter().copied().sum::<glam::DVec2>() / pts.len() as f64;
             let holder = (0..sheets.len()).find(|&g| in_convex(&sheets[g], centre, 0.0));
-            holder
-                .map(|g| earlier.face(crate::ids::FaceId::from_index(g)).stack)
-                .unwrap_or(0)
+            holder.map(|g| earlier.face(crate::ids::FaceId::from_index(g)).stack).unwrap_or(0)
         })
         .collect()
 }
@@ -168,8 +140,7 @@ pub fn to_fold(doc: &Document) -> Value {
 
 /// Reads a fold script or a FOLD file Kamiori wrote (by replaying the script it carries) into a document.
 pub fn read_document(text: &str) -> Result<Document, FoldFormatError> {
-    let value: Value =
-        serde_json::from_str(text).map_err(|e| FoldFormatError::Json(e.to_string()))?;
+    let value: Value = serde_json::from_str(text).map_err(|e| FoldFormatError::Json(e.to_string()))?;
     let script = if value.get("format").and_then(Value::as_str) == Some(SCRIPT_FORMAT) {
         Script::from_value(&value)?
     } else {

@@ -61,11 +61,7 @@ impl Model {
     /// The flat sheet.
     pub fn new(mesh: Mesh) -> Self {
         let velocities = vec![DVec3::ZERO; mesh.vertex_count()];
-        Self {
-            mesh,
-            pins: Vec::new(),
-            velocities,
-        }
+        Self { mesh, pins: Vec::new(), velocities }
     }
 
     /// Faces held by pins (every face whose sheet outline contains a pinned point).
@@ -73,11 +69,7 @@ impl Model {
         let eps = WELD_EPS * self.mesh.size();
         let mut held = BTreeSet::new();
         for pin in &self.pins {
-            held.extend(
-                self.mesh
-                    .face_ids()
-                    .filter(|&f| in_convex(&self.mesh.face_sheet(f), pin.sheet, eps)),
-            );
+            held.extend(self.mesh.face_ids().filter(|&f| in_convex(&self.mesh.face_sheet(f), pin.sheet, eps)));
         }
         held
     }
@@ -97,30 +89,12 @@ impl Model {
     pub fn apply(&mut self, op: &Op, cx: OpContext) -> Result<OpReport, OpError> {
         let report = match *op {
             Op::Crease { from, to, layers } => {
-                cut(
-                    &mut self.mesh,
-                    DVec2::from(from),
-                    DVec2::from(to),
-                    layers,
-                    cx.step,
-                )?;
+                cut(&mut self.mesh, DVec2::from(from), DVec2::from(to), layers, cx.step)?;
                 OpReport::default()
             }
-            Op::Fold {
-                at,
-                angle,
-                axis,
-                layers,
-                unfold,
-            } => {
+            Op::Fold { at, angle, axis, layers, unfold } => {
                 let axis = axis.map(|[a, b]| [DVec2::from(a), DVec2::from(b)]);
-                let plan = plan_fold(
-                    &self.mesh,
-                    finite2(at, "`at`")?,
-                    axis,
-                    layers,
-                    &self.pinned_faces(),
-                )?;
+                let plan = plan_fold(&self.mesh, finite2(at, "`at`")?, axis, layers, &self.pinned_faces())?;
                 if !angle.is_finite() {
                     return Err(FoldError::BadAngle.into());
                 }
@@ -149,8 +123,7 @@ impl Model {
             Op::Drag { at, to } => self.drag(finite2(at, "`at`")?, finite3(to)?, cx)?,
             Op::Settle { steps } => self.settle(steps.unwrap_or(cx.params.max_settle_steps), cx)?,
         };
-        self.velocities
-            .resize(self.mesh.vertex_count(), DVec3::ZERO);
+        self.velocities.resize(self.mesh.vertex_count(), DVec3::ZERO);
         self.refresh_pins();
         Ok(report)
     }
@@ -165,57 +138,27 @@ impl Model {
     }
 
     /// The paper's way: only the touched face is driven, in small turns; springs carry the rest along.
-    fn fold_by_springs(
-        &mut self,
-        plan: &FoldPlan,
-        angle_rad: f64,
-        cx: OpContext,
-    ) -> Result<(), OpError> {
-        let touched: Vec<usize> = self
-            .mesh
-            .face(plan.touched.face)
-            .vertices
-            .iter()
-            .map(|v| v.index())
-            .collect();
-        let start: Vec<DVec3> = touched
-            .iter()
-            .map(|&v| self.mesh.world_positions()[v])
-            .collect();
+    fn fold_by_springs(&mut self, plan: &FoldPlan, angle_rad: f64, cx: OpContext) -> Result<(), OpError> {
+        let touched: Vec<usize> = self.mesh.face(plan.touched.face).vertices.iter().map(|v| v.index()).collect();
+        let start: Vec<DVec3> = touched.iter().map(|&v| self.mesh.world_positions()[v]).collect();
         let mut fixed = self.held_vertices();
         for &v in &touched {
             fixed[v] = true;
         }
-        let increments = (angle_rad.abs().to_degrees() / FURUTA_INCREMENT_DEG)
-            .ceil()
-            .max(1.0) as usize;
+        let increments = (angle_rad.abs().to_degrees() / FURUTA_INCREMENT_DEG).ceil().max(1.0) as usize;
         for k in 1..=increments {
             let rotation = Rotation::about(plan.axis_dir, angle_rad * k as f64 / increments as f64);
             for (&v, &p) in touched.iter().zip(&start) {
                 let id = crate::ids::VertexId::from_index(v);
-                self.mesh
-                    .set_world(id, plan.axis_origin + rotation.apply(p - plan.axis_origin));
+                self.mesh.set_world(id, plan.axis_origin + rotation.apply(p - plan.axis_origin));
             }
-            settle(
-                &mut self.mesh,
-                &mut self.velocities,
-                cx.mode,
-                cx.params,
-                &fixed,
-                None,
-                FURUTA_STEPS_PER_INCREMENT,
-            )?;
+            settle(&mut self.mesh, &mut self.velocities, cx.mode, cx.params, &fixed, None, FURUTA_STEPS_PER_INCREMENT)?;
         }
+        // The hand lets go of a paper at rest: springs only carry internal forces after that, so the sheet
+        // cannot drift away with momentum the driven face gave it (relative damping never stops a drift).
+        self.velocities.iter_mut().for_each(|v| *v = DVec3::ZERO);
         let held = self.held_vertices();
-        settle(
-            &mut self.mesh,
-            &mut self.velocities,
-            cx.mode,
-            cx.params,
-            &held,
-            None,
-            cx.params.max_settle_steps,
-        )?;
+        settle(&mut self.mesh, &mut self.velocities, cx.mode, cx.params, &held, None, cx.params.max_settle_steps)?;
         Ok(())
     }
 
@@ -241,32 +184,21 @@ impl Model {
     fn rotate_in_view(&mut self, angle_rad: f64) {
         let centre = self.centre();
         let rotation = Rotation::about(DVec3::Z, angle_rad);
-        let positions: Vec<DVec3> = self
-            .mesh
-            .world_positions()
-            .into_iter()
-            .map(|p| centre + rotation.apply(p - centre))
-            .collect();
+        let positions: Vec<DVec3> =
+            self.mesh.world_positions().into_iter().map(|p| centre + rotation.apply(p - centre)).collect();
         self.mesh.set_world_positions(&positions);
     }
 
     /// Centre of the model's world bounding box.
     pub fn centre(&self) -> DVec3 {
-        let (lo, hi) = self
-            .mesh
-            .vertices()
-            .fold((DVec3::MAX, DVec3::MIN), |(lo, hi), (_, v)| {
-                (lo.min(v.world), hi.max(v.world))
-            });
+        let (lo, hi) =
+            self.mesh.vertices().fold((DVec3::MAX, DVec3::MIN), |(lo, hi), (_, v)| (lo.min(v.world), hi.max(v.world)));
         (lo + hi) / 2.0
     }
 
     fn pin(&mut self, at: DVec2) -> Result<OpReport, OpError> {
         let hit = pick_top(&self.mesh, at).ok_or(OpError::NothingUnder(at.x, at.y))?;
-        self.pins.push(Pin {
-            sheet: hit.sheet,
-            world: hit.world,
-        });
+        self.pins.push(Pin { sheet: hit.sheet, world: hit.world });
         Ok(OpReport::default())
     }
 
@@ -283,57 +215,32 @@ impl Model {
 
     fn drag(&mut self, at: DVec2, to: DVec3, cx: OpContext) -> Result<OpReport, OpError> {
         let hit = pick_top(&self.mesh, at).ok_or(OpError::NothingUnder(at.x, at.y))?;
-        let target = DragTarget::new(&self.mesh, hit.face, hit.sheet, to)
-            .ok_or(OpError::NothingUnder(at.x, at.y))?;
+        let target = DragTarget::new(&self.mesh, hit.face, hit.sheet, to).ok_or(OpError::NothingUnder(at.x, at.y))?;
         let held = self.held_vertices();
         let max = cx.params.max_settle_steps;
-        settle(
-            &mut self.mesh,
-            &mut self.velocities,
-            cx.mode,
-            cx.params,
-            &held,
-            Some(target),
-            max,
-        )?;
-        // Let go: the paper rests where the pull left it, faces exactly rigid again.
-        settle(
-            &mut self.mesh,
-            &mut self.velocities,
-            cx.mode,
-            cx.params,
-            &held,
-            None,
-            max,
-        )?;
+        settle(&mut self.mesh, &mut self.velocities, cx.mode, cx.params, &held, Some(target), max)?;
+        // Let go: the paper rests where the pull left it, faces exactly rigid again. Crease memory would only
+        // pull toward the not-quite-rigid shape the pull left, so it is off for this.
+        self.velocities.iter_mut().for_each(|v| *v = DVec3::ZERO);
+        let mut let_go = *cx.params;
+        let_go.rigid.crease_memory = 0.0;
+        settle(&mut self.mesh, &mut self.velocities, cx.mode, &let_go, &held, None, max)?;
         let shortfall = (target.current(&self.mesh.world_positions()) - to).length();
-        let mut report = OpReport {
-            drag_shortfall: Some(shortfall),
-            ..OpReport::default()
-        };
+        let mut report = OpReport { drag_shortfall: Some(shortfall), ..OpReport::default() };
         if shortfall > DRAG_REACHED * self.mesh.size() {
-            report.notes.push(format!("the paper could not reach the target without stretching; it stayed {shortfall:.6} from it"));
+            report.notes.push(format!(
+                "the paper could not reach the target without stretching; it stayed {shortfall:.6} from it"
+            ));
         }
         Ok(report)
     }
 
     fn settle(&mut self, steps: usize, cx: OpContext) -> Result<OpReport, OpError> {
         let held = self.held_vertices();
-        let result = settle(
-            &mut self.mesh,
-            &mut self.velocities,
-            cx.mode,
-            cx.params,
-            &held,
-            None,
-            steps,
-        )?;
+        let result = settle(&mut self.mesh, &mut self.velocities, cx.mode, cx.params, &held, None, steps)?;
         let mut report = OpReport::default();
         if !result.settled && steps >= cx.params.max_settle_steps {
-            report.notes.push(format!(
-                "the solver was still moving after {} steps",
-                result.steps
-            ));
+            report.notes.push(format!("the solver was still moving after {} steps", result.steps));
         }
         Ok(report)
     }
@@ -342,10 +249,7 @@ impl Model {
     fn refresh_pins(&mut self) {
         let eps = WELD_EPS * self.mesh.size();
         for pin in &mut self.pins {
-            let face = self
-                .mesh
-                .face_ids()
-                .find(|&f| in_convex(&self.mesh.face_sheet(f), pin.sheet, eps));
+            let face = self.mesh.face_ids().find(|&f| in_convex(&self.mesh.face_sheet(f), pin.sheet, eps));
             if let Some(map) = face.and_then(|f| self.mesh.face_map(f)) {
                 pin.world = map.world_of(pin.sheet);
             }
@@ -360,39 +264,21 @@ fn restack_flap(mesh: &mut Mesh, flap: &[FaceId], toward_viewer: bool) {
         return;
     }
     let all: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
-    let (lo, hi) = (
-        all.iter().copied().min().unwrap_or(0),
-        all.iter().copied().max().unwrap_or(0),
-    );
+    let (lo, hi) = (all.iter().copied().min().unwrap_or(0), all.iter().copied().max().unwrap_or(0));
     let flap_stacks: Vec<i64> = flap.iter().map(|f| mesh.face(*f).stack).collect();
-    let (flo, fhi) = (
-        flap_stacks.iter().copied().min().unwrap_or(0),
-        flap_stacks.iter().copied().max().unwrap_or(0),
-    );
+    let (flo, fhi) = (flap_stacks.iter().copied().min().unwrap_or(0), flap_stacks.iter().copied().max().unwrap_or(0));
     for (&f, &s) in flap.iter().zip(&flap_stacks) {
-        let new = if toward_viewer {
-            hi + 1 + (fhi - s)
-        } else {
-            lo - 1 - (s - flo)
-        };
+        let new = if toward_viewer { hi + 1 + (fhi - s) } else { lo - 1 - (s - flo) };
         mesh.set_stack(f, new);
     }
 }
 
 fn finite2(p: [f64; 2], what: &'static str) -> Result<DVec2, OpError> {
     let v = DVec2::from(p);
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(OpError::NotFinite(what))
-    }
+    if v.is_finite() { Ok(v) } else { Err(OpError::NotFinite(what)) }
 }
 
 fn finite3(p: [f64; 3]) -> Result<DVec3, OpError> {
     let v = DVec3::from(p);
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(OpError::NotFinite("`to`"))
-    }
+    if v.is_finite() { Ok(v) } else { Err(OpError::NotFinite("`to`")) }
 }

@@ -29,15 +29,7 @@ pub struct FurutaParams {
 
 impl Default for FurutaParams {
     fn default() -> Self {
-        Self {
-            k: 0.1,
-            damping: 0.2,
-            mass: 1.0,
-            gravity: 0.0,
-            time_coeff: 0.2,
-            dt: 1.0,
-            drag_k: 0.05,
-        }
+        Self { k: 0.1, damping: 0.2, mass: 1.0, gravity: 0.0, time_coeff: 0.2, dt: 1.0, drag_k: 0.05 }
     }
 }
 
@@ -65,19 +57,11 @@ impl FurutaSolver {
             for a in 0..v.len() {
                 for b in a + 1..v.len() {
                     let rest = (mesh.vertex(v[a]).sheet - mesh.vertex(v[b]).sheet).length();
-                    springs.push(Spring {
-                        i: v[a].0,
-                        j: v[b].0,
-                        rest,
-                    });
+                    springs.push(Spring { i: v[a].0, j: v[b].0, rest });
                 }
             }
         }
-        Self {
-            springs,
-            forces: vec![DVec3::ZERO; mesh.vertex_count()],
-            params,
-        }
+        Self { springs, forces: vec![DVec3::ZERO; mesh.vertex_count()], params }
     }
 
     pub fn spring_count(&self) -> usize {
@@ -117,11 +101,7 @@ impl FurutaSolver {
         }
         let mut max_move = 0.0f64;
         let gain = p.time_coeff * p.dt / p.mass;
-        for ((x, v), (f, &held)) in positions
-            .iter_mut()
-            .zip(velocities.iter_mut())
-            .zip(self.forces.iter().zip(fixed))
-        {
+        for ((x, v), (f, &held)) in positions.iter_mut().zip(velocities.iter_mut()).zip(self.forces.iter().zip(fixed)) {
             if held {
                 *v = DVec3::ZERO;
                 continue;

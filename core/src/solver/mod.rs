@@ -90,10 +90,7 @@ impl DragTarget {
         let (i, j, k) = widest_triangle(&pts)?;
         let (e1, e2, d) = (pts[j] - pts[i], pts[k] - pts[i], sheet - pts[i]);
         let det = crate::geom::cross2(e1, e2);
-        let (a, b) = (
-            crate::geom::cross2(d, e2) / det,
-            crate::geom::cross2(e1, d) / det,
-        );
+        let (a, b) = (crate::geom::cross2(d, e2) / det, crate::geom::cross2(e1, d) / det);
         Some(Self {
             corners: [verts[i].index(), verts[j].index(), verts[k].index()],
             weights: [1.0 - a - b, a, b],
@@ -103,11 +100,12 @@ impl DragTarget {
 
     /// Where the material point is now.
     pub fn current(&self, positions: &[DVec3]) -> DVec3 {
-        (0..3)
-            .map(|c| positions[self.corners[c]] * self.weights[c])
-            .sum()
+        (0..3).map(|c| positions[self.corners[c]] * self.weights[c]).sum()
     }
 }
+
+/// A drag is judged still over windows of this many steps.
+const DRAG_WINDOW_STEPS: usize = 64;
 
 /// How a settle ended.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -142,24 +140,25 @@ pub fn settle(
             Box::new(move |p, v| solver.step(p, v, fixed, drag.as_ref()))
         }
     };
-    let mut report = SettleReport {
-        steps: 0,
-        settled: false,
-        last: StepStats::default(),
-    };
+    let mut report = SettleReport { steps: 0, settled: false, last: StepStats::default() };
+    let mut window_start = positions.clone();
     while report.steps < max_steps {
         report.last = step_fn(&mut positions, &mut vel);
         report.steps += 1;
         if !report.last.max_move.is_finite()
-            || positions
-                .iter()
-                .any(|p| !p.is_finite() || p.length() > params.blowup_distance * size)
+            || positions.iter().any(|p| !p.is_finite() || p.length() > params.blowup_distance * size)
         {
             return Err(SolverError::Diverged(report.steps));
         }
-        // A drag toward an unreachable target never loses its residual: it is still once nothing moves.
+        // A drag toward an unreachable target never loses its residual: it is still once nothing moves over a
+        // whole window of steps (single steps can be tiny while creases slowly give way).
         let still = match drag {
-            Some(_) => report.last.max_move <= params.drag_settle_velocity * size,
+            Some(_) if report.steps % DRAG_WINDOW_STEPS != 0 => false,
+            Some(_) => {
+                let moved = positions.iter().zip(&window_start).fold(0.0f64, |m, (p, q)| m.max((*p - *q).length()));
+                window_start.copy_from_slice(&positions);
+                moved <= params.drag_settle_velocity * size * DRAG_WINDOW_STEPS as f64
+            }
             None => {
                 report.last.max_move <= params.settle_velocity * size
                     && report.last.residual <= params.settle_residual * size

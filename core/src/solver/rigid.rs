@@ -12,17 +12,16 @@ pub struct RigidParams {
     pub crease_memory: f64,
     /// How strongly a dragged point is pulled to its target each step, 0..=1.
     pub drag_pull: f64,
+    /// While a point is dragged, creases re-learn their angle every this many steps: they resist the pull but
+    /// give way to it in the end, as paper does, so the drag goes as far as the paper allows.
+    pub memory_refresh_steps: usize,
     /// Mass given to held vertices in the shape matching, relative to free ones (keeps faces through pins).
     pub held_mass: f64,
 }
 
 impl Default for RigidParams {
     fn default() -> Self {
-        Self {
-            crease_memory: 0.02,
-            drag_pull: 0.5,
-            held_mass: 1e9,
-        }
+        Self { crease_memory: 0.02, drag_pull: 0.5, memory_refresh_steps: 32, held_mass: 1e9 }
     }
 }
 
@@ -42,6 +41,16 @@ struct Hinge {
     stiffness: f64,
 }
 
+impl Hinge {
+    /// Takes the current shape of the four vertices as the one to keep.
+    fn remember(&mut self, positions: &[DVec3]) {
+        let world = self.verts.map(|v| positions[v]);
+        let centre = world.iter().copied().sum::<DVec3>() / 4.0;
+        self.rest = world.map(|p| p - centre);
+        self.rotation = DQuat::IDENTITY;
+    }
+}
+
 /// The default solver for one mesh topology. Build it anew after a cut.
 pub struct RigidSolver {
     faces: Vec<FaceShape>,
@@ -51,6 +60,8 @@ pub struct RigidSolver {
     params: RigidParams,
     /// Positions at the start of the step (scratch, kept to avoid an allocation per step).
     start: Vec<DVec3>,
+    /// Steps taken, for the memory refresh.
+    steps: usize,
 }
 
 impl RigidSolver {
@@ -59,24 +70,14 @@ impl RigidSolver {
         let mut faces = Vec::with_capacity(mesh.face_count());
         let (mut face_verts, mut face_sheet) = (Vec::new(), Vec::new());
         for (_, face) in mesh.faces() {
-            faces.push(FaceShape {
-                start: face_verts.len() as u32,
-                len: face.vertices.len() as u32,
-            });
+            faces.push(FaceShape { start: face_verts.len() as u32, len: face.vertices.len() as u32 });
             for &v in &face.vertices {
                 face_verts.push(v.index());
                 face_sheet.push(mesh.vertex(v).sheet);
             }
         }
         let hinges = build_hinges(mesh, params.crease_memory);
-        Self {
-            faces,
-            face_verts,
-            face_sheet,
-            hinges,
-            params,
-            start: Vec::new(),
-        }
+        Self { faces, face_verts, face_sheet, hinges, params, start: Vec::new(), steps: 0 }
     }
 
     /// Number of crease-memory constraints (for benchmarks and reports).
@@ -85,15 +86,16 @@ impl RigidSolver {
     }
 
     /// One projection pass: drag, crease memory, then faces (last, so each step ends as rigid as it can).
-    pub fn step(
-        &mut self,
-        positions: &mut [DVec3],
-        fixed: &[bool],
-        drag: Option<&DragTarget>,
-    ) -> StepStats {
+    pub fn step(&mut self, positions: &mut [DVec3], fixed: &[bool], drag: Option<&DragTarget>) -> StepStats {
         self.start.clear();
         self.start.extend_from_slice(positions);
+        self.steps += 1;
         if let Some(d) = drag {
+            if self.steps % self.params.memory_refresh_steps.max(1) == 0 {
+                for hinge in &mut self.hinges {
+                    hinge.remember(positions);
+                }
+            }
             pull_toward(positions, fixed, d, self.params.drag_pull);
         }
         let held = self.params.held_mass;
@@ -103,19 +105,10 @@ impl RigidSolver {
         let mut residual = 0.0f64;
         for face in &self.faces {
             let range = face.start as usize..(face.start + face.len) as usize;
-            let r = match_face(
-                positions,
-                fixed,
-                &self.face_verts[range.clone()],
-                &self.face_sheet[range],
-                held,
-            );
+            let r = match_face(positions, fixed, &self.face_verts[range.clone()], &self.face_sheet[range], held);
             residual = residual.max(r);
         }
-        let max_move = positions
-            .iter()
-            .zip(&self.start)
-            .fold(0.0f64, |m, (p, s)| m.max((*p - *s).length()));
+        let max_move = positions.iter().zip(&self.start).fold(0.0f64, |m, (p, s)| m.max((*p - *s).length()));
         StepStats { max_move, residual }
     }
 }
@@ -123,6 +116,7 @@ impl RigidSolver {
 /// A crease-memory hinge for every interior edge; facet edges are held firmly (they never fold).
 fn build_hinges(mesh: &Mesh, crease_memory: f64) -> Vec<Hinge> {
     let sides = mesh.edge_faces();
+    let positions = mesh.world_positions();
     let mut hinges = Vec::new();
     for (e, edge) in mesh.edges() {
         let s = sides[e.index()];
@@ -132,44 +126,30 @@ fn build_hinges(mesh: &Mesh, crease_memory: f64) -> Vec<Hinge> {
         let [a, b] = edge.ends;
         let (pa, pb) = (mesh.vertex(a).sheet, mesh.vertex(b).sheet);
         let wing = |f| {
-            mesh.face(f)
-                .vertices
-                .iter()
-                .copied()
-                .filter(|&v| v != a && v != b)
-                .max_by(|&x, &y| {
-                    let dx = crate::geom::segment_distance(mesh.vertex(x).sheet, pa, pb);
-                    let dy = crate::geom::segment_distance(mesh.vertex(y).sheet, pa, pb);
-                    dx.total_cmp(&dy)
-                })
+            mesh.face(f).vertices.iter().copied().filter(|&v| v != a && v != b).max_by(|&x, &y| {
+                let dx = crate::geom::segment_distance(mesh.vertex(x).sheet, pa, pb);
+                let dy = crate::geom::segment_distance(mesh.vertex(y).sheet, pa, pb);
+                dx.total_cmp(&dy)
+            })
         };
         let (Some(c), Some(d)) = (wing(l), wing(r)) else {
             continue;
         };
         let verts = [a.index(), b.index(), c.index(), d.index()];
-        let world = verts.map(|v| mesh.vertex(crate::ids::VertexId::from_index(v)).world);
-        let centre = world.iter().copied().sum::<DVec3>() / 4.0;
-        let stiffness = if edge.kind == EdgeKind::Facet {
-            1.0
-        } else {
-            crease_memory
-        };
-        hinges.push(Hinge {
-            verts,
-            rest: world.map(|p| p - centre),
-            rotation: DQuat::IDENTITY,
-            stiffness,
-        });
+        let stiffness = if edge.kind == EdgeKind::Facet { 1.0 } else { crease_memory };
+        if stiffness <= 0.0 {
+            continue;
+        }
+        let mut hinge = Hinge { verts, rest: [DVec3::ZERO; 4], rotation: DQuat::IDENTITY, stiffness };
+        hinge.remember(&positions);
+        hinges.push(hinge);
     }
     hinges
 }
 
 fn pull_toward(positions: &mut [DVec3], fixed: &[bool], drag: &DragTarget, pull: f64) {
     let error = drag.target - drag.current(positions);
-    let denom: f64 = (0..3)
-        .filter(|&c| !fixed[drag.corners[c]])
-        .map(|c| drag.weights[c] * drag.weights[c])
-        .sum();
+    let denom: f64 = (0..3).filter(|&c| !fixed[drag.corners[c]]).map(|c| drag.weights[c] * drag.weights[c]).sum();
     if denom <= 0.0 {
         return;
     }
@@ -183,13 +163,7 @@ fn pull_toward(positions: &mut [DVec3], fixed: &[bool], drag: &DragTarget, pull:
 
 /// Moves a face's free vertices onto the rigid placement of its sheet shape that best fits them
 /// (mass-weighted, held vertices heavy). Returns the largest distance a vertex was from that placement.
-fn match_face(
-    positions: &mut [DVec3],
-    fixed: &[bool],
-    verts: &[usize],
-    sheet: &[DVec2],
-    held: f64,
-) -> f64 {
+fn match_face(positions: &mut [DVec3], fixed: &[bool], verts: &[usize], sheet: &[DVec2], held: f64) -> f64 {
     let mass = |v: usize| if fixed[v] { held } else { 1.0 };
     let (mut total, mut c, mut q0) = (0.0, DVec3::ZERO, DVec2::ZERO);
     for (&v, &s) in verts.iter().zip(sheet) {
@@ -269,9 +243,7 @@ fn extract_rotation(a: &DMat3, mut q: DQuat, iterations: usize) -> DQuat {
     for _ in 0..iterations {
         let r = DMat3::from_quat(q);
         let omega = r.x_axis.cross(a.x_axis) + r.y_axis.cross(a.y_axis) + r.z_axis.cross(a.z_axis);
-        let denom = (r.x_axis.dot(a.x_axis) + r.y_axis.dot(a.y_axis) + r.z_axis.dot(a.z_axis))
-            .abs()
-            + 1e-12;
+        let denom = (r.x_axis.dot(a.x_axis) + r.y_axis.dot(a.y_axis) + r.z_axis.dot(a.z_axis)).abs() + 1e-12;
         let omega = omega / denom;
         let w = omega.length();
         if w < 1e-12 {
