@@ -97,17 +97,13 @@ impl Failure {
 
 /// Reads a fold script or a Kamiori FOLD file into a document.
 pub fn load_document(path: &Path) -> Result<Document, Failure> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Failure::BadInput(format!("{}: {e}", path.display())))?;
-    fold_file::read_document(&text)
-        .map_err(|e| Failure::BadInput(format!("{}: {e}", path.display())))
+    let text = std::fs::read_to_string(path).map_err(|e| Failure::BadInput(format!("{}: {e}", path.display())))?;
+    fold_file::read_document(&text).map_err(|e| Failure::BadInput(format!("{}: {e}", path.display())))
 }
 
 /// `kamiori fold SCRIPT -o OUT.fold`.
 pub fn run_fold(script: &Path, output: &Path) -> Result<(), Failure> {
     let doc = load_document(script)?;
-    let json = serde_json::to_string_pretty(&fold_file::to_fold(&doc))
-        .map_err(|e| Failure::Internal(e.to_string()))?;
-    std::fs::write(output, json + "\n")
-        .map_err(|e| Failure::BadInput(format!("{}: {e}", output.display())))
+    let json = serde_json::to_string_pretty(&fold_file::to_fold(&doc)).map_err(|e| Failure::Internal(e.to_string()))?;
+    std::fs::write(output, json + "\n").map_err(|e| Failure::BadInput(format!("{}: {e}", output.display())))
 }

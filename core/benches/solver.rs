@@ -20,9 +20,9 @@ fn grid(n: usize) -> Document {
     doc
 }
 
-/// About 300 faces in several layers: a 12×12 grid with both diagonals, folded in half twice.
+/// About 300 faces in several layers: a 16×16 grid with both diagonals, folded in half twice.
 fn crane_sized() -> Document {
-    let mut doc = grid(12);
+    let mut doc = grid(16);
     doc.apply(Op::Crease { from: [0.0, 0.0], to: [1.0, 1.0], layers: Layers::All }).expect("diagonal");
     doc.apply(Op::Crease { from: [0.0, 1.0], to: [1.0, 0.0], layers: Layers::All }).expect("diagonal");
     let axis = Some([[0.0, 0.5], [1.0, 0.5]]);

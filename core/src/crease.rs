@@ -46,11 +46,7 @@ impl StrokePlane {
         if length <= MIN_STROKE * sheet_size {
             return Err(CreaseError::ZeroLength);
         }
-        Ok(Self {
-            origin: from,
-            dir: (to - from) / length,
-            length,
-        })
+        Ok(Self { origin: from, dir: (to - from) / length, length })
     }
 
     /// Signed distance of a world point from the plane (positive on the stroke's left in the top view).
@@ -66,13 +62,7 @@ impl StrokePlane {
 
 /// Cuts the faces under the stroke `from`-`to` (world x, y in the top view), recording new creases as made in
 /// `step`. A face is cut all the way across: creases run from side to side of a face.
-pub fn cut(
-    mesh: &mut Mesh,
-    from: DVec2,
-    to: DVec2,
-    layers: Layers,
-    step: usize,
-) -> Result<CutReport, CreaseError> {
+pub fn cut(mesh: &mut Mesh, from: DVec2, to: DVec2, layers: Layers, step: usize) -> Result<CutReport, CreaseError> {
     let plane = StrokePlane::new(from, to, mesh.size())?;
     let chords = faces_under_stroke(mesh, &plane);
     if chords.is_empty() && !stroke_meets_paper(mesh, &plane) {
@@ -119,10 +109,7 @@ fn faces_under_stroke(mesh: &Mesh, plane: &StrokePlane) -> Vec<Chord> {
         let (lo, hi) = (lo.max(0.0), hi.min(plane.length));
         if hi - lo > WELD_EPS * mesh.size() {
             let mid = plane.origin + plane.dir * ((lo + hi) / 2.0);
-            chords.push(Chord {
-                face,
-                midpoint: mid,
-            });
+            chords.push(Chord { face, midpoint: mid });
         }
     }
     chords
@@ -153,25 +140,14 @@ fn plane_crossings(pts: &[DVec3], d: &[f64], eps: f64) -> Vec<DVec3> {
 }
 
 /// Splits one face along the plane; `None` when the plane only runs along its sides.
-fn split_face_by_plane(
-    mesh: &mut Mesh,
-    face: FaceId,
-    plane: &StrokePlane,
-    step: usize,
-) -> Option<(FaceId, EdgeId)> {
+fn split_face_by_plane(mesh: &mut Mesh, face: FaceId, plane: &StrokePlane, step: usize) -> Option<(FaceId, EdgeId)> {
     let eps = PLANE_EPS * mesh.size();
     let weld = WELD_EPS * mesh.size();
     let verts = mesh.face(face).vertices.clone();
-    let d: Vec<f64> = verts
-        .iter()
-        .map(|&v| plane.distance(mesh.vertex(v).world))
-        .collect();
+    let d: Vec<f64> = verts.iter().map(|&v| plane.distance(mesh.vertex(v).world)).collect();
     let n = verts.len();
     // The chord's ends: corners on the plane, corners within the weld distance of a crossing, new edge points.
-    let mut chord: Vec<VertexId> = (0..n)
-        .filter(|&i| d[i].abs() <= eps)
-        .map(|i| verts[i])
-        .collect();
+    let mut chord: Vec<VertexId> = (0..n).filter(|&i| d[i].abs() <= eps).map(|i| verts[i]).collect();
     let mut to_split = Vec::new();
     for i in 0..n {
         let j = (i + 1) % n;
@@ -191,11 +167,7 @@ fn split_face_by_plane(
     }
     for (a, b, t) in to_split {
         let edge = mesh.edge_between(a, b)?;
-        let t_from_first = if mesh.edge(edge).ends[0] == a {
-            t
-        } else {
-            1.0 - t
-        };
+        let t_from_first = if mesh.edge(edge).ends[0] == a { t } else { 1.0 - t };
         chord.push(mesh.split_edge(edge, t_from_first));
     }
     let (p, q) = extreme_pair(mesh, &chord, plane)?;
@@ -212,19 +184,9 @@ fn split_face_by_plane(
 }
 
 /// The two chord points farthest apart along the stroke (a convex face has exactly two, up to rounding).
-fn extreme_pair(
-    mesh: &Mesh,
-    chord: &[VertexId],
-    plane: &StrokePlane,
-) -> Option<(VertexId, VertexId)> {
+fn extreme_pair(mesh: &Mesh, chord: &[VertexId], plane: &StrokePlane) -> Option<(VertexId, VertexId)> {
     let along = |v: VertexId| plane.along(mesh.vertex(v).world);
-    let lo = chord
-        .iter()
-        .copied()
-        .min_by(|&a, &b| along(a).total_cmp(&along(b)))?;
-    let hi = chord
-        .iter()
-        .copied()
-        .max_by(|&a, &b| along(a).total_cmp(&along(b)))?;
+    let lo = chord.iter().copied().min_by(|&a, &b| along(a).total_cmp(&along(b)))?;
+    let hi = chord.iter().copied().max_by(|&a, &b| along(a).total_cmp(&along(b)))?;
     (lo != hi).then_some((lo, hi))
 }

@@ -71,9 +71,7 @@ pub enum MeshError {
 /// A solver run that went wrong and was rolled back.
 #[derive(Debug, Error, PartialEq)]
 pub enum SolverError {
-    #[error(
-        "the solver diverged (NaN or blow-up after {0} iterations); the paper was put back as it was"
-    )]
+    #[error("the solver diverged (NaN or blow-up after {0} iterations); the paper was put back as it was")]
     Diverged(usize),
 }
 
@@ -110,18 +108,9 @@ pub enum ScriptError {
     #[error("paper: {0}")]
     Paper(#[from] PaperError),
     #[error("step {step} op {op}: {message}")]
-    BadOp {
-        step: usize,
-        op: usize,
-        message: String,
-    },
+    BadOp { step: usize, op: usize, message: String },
     #[error("step {step} op {op} ({name}): {source}")]
-    Failed {
-        step: usize,
-        op: usize,
-        name: &'static str,
-        source: OpError,
-    },
+    Failed { step: usize, op: usize, name: &'static str, source: OpError },
 }
 
 /// Why a FOLD file could not be read.

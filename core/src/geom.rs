@@ -10,10 +10,7 @@ pub fn cross2(a: DVec2, b: DVec2) -> f64 {
 /// Signed area of a plane polygon: positive when counter-clockwise.
 pub fn signed_area(points: &[DVec2]) -> f64 {
     let n = points.len();
-    (0..n)
-        .map(|i| cross2(points[i], points[(i + 1) % n]))
-        .sum::<f64>()
-        / 2.0
+    (0..n).map(|i| cross2(points[i], points[(i + 1) % n])).sum::<f64>() / 2.0
 }
 
 /// Whether `p` lies inside or on the convex polygon `poly` (either orientation), with `eps` slack in length units.
@@ -31,11 +28,7 @@ pub fn in_convex(poly: &[DVec2], p: DVec2, eps: f64) -> bool {
 /// Distance from `p` to the segment `a`-`b`.
 pub fn segment_distance(p: DVec2, a: DVec2, b: DVec2) -> f64 {
     let d = b - a;
-    let t = if d.length_squared() > 0.0 {
-        ((p - a).dot(d) / d.length_squared()).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
+    let t = if d.length_squared() > 0.0 { ((p - a).dot(d) / d.length_squared()).clamp(0.0, 1.0) } else { 0.0 };
     (a + d * t - p).length()
 }
 
@@ -127,8 +120,6 @@ mod tests {
         for (s, w) in sheet.iter().zip(world) {
             assert!((map.world_of(*s) - w).length() < 1e-12);
         }
-        assert!(
-            (map.world_of(DVec2::new(0.25, 0.5)) - DVec3::new(0.25, 0.0, 0.5)).length() < 1e-12
-        );
+        assert!((map.world_of(DVec2::new(0.25, 0.5)) - DVec3::new(0.25, 0.0, 0.5)).length() < 1e-12);
     }
 }

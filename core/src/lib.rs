@@ -45,10 +45,7 @@ mod validate;
 
 pub use crease::{CutReport, Layers};
 pub use document::Document;
-pub use error::{
-    CreaseError, FoldError, FoldFormatError, MeshError, OpError, PaperError, ScriptError,
-    SolverError,
-};
+pub use error::{CreaseError, FoldError, FoldFormatError, MeshError, OpError, PaperError, ScriptError, SolverError};
 pub use ids::{EdgeId, FaceId, VertexId};
 pub use mesh::{Edge, EdgeKind, Face, Mesh, Vertex};
 pub use model::{Model, OpReport, Pin};

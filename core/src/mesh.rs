@@ -68,19 +68,9 @@ impl Mesh {
     /// The flat sheet lying in z = 0 with (x, y) = (u, v): one face, or convex pieces for a non-convex outline.
     /// `outline` must be simple and counter-clockwise (see [`crate::PaperSpec::outline`]).
     pub fn from_outline(outline: &[DVec2]) -> Self {
-        let (min, max) = outline
-            .iter()
-            .fold((DVec2::MAX, DVec2::MIN), |(lo, hi), &p| {
-                (lo.min(p), hi.max(p))
-            });
+        let (min, max) = outline.iter().fold((DVec2::MAX, DVec2::MIN), |(lo, hi), &p| (lo.min(p), hi.max(p)));
         let mut mesh = Self {
-            vertices: outline
-                .iter()
-                .map(|&p| Vertex {
-                    sheet: p,
-                    world: p.extend(0.0),
-                })
-                .collect(),
+            vertices: outline.iter().map(|&p| Vertex { sheet: p, world: p.extend(0.0) }).collect(),
             edges: Vec::new(),
             faces: Vec::new(),
             edge_by_ends: HashMap::new(),
@@ -89,12 +79,7 @@ impl Mesh {
         };
         let n = outline.len();
         for i in 0..n {
-            mesh.add_edge(
-                VertexId::from_index(i),
-                VertexId::from_index((i + 1) % n),
-                EdgeKind::Border,
-                None,
-            );
+            mesh.add_edge(VertexId::from_index(i), VertexId::from_index((i + 1) % n), EdgeKind::Border, None);
         }
         for piece in convex_pieces(outline) {
             let ids: Vec<VertexId> = piece.iter().map(|&i| VertexId::from_index(i)).collect();
@@ -104,10 +89,7 @@ impl Mesh {
                     mesh.add_edge(a, b, EdgeKind::Facet, None);
                 }
             }
-            mesh.faces.push(Face {
-                vertices: ids,
-                stack: 0,
-            });
+            mesh.faces.push(Face { vertices: ids, stack: 0 });
         }
         mesh
     }
@@ -139,22 +121,13 @@ impl Mesh {
         &self.faces[id.index()]
     }
     pub fn vertices(&self) -> impl Iterator<Item = (VertexId, &Vertex)> {
-        self.vertices
-            .iter()
-            .enumerate()
-            .map(|(i, v)| (VertexId::from_index(i), v))
+        self.vertices.iter().enumerate().map(|(i, v)| (VertexId::from_index(i), v))
     }
     pub fn edges(&self) -> impl Iterator<Item = (EdgeId, &Edge)> {
-        self.edges
-            .iter()
-            .enumerate()
-            .map(|(i, e)| (EdgeId::from_index(i), e))
+        self.edges.iter().enumerate().map(|(i, e)| (EdgeId::from_index(i), e))
     }
     pub fn faces(&self) -> impl Iterator<Item = (FaceId, &Face)> {
-        self.faces
-            .iter()
-            .enumerate()
-            .map(|(i, f)| (FaceId::from_index(i), f))
+        self.faces.iter().enumerate().map(|(i, f)| (FaceId::from_index(i), f))
     }
     pub fn face_ids(&self) -> impl Iterator<Item = FaceId> + use<> {
         (0..self.faces.len()).map(FaceId::from_index)
@@ -187,20 +160,12 @@ impl Mesh {
 
     /// A face's corners in sheet space.
     pub fn face_sheet(&self, id: FaceId) -> Vec<DVec2> {
-        self.faces[id.index()]
-            .vertices
-            .iter()
-            .map(|v| self.vertex(*v).sheet)
-            .collect()
+        self.faces[id.index()].vertices.iter().map(|v| self.vertex(*v).sheet).collect()
     }
 
     /// A face's corners in world space.
     pub fn face_world(&self, id: FaceId) -> Vec<DVec3> {
-        self.faces[id.index()]
-            .vertices
-            .iter()
-            .map(|v| self.vertex(*v).world)
-            .collect()
+        self.faces[id.index()].vertices.iter().map(|v| self.vertex(*v).world).collect()
     }
 
     /// The face's sheet-to-world map, `None` for a face without area.
@@ -242,19 +207,9 @@ impl Mesh {
     }
 
     /// Adds an edge and returns its id.
-    pub(crate) fn add_edge(
-        &mut self,
-        a: VertexId,
-        b: VertexId,
-        kind: EdgeKind,
-        born_step: Option<usize>,
-    ) -> EdgeId {
+    pub(crate) fn add_edge(&mut self, a: VertexId, b: VertexId, kind: EdgeKind, born_step: Option<usize>) -> EdgeId {
         let id = EdgeId::from_index(self.edges.len());
-        self.edges.push(Edge {
-            ends: [a, b],
-            kind,
-            born_step,
-        });
+        self.edges.push(Edge { ends: [a, b], kind, born_step });
         self.edge_by_ends.insert(ordered(a, b), id);
         id
     }
@@ -262,17 +217,10 @@ impl Mesh {
     /// Puts a new vertex on `edge` at parameter `t` from `ends[0]`, splitting the edge in two (both halves keep its
     /// kind and step) and inserting the vertex into every face that uses the edge, so no T-junction appears.
     pub(crate) fn split_edge(&mut self, edge: EdgeId, t: f64) -> VertexId {
-        let Edge {
-            ends: [a, b],
-            kind,
-            born_step,
-        } = self.edges[edge.index()];
+        let Edge { ends: [a, b], kind, born_step } = self.edges[edge.index()];
         let (va, vb) = (self.vertices[a.index()], self.vertices[b.index()]);
         let m = VertexId::from_index(self.vertices.len());
-        self.vertices.push(Vertex {
-            sheet: va.sheet.lerp(vb.sheet, t),
-            world: va.world.lerp(vb.world, t),
-        });
+        self.vertices.push(Vertex { sheet: va.sheet.lerp(vb.sheet, t), world: va.world.lerp(vb.world, t) });
         self.edge_by_ends.remove(&ordered(a, b));
         self.edges[edge.index()].ends = [a, m];
         self.edge_by_ends.insert(ordered(a, m), edge);
@@ -291,13 +239,7 @@ impl Mesh {
 
     /// Splits a face along the chord between its corners at positions `i` and `j` (not adjacent), adding a crease
     /// edge made in `born_step`. The part from `i` to `j` keeps the face's id; the rest becomes a new face.
-    pub(crate) fn split_face(
-        &mut self,
-        face: FaceId,
-        i: usize,
-        j: usize,
-        born_step: usize,
-    ) -> FaceId {
+    pub(crate) fn split_face(&mut self, face: FaceId, i: usize, j: usize, born_step: usize) -> FaceId {
         let (i, j) = (i.min(j), i.max(j));
         let old = &self.faces[face.index()];
         let stack = old.stack;
@@ -307,10 +249,7 @@ impl Mesh {
         let (a, b) = (old.vertices[i], old.vertices[j]);
         self.faces[face.index()].vertices = first;
         let new_id = FaceId::from_index(self.faces.len());
-        self.faces.push(Face {
-            vertices: second,
-            stack,
-        });
+        self.faces.push(Face { vertices: second, stack });
         self.add_edge(a, b, EdgeKind::Crease, Some(born_step));
         new_id
     }

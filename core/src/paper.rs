@@ -92,8 +92,7 @@ impl Serialize for Color {
 impl<'de> Deserialize<'de> for Color {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         let text = String::deserialize(d)?;
-        Color::parse(&text)
-            .ok_or_else(|| serde::de::Error::custom(format!("colour `{text}` is not #rrggbb")))
+        Color::parse(&text).ok_or_else(|| serde::de::Error::custom(format!("colour `{text}` is not #rrggbb")))
     }
 }
 
@@ -134,12 +133,7 @@ impl PaperSpec {
 }
 
 fn rectangle(w: f64, h: f64) -> Vec<DVec2> {
-    vec![
-        DVec2::ZERO,
-        DVec2::new(w, 0.0),
-        DVec2::new(w, h),
-        DVec2::new(0.0, h),
-    ]
+    vec![DVec2::ZERO, DVec2::new(w, 0.0), DVec2::new(w, h), DVec2::new(0.0, h)]
 }
 
 /// Checks a polygon is simple with area, drops collinear corners and orients it counter-clockwise.
@@ -152,10 +146,7 @@ fn simple_polygon(points: &[[f64; 2]]) -> Result<Vec<DVec2>, PaperError> {
     if poly.len() > 1 && poly[0] == poly[poly.len() - 1] {
         poly.pop();
     }
-    let extent = poly
-        .iter()
-        .fold(0.0f64, |m, p| m.max(p.abs().max_element()))
-        .max(f64::MIN_POSITIVE);
+    let extent = poly.iter().fold(0.0f64, |m, p| m.max(p.abs().max_element())).max(f64::MIN_POSITIVE);
     let mut i = 0;
     while poly.len() >= 3 && i < poly.len() {
         let n = poly.len();
@@ -239,11 +230,7 @@ pub fn convex_pieces(poly: &[DVec2]) -> Vec<Vec<usize>> {
 fn is_convex(poly: &[DVec2], piece: &[usize]) -> bool {
     let n = piece.len();
     (0..n).all(|i| {
-        let (a, b, c) = (
-            poly[piece[i]],
-            poly[piece[(i + 1) % n]],
-            poly[piece[(i + 2) % n]],
-        );
+        let (a, b, c) = (poly[piece[i]], poly[piece[(i + 1) % n]], poly[piece[(i + 2) % n]]);
         cross2(b - a, c - b) >= 0.0
     })
 }
@@ -257,10 +244,7 @@ fn ear_clip(poly: &[DVec2]) -> Vec<Vec<usize>> {
             let (a, b, c) = (ring[(i + n - 1) % n], ring[i], ring[(i + 1) % n]);
             cross2(poly[b] - poly[a], poly[c] - poly[b]) > 0.0
                 && ring.iter().all(|&p| {
-                    p == a
-                        || p == b
-                        || p == c
-                        || !crate::geom::in_convex(&[poly[a], poly[b], poly[c]], poly[p], 0.0)
+                    p == a || p == b || p == c || !crate::geom::in_convex(&[poly[a], poly[b], poly[c]], poly[p], 0.0)
                 })
         });
         let Some(i) = ear else { break };
@@ -292,26 +276,12 @@ mod tests {
 
     #[test]
     fn l_shape_splits_into_two_convex_pieces_covering_it() {
-        let pts = [
-            [0.0, 0.0],
-            [2.0, 0.0],
-            [2.0, 1.0],
-            [1.0, 1.0],
-            [1.0, 2.0],
-            [0.0, 2.0],
-        ];
-        let spec = PaperSpec {
-            shape: PaperShape::Polygon,
-            points: Some(pts.to_vec()),
-            ..PaperSpec::default()
-        };
+        let pts = [[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [1.0, 1.0], [1.0, 2.0], [0.0, 2.0]];
+        let spec = PaperSpec { shape: PaperShape::Polygon, points: Some(pts.to_vec()), ..PaperSpec::default() };
         let poly = spec.outline().expect("valid L");
         let pieces = convex_pieces(&poly);
         assert_eq!(pieces.len(), 2);
-        let area: f64 = pieces
-            .iter()
-            .map(|p| signed_area(&p.iter().map(|&i| poly[i]).collect::<Vec<_>>()))
-            .sum();
+        let area: f64 = pieces.iter().map(|p| signed_area(&p.iter().map(|&i| poly[i]).collect::<Vec<_>>())).sum();
         assert!((area - 3.0).abs() < 1e-12);
         assert!(pieces.iter().all(|p| is_convex(&poly, p)));
     }
@@ -319,21 +289,11 @@ mod tests {
     #[test]
     fn clockwise_polygon_is_reoriented_and_bowtie_refused() {
         let cw = [[0.0, 0.0], [0.0, 1.0], [1.0, 1.0], [1.0, 0.0]];
-        let spec = PaperSpec {
-            shape: PaperShape::Polygon,
-            points: Some(cw.to_vec()),
-            ..PaperSpec::default()
-        };
+        let spec = PaperSpec { shape: PaperShape::Polygon, points: Some(cw.to_vec()), ..PaperSpec::default() };
         assert!(signed_area(&spec.outline().expect("square")) > 0.0);
         let bowtie = [[0.0, 0.0], [2.0, 1.0], [2.0, 0.0], [0.0, 2.0]];
-        let spec = PaperSpec {
-            points: Some(bowtie.to_vec()),
-            ..spec
-        };
-        assert!(matches!(
-            spec.outline(),
-            Err(PaperError::SelfIntersecting(..))
-        ));
+        let spec = PaperSpec { points: Some(bowtie.to_vec()), ..spec };
+        assert!(matches!(spec.outline(), Err(PaperError::SelfIntersecting(..))));
     }
 
     #[test]

@@ -21,17 +21,11 @@ pub struct Hit {
 /// Faces seen edge-on are skipped: a ray from above cannot land on them.
 pub fn faces_under(mesh: &Mesh, xy: DVec2) -> Vec<Hit> {
     let size = mesh.size();
-    let mut hits: Vec<(Hit, i64)> = mesh
-        .face_ids()
-        .filter_map(|f| hit_face(mesh, f, xy).map(|h| (h, mesh.face(f).stack)))
-        .collect();
+    let mut hits: Vec<(Hit, i64)> =
+        mesh.face_ids().filter_map(|f| hit_face(mesh, f, xy).map(|h| (h, mesh.face(f).stack))).collect();
     hits.sort_by(|(a, sa), (b, sb)| {
         let dz = b.world.z - a.world.z;
-        if dz.abs() > STACK_EPS * size {
-            dz.total_cmp(&0.0)
-        } else {
-            sb.cmp(sa).then(a.face.cmp(&b.face))
-        }
+        if dz.abs() > STACK_EPS * size { dz.total_cmp(&0.0) } else { sb.cmp(sa).then(a.face.cmp(&b.face)) }
     });
     hits.into_iter().map(|(h, _)| h).collect()
 }
@@ -54,16 +48,9 @@ pub fn hit_face(mesh: &Mesh, face: FaceId, xy: DVec2) -> Option<Hit> {
     }
     // The face's map from its projection to sheet space, through three well-spread corners.
     let sheet = mesh.face_sheet(face);
-    let to_sheet = FaceMap::new(
-        &projected,
-        &sheet.iter().map(|p| p.extend(0.0)).collect::<Vec<_>>(),
-    )?;
+    let to_sheet = FaceMap::new(&projected, &sheet.iter().map(|p| p.extend(0.0)).collect::<Vec<_>>())?;
     let sheet_pt = to_sheet.world_of(xy).truncate();
     let to_world = FaceMap::new(&sheet, &world)?;
     let world_pt = to_world.world_of(sheet_pt);
-    Some(Hit {
-        face,
-        sheet: sheet_pt,
-        world: DVec3::new(xy.x, xy.y, world_pt.z),
-    })
+    Some(Hit { face, sheet: sheet_pt, world: DVec3::new(xy.x, xy.y, world_pt.z) })
 }

@@ -51,16 +51,13 @@ impl Script {
 
     /// Reads a script from JSON text. Step and op numbers in errors count from 1.
     pub fn parse(text: &str) -> Result<Self, ScriptError> {
-        let value: Value =
-            serde_json::from_str(text).map_err(|e| ScriptError::Json(e.to_string()))?;
+        let value: Value = serde_json::from_str(text).map_err(|e| ScriptError::Json(e.to_string()))?;
         Self::from_value(&value)
     }
 
     /// Reads a script from parsed JSON.
     pub fn from_value(value: &Value) -> Result<Self, ScriptError> {
-        let obj = value
-            .as_object()
-            .ok_or_else(|| ScriptError::Field("a fold script is a JSON object".into()))?;
+        let obj = value.as_object().ok_or_else(|| ScriptError::Field("a fold script is a JSON object".into()))?;
         if obj.get("format").and_then(Value::as_str) != Some(SCRIPT_FORMAT) {
             return Err(ScriptError::Format);
         }
@@ -68,9 +65,7 @@ impl Script {
             Some(SCRIPT_VERSION) => {}
             Some(v) => return Err(ScriptError::Version(v)),
             None => {
-                return Err(ScriptError::Field(
-                    "`version` must be a whole number".into(),
-                ));
+                return Err(ScriptError::Field("`version` must be a whole number".into()));
             }
         }
         if let Some(key) = obj.keys().find(|k| !TOP_LEVEL_KEYS.contains(&k.as_str())) {
@@ -78,48 +73,26 @@ impl Script {
         }
         let paper = match obj.get("paper") {
             None => PaperSpec::default(),
-            Some(p) => {
-                PaperSpec::deserialize(p).map_err(|e| ScriptError::Field(format!("paper: {e}")))?
-            }
+            Some(p) => PaperSpec::deserialize(p).map_err(|e| ScriptError::Field(format!("paper: {e}")))?,
         };
         paper.outline()?;
         let solver = match obj.get("solver") {
             None => None,
-            Some(s) => Some(
-                SolverMode::deserialize(s)
-                    .map_err(|e| ScriptError::Field(format!("solver: {e}")))?,
-            ),
+            Some(s) => Some(SolverMode::deserialize(s).map_err(|e| ScriptError::Field(format!("solver: {e}")))?),
         };
         let thickness = match obj.get("thickness") {
             None => None,
             Some(t) => match t.as_f64() {
                 Some(t) if t.is_finite() && t > 0.0 => Some(t),
                 _ => {
-                    return Err(ScriptError::Field(
-                        "`thickness` must be a positive number".into(),
-                    ));
+                    return Err(ScriptError::Field("`thickness` must be a positive number".into()));
                 }
             },
         };
-        let steps = obj
-            .get("steps")
-            .ok_or_else(|| ScriptError::Field("missing `steps`".into()))?;
-        let steps = steps
-            .as_array()
-            .ok_or_else(|| ScriptError::Field("`steps` must be an array".into()))?;
-        let steps = steps
-            .iter()
-            .enumerate()
-            .map(|(i, s)| parse_step(i + 1, s))
-            .collect::<Result<_, _>>()?;
-        Ok(Self {
-            format: SCRIPT_FORMAT.into(),
-            version: SCRIPT_VERSION,
-            paper,
-            solver,
-            thickness,
-            steps,
-        })
+        let steps = obj.get("steps").ok_or_else(|| ScriptError::Field("missing `steps`".into()))?;
+        let steps = steps.as_array().ok_or_else(|| ScriptError::Field("`steps` must be an array".into()))?;
+        let steps = steps.iter().enumerate().map(|(i, s)| parse_step(i + 1, s)).collect::<Result<_, _>>()?;
+        Ok(Self { format: SCRIPT_FORMAT.into(), version: SCRIPT_VERSION, paper, solver, thickness, steps })
     }
 
     /// The script as pretty JSON text.
@@ -129,14 +102,8 @@ impl Script {
 }
 
 fn parse_step(number: usize, value: &Value) -> Result<ScriptStep, ScriptError> {
-    let bad = |op: usize, message: String| ScriptError::BadOp {
-        step: number,
-        op,
-        message,
-    };
-    let obj = value
-        .as_object()
-        .ok_or_else(|| bad(0, "a step is an object with `title` and `ops`".into()))?;
+    let bad = |op: usize, message: String| ScriptError::BadOp { step: number, op, message };
+    let obj = value.as_object().ok_or_else(|| bad(0, "a step is an object with `title` and `ops`".into()))?;
     if let Some(key) = obj.keys().find(|k| *k != "title" && *k != "ops") {
         return Err(bad(0, format!("unknown key `{key}` in the step")));
     }
@@ -145,10 +112,7 @@ fn parse_step(number: usize, value: &Value) -> Result<ScriptStep, ScriptError> {
         Some(Value::String(t)) => t.clone(),
         Some(_) => return Err(bad(0, "`title` must be a string".into())),
     };
-    let ops = obj
-        .get("ops")
-        .and_then(Value::as_array)
-        .ok_or_else(|| bad(0, "missing `ops` array".into()))?;
+    let ops = obj.get("ops").and_then(Value::as_array).ok_or_else(|| bad(0, "missing `ops` array".into()))?;
     let ops = ops
         .iter()
         .enumerate()

@@ -24,20 +24,14 @@ impl Mesh {
                 return Err(MeshError::TooFewCorners(fid.0));
             }
             let pts = self.face_sheet(fid);
-            let convex = (0..n).all(|i| {
-                cross2(
-                    pts[(i + 1) % n] - pts[i],
-                    pts[(i + 2) % n] - pts[(i + 1) % n],
-                ) >= -CONVEX_EPS * size2
-            });
+            let convex = (0..n)
+                .all(|i| cross2(pts[(i + 1) % n] - pts[i], pts[(i + 2) % n] - pts[(i + 1) % n]) >= -CONVEX_EPS * size2);
             if !convex || signed_area(&pts) <= 0.0 {
                 return Err(MeshError::NotConvex(fid.0));
             }
             for k in 0..n {
                 let (a, b) = (face.vertices[k], face.vertices[(k + 1) % n]);
-                let e = self
-                    .edge_between(a, b)
-                    .ok_or(MeshError::MissingEdge(fid.0, a.0, b.0))?;
+                let e = self.edge_between(a, b).ok_or(MeshError::MissingEdge(fid.0, a.0, b.0))?;
                 let side = usize::from(self.edge(e).ends[0] != a);
                 counts[e.index()][side] += 1;
             }
@@ -66,12 +60,8 @@ impl Mesh {
                 }
                 let outline = self.outline();
                 let n = outline.len();
-                let on_outline = |p| {
-                    (0..n).any(|i| {
-                        segment_distance(p, outline[i], outline[(i + 1) % n])
-                            <= WELD_EPS * self.size()
-                    })
-                };
+                let on_outline =
+                    |p| (0..n).any(|i| segment_distance(p, outline[i], outline[(i + 1) % n]) <= WELD_EPS * self.size());
                 let [a, b] = edge.ends.map(|v| self.vertex(v).sheet);
                 if !on_outline(a) || !on_outline(b) || !on_outline((a + b) / 2.0) {
                     return Err(MeshError::BorderOffOutline(id.0));
@@ -79,11 +69,7 @@ impl Mesh {
             }
             EdgeKind::Crease | EdgeKind::Facet => {
                 if used != 2 {
-                    let kind = if edge.kind == EdgeKind::Crease {
-                        "crease"
-                    } else {
-                        "facet"
-                    };
+                    let kind = if edge.kind == EdgeKind::Crease { "crease" } else { "facet" };
                     return Err(MeshError::EdgeFaceCount(id.0, kind, used));
                 }
             }

@@ -39,6 +39,8 @@ struct Spring {
     i: u32,
     j: u32,
     rest: f64,
+    /// k times the rest length, kept to save a multiplication per spring and step.
+    k_rest: f64,
 }
 
 /// The spring system of one mesh topology.
@@ -57,7 +59,7 @@ impl FurutaSolver {
             for a in 0..v.len() {
                 for b in a + 1..v.len() {
                     let rest = (mesh.vertex(v[a]).sheet - mesh.vertex(v[b]).sheet).length();
-                    springs.push(Spring { i: v[a].0, j: v[b].0, rest });
+                    springs.push(Spring { i: v[a].0, j: v[b].0, rest, k_rest: params.k * rest });
                 }
             }
         }
@@ -81,6 +83,7 @@ impl FurutaSolver {
         self.forces.clear();
         self.forces.resize(positions.len(), weight);
         let mut residual = 0.0f64;
+        let (k, damping) = (p.k, p.damping);
         for s in &self.springs {
             let (i, j) = (s.i as usize, s.j as usize);
             let r = positions[j] - positions[i];
@@ -89,7 +92,8 @@ impl FurutaSolver {
                 continue;
             }
             residual = residual.max((len - s.rest).abs());
-            let f = r * (p.k * (1.0 - s.rest / len)) + (velocities[j] - velocities[i]) * p.damping;
+            // k (1 - L/|r|) r + D v_ij
+            let f = r * (k - s.k_rest / len) + (velocities[j] - velocities[i]) * damping;
             self.forces[i] += f;
             self.forces[j] -= f;
         }

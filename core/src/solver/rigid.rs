@@ -25,6 +25,10 @@ impl Default for RigidParams {
     }
 }
 
+/// Rotation-extraction iterations per hinge and step. Warm-started from the last step, one is enough: the
+/// projection itself iterates.
+const HINGE_ROTATION_ITERATIONS: usize = 1;
+
 /// A face's vertices and its sheet shape.
 #[derive(Clone, Debug)]
 struct FaceShape {
@@ -228,7 +232,7 @@ fn match_hinge(positions: &mut [DVec3], fixed: &[bool], hinge: &mut Hinge, held:
         let q = hinge.rest[k] - r0;
         a += DMat3::from_cols(x * q.x, x * q.y, x * q.z);
     }
-    hinge.rotation = extract_rotation(&a, hinge.rotation, 4);
+    hinge.rotation = extract_rotation(&a, hinge.rotation, HINGE_ROTATION_ITERATIONS);
     let r = DMat3::from_quat(hinge.rotation);
     for (k, &v) in hinge.verts.iter().enumerate() {
         if !fixed[v] {
@@ -249,7 +253,10 @@ fn extract_rotation(a: &DMat3, mut q: DQuat, iterations: usize) -> DQuat {
         if w < 1e-12 {
             break;
         }
-        q = (DQuat::from_axis_angle(omega / w, w) * q).normalize();
+        // Turn by omega; the half-angle quaternion to first order is exact enough inside the iteration and needs no
+        // trigonometry (the step is clamped so a large first turn cannot overshoot).
+        let half = omega * (0.5 * (1.0f64).min(1.0 / w));
+        q = (DQuat::from_xyzw(half.x, half.y, half.z, 1.0) * q).normalize();
     }
     q
 }
