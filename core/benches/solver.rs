@@ -53,6 +53,18 @@ fn solver_steps(c: &mut Criterion) {
         });
     }
     group.finish();
+    // The same step without crease memory: what the faces alone cost (the hinges are the rest).
+    let mut group = c.benchmark_group("default_step_faces_only");
+    for (name, mesh) in &models {
+        let mut positions = mesh.world_positions();
+        let fixed = vec![false; positions.len()];
+        let mut solver = RigidSolver::new(mesh, RigidParams { crease_memory: 0.0, ..RigidParams::default() });
+        group.throughput(Throughput::Elements(mesh.face_count() as u64));
+        group.bench_function(BenchmarkId::from_parameter(name), |b| {
+            b.iter(|| black_box(solver.step(&mut positions, &fixed, None)))
+        });
+    }
+    group.finish();
     let mut group = c.benchmark_group("furuta_step");
     for (name, mesh) in &models {
         let mut positions = mesh.world_positions();

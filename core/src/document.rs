@@ -90,6 +90,10 @@ impl Document {
     pub fn params(&self) -> &SolverParams {
         &self.params
     }
+    /// Replaces the solver tunables for the ops that follow (not part of the script: defaults replay it).
+    pub fn set_params(&mut self, params: SolverParams) {
+        self.params = params;
+    }
     /// The steps so far, with their titles and ops.
     pub fn steps(&self) -> &[ScriptStep] {
         &self.script.steps

@@ -145,3 +145,17 @@ fn an_unknown_paper_shape_is_refused() {
     assert!(message.contains("circle"), "{message}");
     assert!(Document::new(PaperSpec::default()).is_ok());
 }
+
+#[test]
+fn a_diverging_solver_is_rolled_back_and_reported() {
+    let mut doc = square_with(&[crease([0.0, 0.5], [1.0, 0.5]), crease([0.5, 0.0], [0.5, 1.0])]);
+    doc.set_solver(kamiori_core::SolverMode::Furuta2006);
+    let mut params = *doc.params();
+    params.furuta.k = 40.0; // explicit Euler with Δt = 1 cannot hold springs this stiff
+    params.furuta.damping = 0.0;
+    doc.set_params(params);
+    let before = doc.model().mesh.world_positions();
+    let err = doc.apply(fold([0.25, 0.9], 90.0)).expect_err("must diverge");
+    assert!(err.to_string().contains("diverged"), "{err}");
+    assert_eq!(doc.model().mesh.world_positions(), before);
+}

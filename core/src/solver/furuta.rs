@@ -47,6 +47,8 @@ struct Spring {
 pub struct FurutaSolver {
     springs: Vec<Spring>,
     forces: Vec<DVec3>,
+    /// Scratch: each spring's force on its first vertex this step.
+    spring_forces: Vec<DVec3>,
     params: FurutaParams,
 }
 
@@ -63,7 +65,7 @@ impl FurutaSolver {
                 }
             }
         }
-        Self { springs, forces: vec![DVec3::ZERO; mesh.vertex_count()], params }
+        Self { springs, forces: vec![DVec3::ZERO; mesh.vertex_count()], spring_forces: Vec::new(), params }
     }
 
     pub fn spring_count(&self) -> usize {
@@ -82,20 +84,23 @@ impl FurutaSolver {
         let weight = DVec3::new(0.0, 0.0, -p.mass * p.gravity);
         self.forces.clear();
         self.forces.resize(positions.len(), weight);
-        let mut residual = 0.0f64;
         let (k, damping) = (p.k, p.damping);
-        for s in &self.springs {
+        // Two passes: the spring forces first (independent of each other, so the square roots and divisions
+        // pipeline), then their sums per vertex.
+        self.spring_forces.clear();
+        let mut residual = 0.0f64;
+        self.spring_forces.extend(self.springs.iter().map(|s| {
             let (i, j) = (s.i as usize, s.j as usize);
             let r = positions[j] - positions[i];
             let len = r.length();
-            if len <= 0.0 {
-                continue;
-            }
             residual = residual.max((len - s.rest).abs());
-            // k (1 - L/|r|) r + D v_ij
-            let f = r * (k - s.k_rest / len) + (velocities[j] - velocities[i]) * damping;
-            self.forces[i] += f;
-            self.forces[j] -= f;
+            // k (1 - L/|r|) r + D v_ij; coincident vertices have no direction and pull nothing.
+            let stretch = if len > 0.0 { k - s.k_rest / len } else { 0.0 };
+            r * stretch + (velocities[j] - velocities[i]) * damping
+        }));
+        for (s, f) in self.springs.iter().zip(&self.spring_forces) {
+            self.forces[s.i as usize] += *f;
+            self.forces[s.j as usize] -= *f;
         }
         if let Some(d) = drag {
             let pull = (d.target - d.current(positions)) * p.drag_k;
@@ -113,8 +118,8 @@ impl FurutaSolver {
             let moved = *v * p.dt;
             *x += moved;
             *v += *f * gain;
-            max_move = max_move.max(moved.length());
+            max_move = max_move.max(moved.length_squared());
         }
-        StepStats { max_move, residual }
+        StepStats { max_move: max_move.sqrt(), residual }
     }
 }

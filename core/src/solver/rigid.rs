@@ -112,7 +112,8 @@ impl RigidSolver {
             let r = match_face(positions, fixed, &self.face_verts[range.clone()], &self.face_sheet[range], held);
             residual = residual.max(r);
         }
-        let max_move = positions.iter().zip(&self.start).fold(0.0f64, |m, (p, s)| m.max((*p - *s).length()));
+        let max_move =
+            positions.iter().zip(&self.start).fold(0.0f64, |m, (p, s)| m.max((*p - *s).length_squared())).sqrt();
         StepStats { max_move, residual }
     }
 }
@@ -191,12 +192,12 @@ fn match_face(positions: &mut [DVec3], fixed: &[bool], verts: &[usize], sheet: &
     for (&v, &s) in verts.iter().zip(sheet) {
         let q = s - q0;
         let goal = c + ru * q.x + rv * q.y;
-        residual = residual.max((goal - positions[v]).length());
+        residual = residual.max((goal - positions[v]).length_squared());
         if !fixed[v] {
             positions[v] = goal;
         }
     }
-    residual
+    residual.sqrt()
 }
 
 /// The orthonormal pair nearest to the columns (u, v): the polar factor A (AᵀA)^(-1/2), in closed form for 2x2.
