@@ -1,8 +1,20 @@
 //! `kamiori`: the tablet app and the command line in one binary.
+//!
+//! The app's pipeline, one module per arrow: `input::pointer` (winit events -> `PointerEvent`) ->
+//! `input::gesture` (`GestureRecognizer` -> `Gesture`) -> `tools` (a gesture -> preview and ops) ->
+//! `app_state` (ops -> `Document::apply`, one gesture = one undo step) -> `window` (the scene and the egui
+//! panels, drawn with wgpu). Platform things (files, clock, the event loop's start) live in `platform`.
 
+mod app_state;
+mod camera_control;
 mod cli;
 mod cmd_cp;
 mod cmd_render;
+mod input;
+#[cfg(test)]
+mod scripted_tests;
+mod tools;
+mod view;
 
 use clap::Parser;
 use cli::{Cli, Command, Failure};

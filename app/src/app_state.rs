@@ -1,0 +1,468 @@
+//! The app's state apart from its windowing and GPU resources: the document, the camera, the tools, the
+//! gesture-level history. Pointer input goes in (`handle`), ops come out to the document (`commit`), and the
+//! frame reads what to draw (`display_model`, `overlays`). No OS, no clock: times come with the events.
+
+use glam::{DVec2, DVec3};
+use kamiori_core::{Document, Layers, Model, Op, PaperSpec, SolverMode};
+use kamiori_render::gpu::{Circle, Overlays};
+
+use crate::camera_control::{NamedView, ViewCamera};
+use crate::input::{
+    CameraGesture, CanvasInput, Gesture, GestureRecognizer, PinGesture, PointerId, PointerKind, ToolGesture, ToolPhase,
+};
+use crate::tools::crease_tool::CREASE_STEP_TITLE;
+use crate::tools::{
+    CommitKind, CreaseTool, FoldTool, HeldPin, PinTool, Preview, ToolCommand, ToolContext, ToolKind, xy,
+};
+use crate::view::cast;
+
+/// Choices the user makes in the panels.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Settings {
+    /// The tool of a finger alone and of the mouse.
+    pub active: ToolKind,
+    /// The layers a stroke cuts and a fold turns.
+    pub layers: Layers,
+    /// Pins made by a second finger stay after it lifts.
+    pub pins_stay: bool,
+    /// Tilt the view when a fold's rotation plane is seen edge-on (restored on lift).
+    pub nudge_view: bool,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self { active: ToolKind::Fold, layers: Layers::All, pins_stay: false, nudge_view: true }
+    }
+}
+
+/// A message for the user, and when it came.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Message {
+    pub text: String,
+    pub time_s: f64,
+}
+
+/// One undoable gesture: how many ops it applied, and the step title it replaced (a fold joining a crease step).
+#[derive(Clone, Debug, PartialEq)]
+struct Record {
+    ops: usize,
+    renamed: Option<Renamed>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+struct Renamed {
+    step: usize,
+    old: String,
+    new: String,
+}
+
+/// The tools' states.
+#[derive(Clone, Debug, Default)]
+struct Tools {
+    crease: CreaseTool,
+    fold: FoldTool,
+    pin: PinTool,
+}
+
+/// A finger holding the paper now.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Held {
+    pointer: PointerId,
+    pin: HeldPin,
+    /// Made into a document pin (with "pins stay").
+    stays: bool,
+}
+
+/// Everything the canvas knows.
+pub struct AppState {
+    doc: Document,
+    pub view: ViewCamera,
+    pub settings: Settings,
+    recognizer: GestureRecognizer,
+    tools: Tools,
+    /// The tool the tool gesture in progress drives.
+    gesture_tool: Option<ToolKind>,
+    pen_seen: bool,
+    preview: Preview,
+    held: Vec<Held>,
+    history: Vec<Record>,
+    redo: Vec<Record>,
+    camera_before_gesture: Option<ViewCamera>,
+    camera_before_nudge: Option<ViewCamera>,
+    pub message: Option<Message>,
+    /// Showing the model as it was after this step (from 0) instead of now; the tools rest meanwhile.
+    pub viewing_step: Option<usize>,
+    /// Bumped whenever what is drawn may have changed (the frame rebuilds its scene when it differs).
+    pub revision: u64,
+    last_time_s: f64,
+}
+
+impl AppState {
+    pub fn new(doc: Document, viewport_px: [u32; 2], free_px: [DVec2; 2]) -> Self {
+        let (min, max) = sheet_box(&doc);
+        Self {
+            view: ViewCamera::new(min, max, viewport_px, free_px),
+            doc,
+            settings: Settings::default(),
+            recognizer: GestureRecognizer::default(),
+            tools: Tools::default(),
+            gesture_tool: None,
+            pen_seen: false,
+            preview: Preview::default(),
+            held: Vec::new(),
+            history: Vec::new(),
+            redo: Vec::new(),
+            camera_before_gesture: None,
+            camera_before_nudge: None,
+            message: None,
+            viewing_step: None,
+            revision: 0,
+            last_time_s: 0.0,
+        }
+    }
+
+    pub fn doc(&self) -> &Document {
+        &self.doc
+    }
+
+    /// Replaces the document (new sheet, open): history, tools and pins start over; the view is reframed.
+    pub fn replace_document(&mut self, doc: Document) {
+        self.doc = doc;
+        self.history.clear();
+        self.redo.clear();
+        self.tools = Tools::default();
+        self.preview = Preview::default();
+        self.held.clear();
+        self.recognizer = GestureRecognizer::default();
+        self.gesture_tool = None;
+        self.viewing_step = None;
+        self.frame(NamedView::Top);
+        self.touch();
+    }
+
+    /// Frames the sheet in a named view.
+    pub fn frame(&mut self, named: NamedView) {
+        let (min, max) = sheet_box(&self.doc);
+        self.view.frame(named, min, max);
+        self.touch();
+    }
+
+    /// The window or the panels changed size: keep the framing's kind, refit.
+    pub fn resize(&mut self, viewport_px: [u32; 2], free_px: [DVec2; 2]) {
+        if self.view.viewport_px == viewport_px && self.view.free_px == free_px {
+            return;
+        }
+        self.view.viewport_px = viewport_px;
+        self.view.free_px = free_px;
+        self.frame(NamedView::Top);
+    }
+
+    fn touch(&mut self) {
+        self.revision = self.revision.wrapping_add(1);
+    }
+
+    /// Whether a gesture is under way (the frame keeps drawing).
+    pub fn busy(&self) -> bool {
+        !self.recognizer.is_idle()
+    }
+
+    /// One input event from the canvas.
+    pub fn handle(&mut self, input: CanvasInput) {
+        let gestures = match input {
+            CanvasInput::Pointer(e) => {
+                self.last_time_s = e.time_s;
+                let (mesh, view) = (&self.doc.model().mesh, &self.view);
+                let on_paper = |px: DVec2| cast(mesh, view, px).is_some_and(|h| h.face.is_some());
+                self.recognizer.handle(&e, &on_paper)
+            }
+            CanvasInput::Wheel { pos_px, lines } => self.recognizer.wheel(pos_px, lines),
+        };
+        for g in gestures {
+            self.gesture(g);
+        }
+    }
+
+    fn gesture(&mut self, g: Gesture) {
+        match g {
+            Gesture::Tool(t) => self.tool_gesture(&t),
+            Gesture::Pin(p) => self.pin_gesture(p),
+            Gesture::Camera(c) => self.camera_gesture(c),
+        }
+        self.touch();
+    }
+
+    fn tool_gesture(&mut self, g: &ToolGesture) {
+        if g.phase == ToolPhase::Begin {
+            if let Some(step) = self.viewing_step {
+                self.say(format!("Showing step {}: tap \"Now\" to go on folding.", step + 1));
+                return;
+            }
+            if g.kind == PointerKind::Pen {
+                self.pen_seen = true;
+            }
+            self.gesture_tool = Some(self.tool_for(g.kind));
+        }
+        let Some(kind) = self.gesture_tool else { return };
+        let commands = {
+            let held: Vec<HeldPin> = self.held.iter().filter(|h| !h.stays).map(|h| h.pin).collect();
+            let cx =
+                ToolContext { model: self.doc.model(), view: &self.view, layers: self.settings.layers, held: &held };
+            match kind {
+                ToolKind::Crease => {
+                    let (next, out) = std::mem::take(&mut self.tools.crease).handle(g, &cx);
+                    self.tools.crease = next;
+                    out
+                }
+                ToolKind::Fold => {
+                    let (next, out) = std::mem::take(&mut self.tools.fold).handle(g, &cx);
+                    self.tools.fold = next;
+                    out
+                }
+                ToolKind::Pin => {
+                    let (next, out) = self.tools.pin.handle(g, &cx);
+                    self.tools.pin = next;
+                    out
+                }
+            }
+        };
+        for c in commands {
+            self.run(c);
+        }
+        if matches!(g.phase, ToolPhase::End { .. } | ToolPhase::Cancel) {
+            self.gesture_tool = None;
+            if let Some(before) = self.camera_before_nudge.take() {
+                self.view.camera = before.camera;
+            }
+        }
+    }
+
+    /// The pen creases; a finger folds once a pen has been seen (else it uses the active tool, as the mouse).
+    fn tool_for(&self, kind: PointerKind) -> ToolKind {
+        match kind {
+            PointerKind::Pen => ToolKind::Crease,
+            PointerKind::Finger if self.pen_seen && self.settings.active == ToolKind::Crease => ToolKind::Fold,
+            _ => self.settings.active,
+        }
+    }
+
+    fn run(&mut self, command: ToolCommand) {
+        match command {
+            ToolCommand::Preview(p) => self.preview = p,
+            ToolCommand::Commit { ops, title, kind } => {
+                self.commit(ops, &title, kind);
+            }
+            ToolCommand::Message(text) => self.say(text),
+            ToolCommand::NudgeView { toward, angle_rad } => {
+                if self.settings.nudge_view && self.camera_before_nudge.is_none() {
+                    self.camera_before_nudge = Some(self.view);
+                    self.view.nudge(toward, angle_rad);
+                }
+            }
+        }
+    }
+
+    fn pin_gesture(&mut self, p: PinGesture) {
+        match p {
+            PinGesture::Down { pointer, pos_px } => {
+                let Some(hit) = cast(&self.doc.model().mesh, &self.view, pos_px).filter(|h| h.face.is_some()) else {
+                    return;
+                };
+                let stays = self.settings.pins_stay
+                    && self.commit(vec![Op::Pin { at: xy(hit.world) }], "Pin", CommitKind::Other);
+                self.held.push(Held { pointer, pin: HeldPin { world: hit.world }, stays });
+            }
+            PinGesture::Up { pointer } | PinGesture::Cancel { pointer } => self.held.retain(|h| h.pointer != pointer),
+        }
+    }
+
+    fn camera_gesture(&mut self, c: CameraGesture) {
+        match c {
+            CameraGesture::Begin => self.camera_before_gesture = Some(self.view),
+            CameraGesture::Move(mv) => self.view.apply(&mv),
+            CameraGesture::End => self.camera_before_gesture = None,
+            CameraGesture::Cancel => {
+                if let Some(before) = self.camera_before_gesture.take() {
+                    self.view = before;
+                }
+            }
+        }
+    }
+
+    /// Tells the user something.
+    pub fn say(&mut self, text: impl Into<String>) {
+        self.message = Some(Message { text: text.into(), time_s: self.last_time_s });
+    }
+
+    /// Applies one gesture's ops as one undo step, all or nothing. A fold made while fingers hold the paper
+    /// records their pins around it. Returns whether it was applied; on failure the message says why.
+    pub fn commit(&mut self, ops: Vec<Op>, title: &str, kind: CommitKind) -> bool {
+        let mut trial = self.doc.clone();
+        let renamed = place_step(&mut trial, title, kind);
+        let temporary: Vec<DVec3> = self.held.iter().filter(|h| !h.stays).map(|h| h.pin.world).collect();
+        let wrap = kind == CommitKind::Fold && !temporary.is_empty();
+        let mut applied = 0;
+        let result = (|| {
+            if wrap {
+                for p in &temporary {
+                    trial.apply(Op::Pin { at: xy(*p) })?;
+                    applied += 1;
+                }
+            }
+            for op in ops {
+                trial.apply(op)?;
+                applied += 1;
+            }
+            if wrap {
+                let n = trial.model().pins.len();
+                let ours: Vec<[f64; 2]> =
+                    trial.model().pins[n - temporary.len()..].iter().map(|p| xy(p.world)).collect();
+                for at in ours {
+                    trial.apply(Op::Unpin { at })?;
+                    applied += 1;
+                }
+            }
+            Ok::<(), kamiori_core::OpError>(())
+        })();
+        match result {
+            Ok(()) => {
+                self.doc = trial;
+                self.history.push(Record { ops: applied, renamed });
+                self.redo.clear();
+                self.touch();
+                true
+            }
+            Err(e) => {
+                self.say(capitalise(&e.to_string()));
+                false
+            }
+        }
+    }
+
+    pub fn can_undo(&self) -> bool {
+        !self.history.is_empty()
+    }
+    pub fn can_redo(&self) -> bool {
+        !self.redo.is_empty()
+    }
+
+    /// Undoes the last gesture (all its ops).
+    pub fn undo(&mut self) {
+        let Some(record) = self.history.pop() else { return };
+        for _ in 0..record.ops {
+            self.doc.undo();
+        }
+        if let Some(r) = &record.renamed {
+            self.doc.rename_step(r.step, &r.old);
+        }
+        self.redo.push(record);
+        self.after_history_change();
+    }
+
+    /// Redoes the last undone gesture.
+    pub fn redo(&mut self) {
+        let Some(record) = self.redo.pop() else { return };
+        for _ in 0..record.ops {
+            if let Err(e) = self.doc.redo() {
+                self.say(capitalise(&e.to_string()));
+                break;
+            }
+        }
+        if let Some(r) = &record.renamed {
+            self.doc.rename_step(r.step, &r.new);
+        }
+        self.history.push(record);
+        self.after_history_change();
+    }
+
+    fn after_history_change(&mut self) {
+        self.tools = Tools::default();
+        self.preview = Preview::default();
+        if self.viewing_step.is_some_and(|s| s >= self.doc.steps().len()) {
+            self.viewing_step = None;
+        }
+        self.touch();
+    }
+
+    /// A whole-model op from a button (turn over, rotate): its own step.
+    pub fn button_op(&mut self, op: Op, title: &str) {
+        if self.viewing_step.is_some() {
+            self.viewing_step = None;
+        }
+        self.tools.fold = FoldTool::Idle;
+        self.preview = Preview::default();
+        self.commit(vec![op], title, CommitKind::Other);
+    }
+
+    pub fn rename_step(&mut self, index: usize, title: &str) {
+        self.doc.rename_step(index, title);
+    }
+
+    pub fn set_solver(&mut self, mode: SolverMode) {
+        self.doc.set_solver(mode);
+    }
+
+    /// The model to draw: a past step's, the live preview's, or the document's.
+    pub fn display_model(&self) -> &Model {
+        if let Some(step) = self.viewing_step {
+            return self.doc.model_after_step(step);
+        }
+        self.preview.model.as_ref().unwrap_or(self.doc.model())
+    }
+
+    pub fn paper(&self) -> &PaperSpec {
+        self.doc.paper()
+    }
+
+    /// What to draw over the paper.
+    pub fn overlays(&self) -> Overlays {
+        if self.viewing_step.is_some() {
+            return Overlays::default();
+        }
+        let p = &self.preview;
+        let mut pins: Vec<DVec3> = self.doc.model().pins.iter().map(|p| p.world).collect();
+        pins.extend(self.held.iter().filter(|h| !h.stays).map(|h| h.pin.world));
+        Overlays {
+            stroke: p.stroke,
+            cut_preview: p.cut_preview.clone(),
+            snap_markers: p.snap_markers.clone(),
+            highlight_face: p.highlight_face,
+            axis: p.axis,
+            rotation_circle: p.rotation_circle.map(|c| Circle { centre: c.centre, normal: c.normal, radius: c.radius }),
+            pins,
+        }
+    }
+}
+
+/// Puts the next commit's ops in the right step: creases gather in a "Crease" step that the next fold joins and
+/// names; anything else starts a step. Returns the rename it made, for undo.
+fn place_step(doc: &mut Document, title: &str, kind: CommitKind) -> Option<Renamed> {
+    let last = doc.steps().len().checked_sub(1);
+    let open_crease_step = last.filter(|&i| {
+        let step = &doc.steps()[i];
+        step.title == CREASE_STEP_TITLE && step.ops.iter().all(|op| matches!(op, Op::Crease { .. }))
+    });
+    match (kind, open_crease_step) {
+        (CommitKind::Crease, Some(_)) => None,
+        (CommitKind::Fold, Some(i)) => {
+            doc.rename_step(i, title);
+            Some(Renamed { step: i, old: CREASE_STEP_TITLE.into(), new: title.into() })
+        }
+        _ => {
+            doc.begin_step(title);
+            None
+        }
+    }
+}
+
+/// The unfolded sheet's bounding box (the framing of the named views).
+pub fn sheet_box(doc: &Document) -> (DVec2, DVec2) {
+    doc.model().mesh.outline().iter().fold((DVec2::MAX, DVec2::MIN), |(lo, hi), &p| (lo.min(p), hi.max(p)))
+}
+
+fn capitalise(text: &str) -> String {
+    let mut chars = text.chars();
+    match chars.next() {
+        Some(c) => c.to_uppercase().chain(chars).collect::<String>() + ".",
+        None => String::new(),
+    }
+}

@@ -1,0 +1,309 @@
+//! Scripted input: timed pointer events through the recognizer, the tools and the document, asserting on the ops
+//! and the model (STYLE.md, "Tests that mean something").
+
+use glam::{DVec2, DVec3};
+use kamiori_core::{Document, EdgeKind, Layers, Op, Script};
+
+use crate::app_state::AppState;
+use crate::input::{Button, CanvasInput, Phase, PointerEvent, PointerId, PointerKind};
+
+const VIEWPORT: [u32; 2] = [1000, 800];
+
+fn free() -> [DVec2; 2] {
+    [DVec2::new(200.0, 0.0), DVec2::new(1000.0, 800.0)]
+}
+
+fn script(ops: &str) -> Document {
+    let text = format!(
+        r#"{{ "format": "kamiori-script", "version": 1, "paper": {{ "shape": "square" }},
+            "steps": [ {{ "title": "Crease", "ops": [ {ops} ] }} ] }}"#
+    );
+    let script = Script::parse(&text).expect("test script parses");
+    Document::from_script(&script).expect("test script replays")
+}
+
+/// A sheet creased along y = 0.5, in an app whose history has not started.
+fn creased_in_half() -> AppState {
+    AppState::new(script(r#"{ "op": "crease", "from": [0.0, 0.5], "to": [1.0, 0.5] }"#), VIEWPORT, free())
+}
+
+/// The screen point of a world point on the table, in the app's current view.
+fn px(app: &AppState, x: f64, y: f64) -> DVec2 {
+    use crate::view::ScreenView;
+    app.view.project(DVec3::new(x, y, 0.0))
+}
+
+fn event(id: u64, kind: PointerKind, phase: Phase, pos_px: DVec2, time_s: f64) -> CanvasInput {
+    CanvasInput::Pointer(PointerEvent {
+        id: PointerId(id),
+        kind,
+        phase,
+        button: Button::Primary,
+        pos_px,
+        pressure: 0.8,
+        time_s,
+    })
+}
+
+/// Moves a contact in `n` even steps from `from` to `to` (world x, y on the table), each 16 ms after the last,
+/// projecting with the view as it is at each step (the fold may nudge it).
+fn drag(app: &mut AppState, id: u64, kind: PointerKind, from: DVec2, to: DVec2, t0: f64, n: usize) -> f64 {
+    let mut t = t0;
+    for i in 1..=n {
+        t += 0.016;
+        let w = from.lerp(to, i as f64 / n as f64);
+        let p = px(app, w.x, w.y);
+        app.handle(event(id, kind, Phase::Move, p, t));
+    }
+    t
+}
+
+fn fingerprint(app: &AppState) -> String {
+    app.doc().script().to_json()
+}
+
+fn crease_ends(doc: &Document) -> Vec<[DVec2; 2]> {
+    let mesh = &doc.model().mesh;
+    mesh.edges()
+        .filter(|(_, e)| e.kind == EdgeKind::Crease)
+        .map(|(_, e)| e.ends.map(|v| mesh.vertex(v).world.truncate()))
+        .collect()
+}
+
+fn same_segment(a: [DVec2; 2], b: [DVec2; 2]) -> bool {
+    let eps = 1e-9;
+    ((a[0] - b[0]).length() < eps && (a[1] - b[1]).length() < eps)
+        || ((a[0] - b[1]).length() < eps && (a[1] - b[0]).length() < eps)
+}
+
+#[test]
+fn a_pen_stroke_across_a_creased_sheet_makes_the_crease_it_previewed_snapped_to_midpoints() {
+    let mut app = creased_in_half();
+    // Off the sheet just below the bottom side's midpoint, and a little off the top side's midpoint.
+    let start = px(&app, 0.5, 0.0) + DVec2::new(7.0, 6.0);
+    app.handle(event(1, PointerKind::Pen, Phase::Down, start, 0.0));
+    let mut t = 0.0;
+    for i in 1..=10 {
+        t += 0.016;
+        let end = px(&app, 0.5, 1.0) + DVec2::new(-6.0, -5.0);
+        app.handle(event(1, PointerKind::Pen, Phase::Move, start.lerp(end, f64::from(i) / 10.0), t));
+    }
+    let preview = app.overlays();
+    let [from, to] = preview.stroke.expect("the stroke is drawn");
+    assert!((from - DVec3::new(0.5, 0.0, 0.0)).length() < 1e-12, "start snapped to the midpoint: {from}");
+    assert!((to - DVec3::new(0.5, 1.0, 0.0)).length() < 1e-12, "end snapped to the midpoint: {to}");
+    assert_eq!(preview.cut_preview.len(), 2, "the stroke splits both halves of the sheet");
+    assert_eq!(preview.snap_markers.len(), 2);
+    let previewed: Vec<[DVec2; 2]> = preview.cut_preview.iter().map(|s| s.map(|p| p.truncate())).collect();
+    let before = crease_ends(app.doc());
+    assert_eq!(app.doc().steps().len(), 1, "nothing applied before the lift");
+
+    app.handle(event(1, PointerKind::Pen, Phase::Up, px(&app, 0.5, 1.0), t + 0.016));
+    let last = app.doc().steps().last().and_then(|s| s.ops.last()).expect("an op");
+    assert_eq!(*last, Op::Crease { from: [0.5, 0.0], to: [0.5, 1.0], layers: Layers::All });
+    // The old crease is split where the new one crosses it; every other crease is new.
+    let on_old = |c: &[DVec2; 2]| c[0].y == 0.5 && c[1].y == 0.5;
+    let made: Vec<[DVec2; 2]> = crease_ends(app.doc()).into_iter().filter(|c| !on_old(c)).collect();
+    assert_eq!(made.len(), 2);
+    assert_eq!(before.len(), 1);
+    for seg in &previewed {
+        assert!(made.iter().any(|m| same_segment(*m, *seg)), "preview {seg:?} was made: {made:?}");
+    }
+    assert!(app.overlays().stroke.is_none(), "the preview is gone after the lift");
+    app.undo();
+    assert_eq!(crease_ends(app.doc()).len(), before.len(), "one undo takes the stroke back");
+}
+
+/// Folds the creased sheet's upper half down by a finger drag from (0.5, 0.9) to (0.5, 0.1).
+fn fold_down(app: &mut AppState, t0: f64) -> f64 {
+    app.handle(event(1, PointerKind::Finger, Phase::Down, px(app, 0.5, 0.9), t0));
+    let t = drag(app, 1, PointerKind::Finger, DVec2::new(0.5, 0.9), DVec2::new(0.5, 0.1), t0, 12);
+    app.handle(event(1, PointerKind::Finger, Phase::Up, px(app, 0.5, 0.1), t + 0.016));
+    t + 0.016
+}
+
+#[test]
+fn a_finger_drag_of_180_degrees_folds_in_half() {
+    let mut app = creased_in_half();
+    let camera = app.view;
+    app.handle(event(1, PointerKind::Finger, Phase::Down, px(&app, 0.5, 0.9), 0.0));
+    let touched = app.overlays();
+    assert!(touched.highlight_face.is_some() && touched.axis.is_some() && touched.rotation_circle.is_some());
+    let [a, b] = touched.axis.expect("axis");
+    assert!(a.y.abs() > 0.0 && (a.y - 0.5).abs() < 1e-12 && (b.y - 0.5).abs() < 1e-12, "the crease is the axis");
+    let t = drag(&mut app, 1, PointerKind::Finger, DVec2::new(0.5, 0.9), DVec2::new(0.5, 0.5), 0.0, 6);
+    let halfway =
+        app.display_model().mesh.vertices().find(|(_, v)| v.sheet == DVec2::new(0.0, 1.0)).expect("corner").1.world;
+    assert!(halfway.z > 0.3, "the flap stands up during the drag: {halfway}");
+    assert_eq!(app.doc().steps()[0].ops.len(), 1, "the document waits for the lift");
+    let t = drag(&mut app, 1, PointerKind::Finger, DVec2::new(0.5, 0.5), DVec2::new(0.5, 0.1), t, 6);
+    app.handle(event(1, PointerKind::Finger, Phase::Up, px(&app, 0.5, 0.1), t + 0.016));
+
+    let step = app.doc().steps().last().expect("a step");
+    assert_eq!(step.title, "Valley fold", "the fold joins and names the crease step");
+    let Some(Op::Fold { at, angle, axis, .. }) = step.ops.last() else { panic!("a fold: {step:?}") };
+    assert_eq!(*angle, 180.0);
+    assert!(axis.is_none());
+    assert!((DVec2::from(*at) - DVec2::new(0.5, 0.9)).length() < 1e-4, "{at:?}");
+    let corner =
+        app.doc().model().mesh.vertices().find(|(_, v)| v.sheet == DVec2::new(0.0, 1.0)).expect("corner").1.world;
+    assert!(corner.length() < 1e-9, "the top left corner lies on the bottom left: {corner}");
+    assert_eq!(app.view, camera, "the nudge is undone on lift");
+    app.undo();
+    assert_eq!(app.doc().steps()[0].title, "Crease", "undo gives the step its title back");
+    assert_eq!(app.doc().steps()[0].ops.len(), 1);
+    app.redo();
+    assert_eq!(app.doc().steps()[0].title, "Valley fold");
+}
+
+#[test]
+fn a_second_finger_on_paper_pins_it_for_the_fold_and_lets_go() {
+    let mut app = creased_in_half();
+    app.handle(event(1, PointerKind::Finger, Phase::Down, px(&app, 0.5, 0.9), 0.0));
+    app.handle(event(2, PointerKind::Finger, Phase::Down, px(&app, 0.3, 0.2), 0.05));
+    assert_eq!(app.overlays().pins.len(), 1, "the pin is drawn");
+    let t = drag(&mut app, 1, PointerKind::Finger, DVec2::new(0.5, 0.9), DVec2::new(0.5, 0.1), 0.05, 12);
+    app.handle(event(1, PointerKind::Finger, Phase::Up, px(&app, 0.5, 0.1), t + 0.016));
+    let ops = &app.doc().steps().last().expect("step").ops;
+    let names: Vec<&str> = ops.iter().map(|o| o.name()).collect();
+    assert_eq!(names, ["crease", "pin", "fold", "unpin"], "the hold is recorded around the fold");
+    assert!(app.doc().model().pins.is_empty(), "the pin lasted only as long as the finger");
+    assert_eq!(app.overlays().pins.len(), 1, "the finger still holds");
+    app.handle(event(2, PointerKind::Finger, Phase::Up, px(&app, 0.3, 0.2), t + 0.1));
+    assert!(app.overlays().pins.is_empty());
+    app.undo();
+    assert_eq!(app.doc().steps()[0].ops.len(), 1, "one undo takes pin, fold and unpin back");
+}
+
+#[test]
+fn a_pin_on_the_flap_holds_it_and_the_fold_changes_nothing() {
+    let mut app = creased_in_half();
+    let before = fingerprint(&app);
+    app.handle(event(1, PointerKind::Finger, Phase::Down, px(&app, 0.5, 0.9), 0.0));
+    app.handle(event(2, PointerKind::Finger, Phase::Down, px(&app, 0.2, 0.8), 0.05));
+    let t = drag(&mut app, 1, PointerKind::Finger, DVec2::new(0.5, 0.9), DVec2::new(0.5, 0.1), 0.05, 12);
+    assert!(app.message.is_some(), "the user is told the pin holds");
+    app.handle(event(1, PointerKind::Finger, Phase::Up, px(&app, 0.5, 0.1), t + 0.016));
+    assert_eq!(fingerprint(&app), before);
+}
+
+#[test]
+fn with_pins_staying_a_second_finger_leaves_a_pin() {
+    let mut app = creased_in_half();
+    app.settings.pins_stay = true;
+    app.handle(event(1, PointerKind::Finger, Phase::Down, px(&app, 0.5, 0.9), 0.0));
+    app.handle(event(2, PointerKind::Finger, Phase::Down, px(&app, 0.3, 0.2), 0.05));
+    app.handle(event(2, PointerKind::Finger, Phase::Up, px(&app, 0.3, 0.2), 0.1));
+    app.handle(event(1, PointerKind::Finger, Phase::Up, px(&app, 0.5, 0.9), 0.2));
+    assert_eq!(app.doc().model().pins.len(), 1);
+    assert_eq!(app.doc().steps().last().map(|s| s.title.as_str()), Some("Pin"));
+}
+
+#[test]
+fn two_fingers_on_the_table_move_the_camera_and_change_nothing_in_the_document() {
+    let mut app = creased_in_half();
+    let before = fingerprint(&app);
+    let camera = app.view;
+    // The sheet fills the free part but for a margin: these are on the table, right of the sheet.
+    let (a, b) = (DVec2::new(985.0, 300.0), DVec2::new(992.0, 350.0));
+    assert!(crate::view::cast(&app.doc().model().mesh, &app.view, a).is_some_and(|h| h.face.is_none()));
+    app.handle(event(1, PointerKind::Finger, Phase::Down, a, 0.0));
+    app.handle(event(2, PointerKind::Finger, Phase::Down, b, 0.02));
+    for i in 1..=8 {
+        let t = 0.02 + 0.016 * f64::from(i);
+        app.handle(event(1, PointerKind::Finger, Phase::Move, a - DVec2::new(1.0, 8.0) * f64::from(i), t));
+        app.handle(event(2, PointerKind::Finger, Phase::Move, b + DVec2::new(0.0, 10.0) * f64::from(i), t));
+    }
+    app.handle(event(1, PointerKind::Finger, Phase::Up, a, 0.3));
+    app.handle(event(2, PointerKind::Finger, Phase::Up, b, 0.31));
+    assert_ne!(app.view, camera, "the view moved");
+    assert!(app.view.camera.zoom > camera.camera.zoom, "spreading the fingers zooms in");
+    assert_eq!(fingerprint(&app), before);
+    assert!(!app.can_undo());
+}
+
+/// Runs `setup`, cancels contact 1 (and 2), and checks the document, the preview and the view are as before.
+fn cancel_changes_nothing(name: &str, setup: impl FnOnce(&mut AppState) -> f64) {
+    let mut app = creased_in_half();
+    let (before, camera) = (fingerprint(&app), app.view);
+    let t = setup(&mut app);
+    app.handle(event(1, PointerKind::Finger, Phase::Cancel, DVec2::ZERO, t + 0.01));
+    app.handle(event(1, PointerKind::Pen, Phase::Cancel, DVec2::ZERO, t + 0.01));
+    app.handle(event(2, PointerKind::Finger, Phase::Cancel, DVec2::ZERO, t + 0.02));
+    assert_eq!(fingerprint(&app), before, "{name}: document");
+    let o = app.overlays();
+    assert!(o.stroke.is_none() && o.cut_preview.is_empty() && o.axis.is_none() && o.pins.is_empty(), "{name}: {o:?}");
+    assert_eq!(app.view, camera, "{name}: view");
+    assert!(!app.busy(), "{name}: nothing is down");
+    assert!(!app.can_undo(), "{name}: no undo step");
+    // And the app still works afterwards.
+    fold_down(&mut app, t + 1.0);
+    assert_eq!(app.doc().steps()[0].ops.len(), 2, "{name}: a fold after the cancel");
+}
+
+#[test]
+fn cancel_in_every_state_changes_nothing() {
+    cancel_changes_nothing("idle", |_| 0.0);
+    cancel_changes_nothing("drawing a crease", |app| {
+        // The pointer id of the pen is 1 too; the second cancel above takes it.
+        app.handle(event(1, PointerKind::Pen, Phase::Down, px(app, 0.1, 0.1), 0.0));
+        drag(app, 1, PointerKind::Pen, DVec2::new(0.1, 0.1), DVec2::new(0.9, 0.8), 0.0, 5)
+    });
+    cancel_changes_nothing("fold pressed", |app| {
+        app.handle(event(1, PointerKind::Finger, Phase::Down, px(app, 0.5, 0.9), 0.0));
+        0.0
+    });
+    cancel_changes_nothing("fold turning, view nudged", |app| {
+        app.handle(event(1, PointerKind::Finger, Phase::Down, px(app, 0.5, 0.9), 0.0));
+        drag(app, 1, PointerKind::Finger, DVec2::new(0.5, 0.9), DVec2::new(0.5, 0.2), 0.0, 6)
+    });
+    cancel_changes_nothing("fold turning with a pin", |app| {
+        app.handle(event(1, PointerKind::Finger, Phase::Down, px(app, 0.5, 0.9), 0.0));
+        app.handle(event(2, PointerKind::Finger, Phase::Down, px(app, 0.3, 0.2), 0.01));
+        drag(app, 1, PointerKind::Finger, DVec2::new(0.5, 0.9), DVec2::new(0.5, 0.2), 0.01, 6)
+    });
+    cancel_changes_nothing("two-finger camera", |app| {
+        app.handle(event(1, PointerKind::Finger, Phase::Down, DVec2::new(985.0, 300.0), 0.0));
+        app.handle(event(2, PointerKind::Finger, Phase::Down, DVec2::new(992.0, 350.0), 0.01));
+        app.handle(event(2, PointerKind::Finger, Phase::Move, DVec2::new(990.0, 450.0), 0.03));
+        0.03
+    });
+}
+
+#[test]
+fn a_tap_on_another_crease_of_the_selected_face_makes_it_the_axis() {
+    let doc = script(
+        r#"{ "op": "crease", "from": [0.0, 0.5], "to": [1.0, 0.5] },
+           { "op": "crease", "from": [0.5, 0.0], "to": [0.5, 1.0] }"#,
+    );
+    let mut app = AppState::new(doc, VIEWPORT, free());
+    // Select the top right quarter by a tap; its automatic axis is one of its two creases.
+    app.handle(event(1, PointerKind::Finger, Phase::Down, px(&app, 0.8, 0.7), 0.0));
+    app.handle(event(1, PointerKind::Finger, Phase::Up, px(&app, 0.8, 0.7), 0.05));
+    let [a, b] = app.overlays().axis.expect("a selected axis");
+    let vertical_axis = (a.x - 0.5).abs() < 1e-9 && (b.x - 0.5).abs() < 1e-9;
+    // Tap just beside the other crease.
+    let other = if vertical_axis {
+        px(&app, 0.75, 0.5) + DVec2::new(0.0, -5.0)
+    } else {
+        px(&app, 0.5, 0.75) + DVec2::new(5.0, 0.0)
+    };
+    app.handle(event(1, PointerKind::Finger, Phase::Down, other, 1.0));
+    app.handle(event(1, PointerKind::Finger, Phase::Up, other, 1.05));
+    let [c, d] = app.overlays().axis.expect("still selected");
+    let now_vertical = (c.x - 0.5).abs() < 1e-9 && (d.x - 0.5).abs() < 1e-9;
+    assert_ne!(vertical_axis, now_vertical, "the tapped crease is the axis now");
+    // Fold the quarter over it: about x = 0.5 it lands on the left; about y = 0.5 it lands below.
+    let target = if now_vertical { DVec2::new(0.2, 0.7) } else { DVec2::new(0.8, 0.3) };
+    app.handle(event(1, PointerKind::Finger, Phase::Down, px(&app, 0.8, 0.7), 2.0));
+    let t = drag(&mut app, 1, PointerKind::Finger, DVec2::new(0.8, 0.7), target, 2.0, 10);
+    app.handle(event(1, PointerKind::Finger, Phase::Up, px(&app, target.x, target.y), t + 0.016));
+    match app.doc().steps().last().and_then(|s| s.ops.last()) {
+        Some(Op::Fold { axis: Some(axis), angle, .. }) => {
+            assert_eq!(*angle, 180.0);
+            let along_x = (axis[0][0] - axis[1][0]).abs() < 1e-9;
+            assert_eq!(along_x, now_vertical);
+        }
+        other => panic!("expected a fold about the named axis, got {other:?}: {:?}", app.message),
+    }
+}

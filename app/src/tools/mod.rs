@@ -1,0 +1,112 @@
+//! Tools: each is a state machine `match (state, gesture)` that returns its next state and the commands to run
+//! (STYLE.md, after Graphite). A tool never changes the document itself: it previews, and on lift it asks for
+//! ops to be committed as one undo step. A cancelled gesture commits nothing.
+
+pub mod crease_tool;
+pub mod fold_tool;
+pub mod pin_tool;
+pub mod snap;
+
+use glam::{DVec2, DVec3};
+use kamiori_core::{FaceId, Layers, Model, Op};
+
+use crate::view::ScreenView;
+
+pub use crease_tool::CreaseTool;
+pub use fold_tool::FoldTool;
+pub use pin_tool::PinTool;
+
+/// The tools of the canvas.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ToolKind {
+    Crease,
+    Fold,
+    Pin,
+}
+
+impl ToolKind {
+    pub fn label(self) -> &'static str {
+        match self {
+            ToolKind::Crease => "Crease",
+            ToolKind::Fold => "Fold",
+            ToolKind::Pin => "Pin",
+        }
+    }
+}
+
+/// A temporary pin: a finger holding the paper during another gesture.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HeldPin {
+    /// The material point under the finger, in world space (what is drawn).
+    pub world: DVec3,
+}
+
+/// What a tool may look at.
+pub struct ToolContext<'a> {
+    pub model: &'a Model,
+    pub view: &'a dyn ScreenView,
+    /// The layers a stroke cuts and a fold turns.
+    pub layers: Layers,
+    /// Fingers holding the paper right now.
+    pub held: &'a [HeldPin],
+}
+
+/// A circle drawn in 3D (the fold's rotation guide).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GuideCircle {
+    pub centre: DVec3,
+    pub normal: DVec3,
+    pub radius: f64,
+}
+
+/// What a gesture in progress shows, in world space.
+#[derive(Clone, Debug, Default)]
+pub struct Preview {
+    pub stroke: Option<[DVec3; 2]>,
+    /// The creases the stroke would make, face by face.
+    pub cut_preview: Vec<[DVec3; 2]>,
+    pub snap_markers: Vec<DVec3>,
+    pub highlight_face: Option<FaceId>,
+    pub axis: Option<[DVec3; 2]>,
+    pub rotation_circle: Option<GuideCircle>,
+    /// The paper as the gesture would leave it (a fold in progress); `None` shows the document's.
+    pub model: Option<Model>,
+}
+
+/// What kind of step a commit makes (how the history groups it).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CommitKind {
+    /// Creases gather into the next fold's step.
+    Crease,
+    /// A fold closes the step it joins.
+    Fold,
+    /// Its own step.
+    Other,
+}
+
+/// A tool's request to the app.
+#[derive(Clone, Debug)]
+pub enum ToolCommand {
+    /// Show this preview (replacing the previous one).
+    Preview(Preview),
+    /// Apply these ops as one undo step.
+    Commit { ops: Vec<Op>, title: String, kind: CommitKind },
+    /// Tell the user something (why a fold cannot be made, ...).
+    Message(String),
+    /// Tilt the view by `angle_rad` so that the view direction leans along the world direction `toward`
+    /// (the 2006 paper's nudge when the rotation plane is seen edge-on).
+    NudgeView { toward: DVec3, angle_rad: f64 },
+}
+
+/// World (x, y) of a world point, as ops take it.
+pub fn xy(p: DVec3) -> [f64; 2] {
+    [p.x, p.y]
+}
+
+/// Distance in pixels from `screen_px` to the screen image of the segment `a`-`b`.
+pub fn screen_distance_to_segment(view: &dyn ScreenView, a: DVec3, b: DVec3, screen_px: DVec2) -> f64 {
+    let (pa, pb) = (view.project(a), view.project(b));
+    let d = pb - pa;
+    let t = if d.length_squared() > 0.0 { ((screen_px - pa).dot(d) / d.length_squared()).clamp(0.0, 1.0) } else { 0.0 };
+    (pa + d * t - screen_px).length()
+}
