@@ -1,1 +1,0 @@
-//! The wgpu 3D renderer.

@@ -1,0 +1,171 @@
+//! Headless rendering: a device of its own (a GPU, or lavapipe on machines without one), a target texture and a
+//! read-back into an [`RgbaImage`].
+
+use super::camera::Camera;
+use super::overlays::Overlays;
+use super::renderer::Renderer;
+use super::scene::Scene;
+use super::{RenderError, RgbaImage};
+
+/// Offscreen pictures are 8-bit sRGB.
+const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+const BYTES_PER_PIXEL: u32 = 4;
+
+/// A target texture and its read-back buffer, for one size.
+struct Target {
+    size: [u32; 2],
+    texture: wgpu::Texture,
+    view: wgpu::TextureView,
+    readback: wgpu::Buffer,
+    /// Row pitch of `readback` (wgpu wants multiples of 256 bytes).
+    padded_row: u32,
+}
+
+/// Draws scenes into images, without a window.
+pub struct Offscreen {
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    renderer: Renderer,
+    target: Option<Target>,
+    adapter: wgpu::AdapterInfo,
+}
+
+impl Offscreen {
+    /// Opens a headless device (backends from `WGPU_BACKEND`, else whatever the system offers). Fails with
+    /// [`RenderError::NoAdapter`], saying what to install, where there is no graphics driver at all.
+    pub fn new() -> Result<Self, RenderError> {
+        let adapter = find_adapter()?;
+        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("kamiori offscreen"),
+            required_limits: adapter.limits(),
+            ..Default::default()
+        }))
+        .map_err(|e| RenderError::Device(e.to_string()))?;
+        let renderer = Renderer::new(&device, FORMAT);
+        Ok(Self { device, queue, renderer, target: None, adapter: adapter.get_info() })
+    }
+
+    /// The adapter in use, e.g. "llvmpipe (LLVM 15.0.6, 256 bits) (Vulkan)".
+    pub fn adapter_name(&self) -> String {
+        format!("{} ({:?})", self.adapter.name, self.adapter.backend)
+    }
+
+    /// The renderer, e.g. to set [`Renderer::pixels_per_point`].
+    pub fn renderer_mut(&mut self) -> &mut Renderer {
+        &mut self.renderer
+    }
+
+    /// Draws one picture of `size_px` = [width, height] pixels.
+    pub fn render(
+        &mut self,
+        scene: &Scene,
+        overlays: &Overlays,
+        camera: &Camera,
+        size_px: [u32; 2],
+    ) -> Result<RgbaImage, RenderError> {
+        let max = self.device.limits().max_texture_dimension_2d;
+        if size_px.iter().any(|&s| s == 0 || s > max) {
+            return Err(RenderError::BadSize { width: size_px[0], height: size_px[1], max });
+        }
+        let validation = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let memory = self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
+        self.ensure_target(size_px);
+        let target = self.target.as_ref().ok_or_else(|| RenderError::Gpu("no target texture".into()))?;
+        let mut encoder =
+            self.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("kamiori offscreen") });
+        self.renderer.draw(&self.device, &self.queue, &mut encoder, &target.view, size_px, scene, overlays, camera);
+        encoder.copy_texture_to_buffer(
+            target.texture.as_image_copy(),
+            wgpu::TexelCopyBufferInfo {
+                buffer: &target.readback,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(target.padded_row),
+                    rows_per_image: Some(size_px[1]),
+                },
+            },
+            extent(size_px),
+        );
+        self.queue.submit([encoder.finish()]);
+        let errors = [pollster::block_on(memory.pop()), pollster::block_on(validation.pop())];
+        if let Some(error) = errors.into_iter().flatten().next() {
+            return Err(RenderError::Gpu(error.to_string()));
+        }
+        read_back(&self.device, target)
+    }
+
+    fn ensure_target(&mut self, size: [u32; 2]) {
+        if self.target.as_ref().is_some_and(|t| t.size == size) {
+            return;
+        }
+        let texture = self.device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("kamiori offscreen target"),
+            size: extent(size),
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: FORMAT,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+            view_formats: &[],
+        });
+        let padded_row = (size[0] * BYTES_PER_PIXEL).next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
+        let readback = self.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("kamiori offscreen read-back"),
+            size: u64::from(padded_row) * u64::from(size[1]),
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
+        self.target = Some(Target { size, texture, view, readback, padded_row });
+    }
+}
+
+/// An adapter from the backends `WGPU_BACKEND` names; without it, Vulkan (or Metal, DX12) first and GL only
+/// when they have none: probing GL through EGL wakes libwayland, which complains on headless machines.
+fn find_adapter() -> Result<wgpu::Adapter, RenderError> {
+    let request = |backends: Option<wgpu::Backends>| {
+        let mut desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+        if let Some(backends) = backends {
+            desc.backends = backends;
+        }
+        let instance = wgpu::Instance::new(desc);
+        pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions::default()))
+    };
+    let chosen = std::env::var_os("WGPU_BACKEND").is_some();
+    let first = request((!chosen).then_some(wgpu::Backends::PRIMARY));
+    match first {
+        Err(_) if !chosen => request(Some(wgpu::Backends::GL)),
+        other => other,
+    }
+    .map_err(|e| RenderError::NoAdapter(e.to_string()))
+}
+
+fn extent(size: [u32; 2]) -> wgpu::Extent3d {
+    wgpu::Extent3d { width: size[0], height: size[1], depth_or_array_layers: 1 }
+}
+
+/// Maps the read-back buffer, waits for the GPU, and copies the rows out without their padding.
+fn read_back(device: &wgpu::Device, target: &Target) -> Result<RgbaImage, RenderError> {
+    let (sender, receiver) = std::sync::mpsc::channel();
+    let slice = target.readback.slice(..);
+    slice.map_async(wgpu::MapMode::Read, move |result| {
+        // The receiver waits below; a send can only fail once it has given up.
+        let _ = sender.send(result);
+    });
+    device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| RenderError::Readback(e.to_string()))?;
+    receiver
+        .recv()
+        .map_err(|e| RenderError::Readback(e.to_string()))?
+        .map_err(|e| RenderError::Readback(e.to_string()))?;
+    let [width, height] = target.size;
+    let row = (width * BYTES_PER_PIXEL) as usize;
+    let mut pixels = Vec::with_capacity(row * height as usize);
+    {
+        let mapped = slice.get_mapped_range().map_err(|e| RenderError::Readback(e.to_string()))?;
+        for chunk in mapped.chunks(target.padded_row as usize).take(height as usize) {
+            pixels.extend_from_slice(&chunk[..row]);
+        }
+    }
+    target.readback.unmap();
+    Ok(RgbaImage { width, height, pixels })
+}
