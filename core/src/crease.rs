@@ -106,9 +106,13 @@ fn faces_under_stroke(mesh: &Mesh, plane: &StrokePlane) -> Vec<Chord> {
             let s = plane.along(*p);
             (lo.min(s), hi.max(s))
         });
-        let (lo, hi) = (lo.max(0.0), hi.min(plane.length));
-        if hi - lo > WELD_EPS * mesh.size() {
-            let mid = plane.origin + plane.dir * ((lo + hi) / 2.0);
+        let weld = WELD_EPS * mesh.size();
+        let (from, to) = (lo.max(0.0), hi.min(plane.length));
+        // A face seen edge-on (standing up) meets the plane in a chord that looks like a point from above: it is
+        // under the stroke when that point is (strictly: a stroke that ends at a standing flap does not cut it).
+        let edge_on = hi - lo <= weld && lo > weld && hi < plane.length - weld;
+        if to - from > weld || edge_on {
+            let mid = plane.origin + plane.dir * ((from + to) / 2.0);
             chords.push(Chord { face, midpoint: mid });
         }
     }

@@ -43,6 +43,10 @@ pub struct OpReport {
 
 /// How far a dragged point may stay from its target (times the sheet size) and still count as there.
 const DRAG_REACHED: f64 = 1e-6;
+/// A drag's result must be rigid to this (times the sheet size), else it is retried with a nearer goal ...
+const DRAG_RIGID: f64 = 1e-7;
+/// ... at most this many times (each halving the way).
+const DRAG_BISECTIONS: usize = 6;
 /// The `furuta2006` fold drives the touched face in increments of this many degrees ...
 const FURUTA_INCREMENT_DEG: f64 = 2.0;
 /// ... with this many solver steps after each.
@@ -217,14 +221,28 @@ impl Model {
         let hit = pick_top(&self.mesh, at).ok_or(OpError::NothingUnder(at.x, at.y))?;
         let target = DragTarget::new(&self.mesh, hit.face, hit.sheet, to).ok_or(OpError::NothingUnder(at.x, at.y))?;
         let held = self.held_vertices();
-        let max = cx.params.max_settle_steps;
-        settle(&mut self.mesh, &mut self.velocities, cx.mode, cx.params, &held, Some(target), max)?;
-        // Let go: the paper rests where the pull left it, faces exactly rigid again. Crease memory would only
-        // pull toward the not-quite-rigid shape the pull left, so it is off for this.
-        self.velocities.iter_mut().for_each(|v| *v = DVec3::ZERO);
-        let mut let_go = *cx.params;
-        let_go.rigid.crease_memory = 0.0;
-        settle(&mut self.mesh, &mut self.velocities, cx.mode, &let_go, &held, None, max)?;
+        if self.pins.is_empty() {
+            // Nothing holds the paper: it goes along as a whole, exactly.
+            let shift = to - hit.world;
+            let moved: Vec<DVec3> = self.mesh.world_positions().into_iter().map(|p| p + shift).collect();
+            self.mesh.set_world_positions(&moved);
+            return Ok(OpReport {
+                drag_shortfall: Some((target.current(&moved) - to).length()),
+                ..OpReport::default()
+            });
+        }
+        // Pull; if the paper cannot end rigid (the pull fought a mechanism near a flat, singular state), try
+        // again toward a point half as far, and so on: the drag goes only as far as the paper allows.
+        let mut goal = to;
+        for _ in 0..=DRAG_BISECTIONS {
+            let mut trial = self.clone();
+            trial.pull(DragTarget { target: goal, ..target }, &held, cx)?;
+            if cx.mode == SolverMode::Furuta2006 || trial.mesh.rigidity_error() <= DRAG_RIGID * self.mesh.size() {
+                *self = trial;
+                break;
+            }
+            goal = hit.world.lerp(goal, 0.5);
+        }
         let shortfall = (target.current(&self.mesh.world_positions()) - to).length();
         let mut report = OpReport { drag_shortfall: Some(shortfall), ..OpReport::default() };
         if shortfall > DRAG_REACHED * self.mesh.size() {
@@ -233,6 +251,18 @@ impl Model {
             ));
         }
         Ok(report)
+    }
+
+    /// Pulls the target's point toward its goal until still, then lets go and lets the faces settle rigid.
+    fn pull(&mut self, target: DragTarget, held: &[bool], cx: OpContext) -> Result<(), OpError> {
+        let max = cx.params.max_settle_steps;
+        settle(&mut self.mesh, &mut self.velocities, cx.mode, cx.params, held, Some(target), max)?;
+        // Crease memory would only pull toward the not-quite-rigid shape the pull left, so it is off for this.
+        self.velocities.iter_mut().for_each(|v| *v = DVec3::ZERO);
+        let mut let_go = *cx.params;
+        let_go.rigid.crease_memory = 0.0;
+        settle(&mut self.mesh, &mut self.velocities, cx.mode, &let_go, held, None, max)?;
+        Ok(())
     }
 
     fn settle(&mut self, steps: usize, cx: OpContext) -> Result<OpReport, OpError> {

@@ -47,6 +47,22 @@ impl Mesh {
         Ok(())
     }
 
+    /// The largest difference between the world and sheet distance of two corners of one face: zero when every
+    /// face is rigid (the isometry the default solver keeps).
+    pub fn rigidity_error(&self) -> f64 {
+        let mut worst = 0.0f64;
+        for (_, face) in self.faces() {
+            let v = &face.vertices;
+            for a in 0..v.len() {
+                for b in a + 1..v.len() {
+                    let (p, q) = (self.vertex(v[a]), self.vertex(v[b]));
+                    worst = worst.max(((p.world - q.world).length() - (p.sheet - q.sheet).length()).abs());
+                }
+            }
+        }
+        worst
+    }
+
     fn check_edge_use(&self, id: EdgeId, left: usize, right: usize) -> Result<(), MeshError> {
         if left > 1 || right > 1 {
             return Err(MeshError::EdgeOveruse(id.0, left.max(right)));

@@ -5,6 +5,7 @@ mod common;
 use common::*;
 use kamiori_core::{Document, Layers, Op, PaperSpec};
 use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
 
 fn point() -> impl Strategy<Value = [f64; 2]> {
     (-0.2f64..1.2, -0.2f64..1.2).prop_map(|(x, y)| [x, y])
@@ -27,8 +28,18 @@ fn op() -> impl Strategy<Value = Op> {
     ]
 }
 
+/// 64 cases from a fixed seed keep CI repeatable; `PROPTEST_CASES=5000 PROPTEST_RNG_SEED=<n>` explores further.
+fn config() -> ProptestConfig {
+    let env = |key: &str| std::env::var(key).ok().and_then(|v| v.parse::<u64>().ok());
+    ProptestConfig {
+        cases: env("PROPTEST_CASES").map_or(64, |c| c as u32),
+        rng_seed: RngSeed::Fixed(env("PROPTEST_RNG_SEED").unwrap_or(0x6b61_6d69)),
+        ..ProptestConfig::default()
+    }
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+    #![proptest_config(config())]
 
     #[test]
     fn cuts_keep_the_mesh_valid_and_the_area_whole(strokes in prop::collection::vec((point(), point()), 1..12)) {

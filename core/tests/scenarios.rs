@@ -289,3 +289,17 @@ fn the_same_script_gives_the_same_bytes() {
     let again = serde_json::to_string(&kamiori_core::fold_file::to_fold(&replay(&text))).expect("json");
     assert_eq!(once, again);
 }
+
+#[test]
+fn a_stroke_over_a_standing_flap_cuts_it_too() {
+    // The flap stands at 90° along y = 0.5; the stroke's vertical plane x = 0.3 cuts the table half and the flap.
+    let doc = square_with(&[crease([0.0, 0.5], [1.0, 0.5]), fold([0.5, 0.9], 90.0), crease([0.3, 0.0], [0.3, 1.0])]);
+    let mesh = &doc.model().mesh;
+    assert_eq!(mesh.face_count(), 4);
+    let new: Vec<_> = mesh.edges().filter(|(_, e)| e.born_step == Some(2)).collect();
+    assert_eq!(new.len(), 2);
+    for (_, e) in new {
+        assert!(e.ends.iter().all(|&v| (mesh.vertex(v).sheet.x - 0.3).abs() < EXACT));
+    }
+    mesh.validate().expect("valid");
+}

@@ -10,18 +10,21 @@ use crate::mesh::{EdgeKind, Mesh};
 pub struct RigidParams {
     /// How strongly a crease returns to its remembered angle each step, 0..=1. Soft, so a drag bends creases.
     pub crease_memory: f64,
-    /// How strongly a dragged point is pulled to its target each step, 0..=1.
+    /// How strongly a dragged point is pulled to its target each step, 0..=1. Gentle, so the faces between the
+    /// pull and the pins stay rigid while the creases give way.
     pub drag_pull: f64,
     /// While a point is dragged, creases re-learn their angle every this many steps: they resist the pull but
     /// give way to it in the end, as paper does, so the drag goes as far as the paper allows.
     pub memory_refresh_steps: usize,
+    /// Face sweeps per step while a point is dragged.
+    pub drag_sweeps: usize,
     /// Mass given to held vertices in the shape matching, relative to free ones (keeps faces through pins).
     pub held_mass: f64,
 }
 
 impl Default for RigidParams {
     fn default() -> Self {
-        Self { crease_memory: 0.02, drag_pull: 0.5, memory_refresh_steps: 32, held_mass: 1e9 }
+        Self { crease_memory: 0.02, drag_pull: 0.1, memory_refresh_steps: 32, drag_sweeps: 4, held_mass: 1e9 }
     }
 }
 
@@ -106,11 +109,17 @@ impl RigidSolver {
         for hinge in &mut self.hinges {
             match_hinge(positions, fixed, hinge, held);
         }
+        // While pulled, the faces get several sweeps per pull so the paper stays rigid and only creases give.
+        let sweeps = if drag.is_some() { self.params.drag_sweeps.max(1) } else { 1 };
         let mut residual = 0.0f64;
-        for face in &self.faces {
-            let range = face.start as usize..(face.start + face.len) as usize;
-            let r = match_face(positions, fixed, &self.face_verts[range.clone()], &self.face_sheet[range], held);
-            residual = residual.max(r);
+        for sweep in 0..sweeps {
+            for face in &self.faces {
+                let range = face.start as usize..(face.start + face.len) as usize;
+                let r = match_face(positions, fixed, &self.face_verts[range.clone()], &self.face_sheet[range], held);
+                if sweep == 0 {
+                    residual = residual.max(r);
+                }
+            }
         }
         let max_move =
             positions.iter().zip(&self.start).fold(0.0f64, |m, (p, s)| m.max((*p - *s).length_squared())).sqrt();
