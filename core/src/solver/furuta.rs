@@ -33,39 +33,58 @@ impl Default for FurutaParams {
     }
 }
 
-/// One spring between two vertices of a face.
+/// One spring between two corners of a face (local corner indices).
 #[derive(Clone, Copy, Debug)]
 struct Spring {
-    i: u32,
-    j: u32,
+    a: u16,
+    b: u16,
     rest: f64,
     /// k times the rest length, kept to save a multiplication per spring and step.
     k_rest: f64,
 }
 
-/// The spring system of one mesh topology.
+/// A face's corners and springs, as ranges into the solver's flat arrays.
+#[derive(Clone, Copy, Debug)]
+struct FaceSprings {
+    first_corner: u32,
+    corners: u32,
+    first_spring: u32,
+    springs: u32,
+}
+
+/// Faces with at most this many corners are stepped from a local copy of their corners (the common case).
+const LOCAL_CORNERS: usize = 8;
+
+/// The spring system of one mesh topology, stored face by face so a face's corners are read once per step.
 pub struct FurutaSolver {
+    faces: Vec<FaceSprings>,
+    corners: Vec<u32>,
     springs: Vec<Spring>,
     forces: Vec<DVec3>,
-    /// Scratch: each spring's force on its first vertex this step.
-    spring_forces: Vec<DVec3>,
     params: FurutaParams,
 }
 
 impl FurutaSolver {
     /// A spring for every pair of vertices of every face, at its sheet length.
     pub fn new(mesh: &Mesh, params: FurutaParams) -> Self {
-        let mut springs = Vec::new();
+        let (mut faces, mut corners, mut springs) = (Vec::new(), Vec::new(), Vec::new());
         for (_, face) in mesh.faces() {
             let v = &face.vertices;
+            faces.push(FaceSprings {
+                first_corner: corners.len() as u32,
+                corners: v.len() as u32,
+                first_spring: springs.len() as u32,
+                springs: (v.len() * (v.len() - 1) / 2) as u32,
+            });
+            corners.extend(v.iter().map(|id| id.0));
             for a in 0..v.len() {
                 for b in a + 1..v.len() {
                     let rest = (mesh.vertex(v[a]).sheet - mesh.vertex(v[b]).sheet).length();
-                    springs.push(Spring { i: v[a].0, j: v[b].0, rest, k_rest: params.k * rest });
+                    springs.push(Spring { a: a as u16, b: b as u16, rest, k_rest: params.k * rest });
                 }
             }
         }
-        Self { springs, forces: vec![DVec3::ZERO; mesh.vertex_count()], spring_forces: Vec::new(), params }
+        Self { faces, corners, springs, forces: vec![DVec3::ZERO; mesh.vertex_count()], params }
     }
 
     pub fn spring_count(&self) -> usize {
@@ -84,23 +103,32 @@ impl FurutaSolver {
         let weight = DVec3::new(0.0, 0.0, -p.mass * p.gravity);
         self.forces.clear();
         self.forces.resize(positions.len(), weight);
-        let (k, damping) = (p.k, p.damping);
-        // Two passes: the spring forces first (independent of each other, so the square roots and divisions
-        // pipeline), then their sums per vertex.
-        self.spring_forces.clear();
         let mut residual = 0.0f64;
-        self.spring_forces.extend(self.springs.iter().map(|s| {
-            let (i, j) = (s.i as usize, s.j as usize);
-            let r = positions[j] - positions[i];
-            let len = r.length();
-            residual = residual.max((len - s.rest).abs());
-            // k (1 - L/|r|) r + D v_ij; coincident vertices have no direction and pull nothing.
-            let stretch = if len > 0.0 { k - s.k_rest / len } else { 0.0 };
-            r * stretch + (velocities[j] - velocities[i]) * damping
-        }));
-        for (s, f) in self.springs.iter().zip(&self.spring_forces) {
-            self.forces[s.i as usize] += *f;
-            self.forces[s.j as usize] -= *f;
+        let (mut x, mut v, mut f) =
+            ([DVec3::ZERO; LOCAL_CORNERS], [DVec3::ZERO; LOCAL_CORNERS], [DVec3::ZERO; LOCAL_CORNERS]);
+        for face in &self.faces {
+            let corners = &self.corners[face.first_corner as usize..(face.first_corner + face.corners) as usize];
+            let springs = &self.springs[face.first_spring as usize..(face.first_spring + face.springs) as usize];
+            if corners.len() > LOCAL_CORNERS {
+                residual =
+                    residual.max(accumulate_global(springs, corners, positions, velocities, &mut self.forces, p));
+                continue;
+            }
+            for (k, &c) in corners.iter().enumerate() {
+                x[k] = positions[c as usize];
+                v[k] = velocities[c as usize];
+                f[k] = DVec3::ZERO;
+            }
+            for s in springs {
+                let (a, b) = (s.a as usize, s.b as usize);
+                let (force, strain) = spring_force(x[b] - x[a], v[b] - v[a], s, p);
+                residual = residual.max(strain);
+                f[a] += force;
+                f[b] -= force;
+            }
+            for (k, &c) in corners.iter().enumerate() {
+                self.forces[c as usize] += f[k];
+            }
         }
         if let Some(d) = drag {
             let pull = (d.target - d.current(positions)) * p.drag_k;
@@ -122,4 +150,33 @@ impl FurutaSolver {
         }
         StepStats { max_move: max_move.sqrt(), residual }
     }
+}
+
+/// Equation (1) for one spring: k (1 - L/|r|) r + D v_ij, and the spring's strain ||r| - L|. Coincident ends have no
+/// direction and pull nothing.
+#[inline]
+fn spring_force(r: DVec3, dv: DVec3, s: &Spring, p: FurutaParams) -> (DVec3, f64) {
+    let len = r.length();
+    let stretch = if len > 0.0 { p.k - s.k_rest / len } else { 0.0 };
+    (r * stretch + dv * p.damping, (len - s.rest).abs())
+}
+
+/// The springs of a face too large for the local copy, summed straight into the global forces.
+fn accumulate_global(
+    springs: &[Spring],
+    corners: &[u32],
+    positions: &[DVec3],
+    velocities: &[DVec3],
+    forces: &mut [DVec3],
+    p: FurutaParams,
+) -> f64 {
+    let mut residual = 0.0f64;
+    for s in springs {
+        let (i, j) = (corners[s.a as usize] as usize, corners[s.b as usize] as usize);
+        let (force, strain) = spring_force(positions[j] - positions[i], velocities[j] - velocities[i], s, p);
+        residual = residual.max(strain);
+        forces[i] += force;
+        forces[j] -= force;
+    }
+    residual
 }

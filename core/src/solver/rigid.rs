@@ -178,6 +178,9 @@ fn pull_toward(positions: &mut [DVec3], fixed: &[bool], drag: &DragTarget, pull:
 /// Moves a face's free vertices onto the rigid placement of its sheet shape that best fits them
 /// (mass-weighted, held vertices heavy). Returns the largest distance a vertex was from that placement.
 fn match_face(positions: &mut [DVec3], fixed: &[bool], verts: &[usize], sheet: &[DVec2], held: f64) -> f64 {
+    if !verts.iter().any(|&v| fixed[v]) {
+        return match_free_face(positions, verts, sheet);
+    }
     let mass = |v: usize| if fixed[v] { held } else { 1.0 };
     let (mut total, mut c, mut q0) = (0.0, DVec3::ZERO, DVec2::ZERO);
     for (&v, &s) in verts.iter().zip(sheet) {
@@ -209,6 +212,32 @@ fn match_face(positions: &mut [DVec3], fixed: &[bool], verts: &[usize], sheet: &
     residual.sqrt()
 }
 
+/// [`match_face`] for a face with no held vertex (the common case): unit masses, one pass to fit.
+fn match_free_face(positions: &mut [DVec3], verts: &[usize], sheet: &[DVec2]) -> f64 {
+    let n = verts.len() as f64;
+    let q0 = sheet.iter().copied().sum::<DVec2>() / n;
+    let (mut c, mut au, mut av) = (DVec3::ZERO, DVec3::ZERO, DVec3::ZERO);
+    for (&v, &s) in verts.iter().zip(sheet) {
+        // With the sheet offsets q centred, sum (x - c) q^T = sum x q^T: no second pass for the centre.
+        let (x, q) = (positions[v], s - q0);
+        c += x;
+        au += x * q.x;
+        av += x * q.y;
+    }
+    let c = c / n;
+    let Some([ru, rv]) = closest_orthonormal_pair(au, av) else {
+        return 0.0;
+    };
+    let mut residual = 0.0f64;
+    for (&v, &s) in verts.iter().zip(sheet) {
+        let q = s - q0;
+        let goal = c + ru * q.x + rv * q.y;
+        residual = residual.max((goal - positions[v]).length_squared());
+        positions[v] = goal;
+    }
+    residual.sqrt()
+}
+
 /// The orthonormal pair nearest to the columns (u, v): the polar factor A (AᵀA)^(-1/2), in closed form for 2x2.
 fn closest_orthonormal_pair(u: DVec3, v: DVec3) -> Option<[DVec3; 2]> {
     let (a, b, d) = (u.dot(u), u.dot(v), v.dot(v));
@@ -227,6 +256,9 @@ fn closest_orthonormal_pair(u: DVec3, v: DVec3) -> Option<[DVec3; 2]> {
 
 /// Pulls a hinge's four vertices toward the rigid placement of their remembered shape, by its stiffness.
 fn match_hinge(positions: &mut [DVec3], fixed: &[bool], hinge: &mut Hinge, held: f64) {
+    if !hinge.verts.iter().any(|&v| fixed[v]) {
+        return match_free_hinge(positions, hinge);
+    }
     let mass = |v: usize| if fixed[v] { held } else { 1.0 };
     let (mut total, mut c, mut r0) = (0.0, DVec3::ZERO, DVec3::ZERO);
     for (k, &v) in hinge.verts.iter().enumerate() {
@@ -249,6 +281,23 @@ fn match_hinge(positions: &mut [DVec3], fixed: &[bool], hinge: &mut Hinge, held:
             let goal = c + r * (hinge.rest[k] - r0);
             positions[v] += (goal - positions[v]) * hinge.stiffness;
         }
+    }
+}
+
+/// [`match_hinge`] with no held vertex: the remembered shape is centred, so sum (x - c) q^T = sum x q^T.
+fn match_free_hinge(positions: &mut [DVec3], hinge: &mut Hinge) {
+    let x = hinge.verts.map(|v| positions[v]);
+    let c = (x[0] + x[1] + x[2] + x[3]) * 0.25;
+    let mut a = DMat3::ZERO;
+    for (xk, q) in x.iter().zip(&hinge.rest) {
+        a.x_axis += *xk * q.x;
+        a.y_axis += *xk * q.y;
+        a.z_axis += *xk * q.z;
+    }
+    hinge.rotation = extract_rotation(&a, hinge.rotation, HINGE_ROTATION_ITERATIONS);
+    let r = DMat3::from_quat(hinge.rotation);
+    for ((&v, xk), q) in hinge.verts.iter().zip(&x).zip(&hinge.rest) {
+        positions[v] = *xk + (c + r * *q - *xk) * hinge.stiffness;
     }
 }
 
