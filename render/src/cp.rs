@@ -1,1 +1,0 @@
-//! Crease-pattern images (tiny-skia PNG, SVG).
