@@ -109,7 +109,9 @@ pub fn to_fold(doc: &Document) -> Value {
         .map(|(s, step)| {
             let then = &doc.model_after_step(s).mesh;
             let positions = positions_in(mesh, then);
-            let folds = edge_folds(mesh, &positions, &stacks_in(mesh, then), Some(s));
+            let frame_stacks = stacks_in(mesh, then);
+            let folds = edge_folds(mesh, &positions, &frame_stacks, Some(s));
+            let orders = crate::layers::face_orders(mesh, &positions, &frame_stacks);
             json!({
                 "frame_title": step.title,
                 "frame_classes": ["foldedForm"],
@@ -119,6 +121,7 @@ pub fn to_fold(doc: &Document) -> Value {
                 "vertices_coords": positions.iter().map(|p| [p.x, p.y, p.z]).collect::<Vec<_>>(),
                 "edges_assignment": folds.iter().map(|f| f.assignment.to_string()).collect::<Vec<_>>(),
                 "edges_foldAngle": folds.iter().map(|f| f.angle_deg).collect::<Vec<_>>(),
+                "faceOrders": orders,
             })
         })
         .collect();

@@ -33,6 +33,7 @@ pub mod fold;
 pub mod fold_file;
 pub mod geom;
 pub mod ids;
+pub mod layers;
 pub mod mesh;
 pub mod model;
 pub mod op;

@@ -303,3 +303,24 @@ fn a_stroke_over_a_standing_flap_cuts_it_too() {
     }
     mesh.validate().expect("valid");
 }
+
+#[test]
+fn fold_frames_order_the_layers_they_stack() {
+    let doc = square_with(&[crease([0.0, 0.5], [1.0, 0.5]), fold([0.5, 0.9], 180.0)]);
+    let fold = kamiori_core::fold_file::to_fold(&doc);
+    let orders = fold["file_frames"][1]["faceOrders"].as_array().expect("orders").clone();
+    assert_eq!(orders.len(), 2, "{orders:?}");
+    // The flap lies on the base's front (normal) side, and the base on the flap's normal side too (it faces down).
+    for o in &orders {
+        assert_eq!(o[2], 1, "{orders:?}");
+    }
+    let letter = replay(
+        &std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../assets/scripts/letter-fold.json"))
+            .expect("sample"),
+    );
+    let fold = kamiori_core::fold_file::to_fold(&letter);
+    let last = &fold["file_frames"][2]["faceOrders"];
+    assert_eq!(last.as_array().map(Vec::len), Some(6), "three layers, every pair both ways: {last}");
+    let flat = kamiori_core::fold_file::to_fold(&square_with(&[crease([0.0, 0.5], [1.0, 0.5])]));
+    assert_eq!(flat["file_frames"][0]["faceOrders"].as_array().map(Vec::len), Some(0), "side by side is not stacked");
+}
