@@ -140,6 +140,15 @@ impl AppState {
         self.touch();
     }
 
+    /// Follows a document played elsewhere (the demo): shown as it is, the view kept, no history of our own.
+    pub fn follow_document(&mut self, doc: &Document) {
+        self.doc = doc.clone();
+        self.history.clear();
+        self.redo.clear();
+        self.preview = Preview::default();
+        self.touch();
+    }
+
     /// Frames the sheet in a named view.
     pub fn frame(&mut self, named: NamedView) {
         let (min, max) = sheet_box(&self.doc);
@@ -247,7 +256,7 @@ impl AppState {
 
     fn run(&mut self, command: ToolCommand) {
         match command {
-            ToolCommand::Preview(p) => self.preview = p,
+            ToolCommand::Preview(p) => self.preview = *p,
             ToolCommand::Commit { ops, title, kind } => {
                 self.commit(ops, &title, kind);
             }

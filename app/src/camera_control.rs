@@ -28,6 +28,7 @@ pub struct ViewCamera {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum NamedView {
     Top,
+    /// From below: the back of the paper.
     Bottom,
     Iso,
 }

@@ -10,14 +10,21 @@ mod camera_control;
 mod cli;
 mod cmd_cp;
 mod cmd_render;
+mod demo;
 mod input;
+mod platform;
 #[cfg(test)]
 mod scripted_tests;
 mod tools;
+mod ui;
 mod view;
+mod window;
+
+use std::path::{Path, PathBuf};
 
 use clap::Parser;
 use cli::{Cli, Command, Failure};
+use kamiori_core::{Document, PaperSpec, Script};
 
 fn main() {
     let args = Cli::parse();
@@ -25,8 +32,13 @@ fn main() {
         Some(Command::Fold { script, output }) => cli::run_fold(script, output),
         Some(Command::Cp(a)) => cmd_cp::run(a),
         Some(Command::Render(a)) => cmd_render::run(a),
-        Some(Command::Open { file }) => cli::load_document(file).and_then(|_| app_missing()),
-        None => app_missing(),
+        Some(Command::Open { file }) => cli::load_document(file).and_then(|doc| run_window(window::Launch::Document(doc))),
+        None => match &args.demo {
+            Some(script) => demo_launch(script, args.screenshot.clone()).and_then(run_window),
+            None => Document::new(PaperSpec::default())
+                .map_err(|e| Failure::Internal(e.to_string()))
+                .and_then(|doc| run_window(window::Launch::Document(doc))),
+        },
     };
     if let Err(failure) = result {
         eprintln!("kamiori: {}", failure.message());
@@ -34,6 +46,15 @@ fn main() {
     }
 }
 
-fn app_missing() -> Result<(), Failure> {
-    Err(Failure::Internal("the window app is not built yet".into()))
+fn run_window(launch: window::Launch) -> Result<(), Failure> {
+    window::run(launch).map_err(Failure::Internal)
+}
+
+/// `--demo SCRIPT`: the script must parse and its paper must make a sheet before any window opens.
+fn demo_launch(script: &Path, screenshot: Option<PathBuf>) -> Result<window::Launch, Failure> {
+    let bad = |e: String| Failure::BadInput(format!("{}: {e}", script.display()));
+    let text = platform::read_text(script).map_err(Failure::BadInput)?;
+    let parsed = Script::parse(&text).map_err(|e| bad(e.to_string()))?;
+    let player = demo::DemoPlayer::new(parsed).map_err(bad)?;
+    Ok(window::Launch::Demo { player: Box::new(player), screenshot })
 }

@@ -84,6 +84,7 @@ pub fn ray_plane(origin: DVec3, dir: DVec3, point: DVec3, normal: DVec3) -> Opti
     (t >= 0.0).then(|| origin + dir * t)
 }
 
+#[cfg(test)]
 /// A straight-down orthographic view: `px_per_unit` pixels per world unit, world (0, 0) at `origin_px`, y up in
 /// the world and down on the screen. The default top view of DESIGN.md section 2, for tests and as a fallback.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -93,8 +94,10 @@ pub struct TopView {
 }
 
 /// Height above the table that top-view rays start from (world units).
+#[cfg(test)]
 const TOP_VIEW_EYE_HEIGHT: f64 = 100.0;
 
+#[cfg(test)]
 impl ScreenView for TopView {
     fn project(&self, world: DVec3) -> DVec2 {
         DVec2::new(self.origin_px.x + world.x * self.px_per_unit, self.origin_px.y - world.y * self.px_per_unit)

@@ -5,4 +5,6 @@ pub mod gesture;
 pub mod pointer;
 
 pub use gesture::{CameraGesture, CameraMove, Gesture, GestureRecognizer, PinGesture, ToolGesture, ToolPhase};
-pub use pointer::{Button, CanvasInput, Phase, PointerEvent, PointerId, PointerKind, PointerTranslator};
+#[cfg(test)]
+pub use pointer::{Button, Phase, PointerEvent};
+pub use pointer::{CanvasInput, PointerId, PointerKind, PointerTranslator};

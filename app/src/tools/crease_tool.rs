@@ -39,7 +39,7 @@ impl CreaseTool {
                 let start = snap_start(mesh, cx.view, g.pos_px, hit.world);
                 let next = CreaseTool::Drawing { pointer: g.pointer, start, end: start };
                 let preview = preview(cx, &start, &start);
-                (next, vec![ToolCommand::Preview(preview)])
+                (next, vec![ToolCommand::Preview(Box::new(preview))])
             }
             (CreaseTool::Drawing { pointer, start, end }, ToolPhase::Move) if pointer == g.pointer => {
                 let mesh = &cx.model.mesh;
@@ -47,13 +47,13 @@ impl CreaseTool {
                     .map(|h| snap_end(mesh, cx.view, &start, g.pos_px, h.world))
                     .unwrap_or(end);
                 let preview = preview(cx, &start, &end);
-                (CreaseTool::Drawing { pointer, start, end }, vec![ToolCommand::Preview(preview)])
+                (CreaseTool::Drawing { pointer, start, end }, vec![ToolCommand::Preview(Box::new(preview))])
             }
             (CreaseTool::Drawing { pointer, start, end }, ToolPhase::End { .. }) if pointer == g.pointer => {
                 (CreaseTool::Idle, finish(cx, &start, &end))
             }
             (CreaseTool::Drawing { .. }, ToolPhase::Cancel) => {
-                (CreaseTool::Idle, vec![ToolCommand::Preview(Preview::default())])
+                (CreaseTool::Idle, vec![ToolCommand::Preview(Box::default())])
             }
             (state, _) => (state, Vec::new()),
         }
@@ -62,7 +62,7 @@ impl CreaseTool {
 
 /// The lift: the crease the preview showed, or a word on why there is none.
 fn finish(cx: &ToolContext, start: &Snapped, end: &Snapped) -> Vec<ToolCommand> {
-    let mut out = vec![ToolCommand::Preview(Preview::default())];
+    let mut out = vec![ToolCommand::Preview(Box::default())];
     let length_px = (cx.view.project(end.world) - cx.view.project(start.world)).length();
     if length_px < MIN_STROKE_PX {
         return out;

@@ -121,7 +121,7 @@ fn press(before: Option<Grip>, g: &ToolGesture, cx: &ToolContext) -> (FoldTool, 
         (None, Some(sel)) if axis_tap.is_some() => grip_preview(sel, 0.0, cx),
         _ => Preview::default(),
     };
-    commands.push(ToolCommand::Preview(preview));
+    commands.push(ToolCommand::Preview(Box::new(preview)));
     (FoldTool::Pressed { pointer: g.pointer, start_px: g.pos_px, grip, axis_tap, before }, commands)
 }
 
@@ -153,20 +153,23 @@ fn lift_without_turning(
         return match make_grip(cx, sel.at, Some(line)) {
             Ok(grip) => {
                 let preview = grip_preview(&grip, 0.0, cx);
-                (FoldTool::Selected(grip), vec![ToolCommand::Preview(preview)])
+                (FoldTool::Selected(grip), vec![ToolCommand::Preview(Box::new(preview))])
             }
             Err(message) => {
                 let preview = grip_preview(sel, 0.0, cx);
-                (FoldTool::Selected(sel.clone()), vec![ToolCommand::Message(message), ToolCommand::Preview(preview)])
+                (
+                    FoldTool::Selected(sel.clone()),
+                    vec![ToolCommand::Message(message), ToolCommand::Preview(Box::new(preview))],
+                )
             }
         };
     }
     match grip {
         Some(grip) => {
             let preview = grip_preview(&grip, 0.0, cx);
-            (FoldTool::Selected(grip), vec![ToolCommand::Preview(preview)])
+            (FoldTool::Selected(grip), vec![ToolCommand::Preview(Box::new(preview))])
         }
-        None => (FoldTool::Idle, vec![ToolCommand::Preview(Preview::default())]),
+        None => (FoldTool::Idle, vec![ToolCommand::Preview(Box::default())]),
     }
 }
 
@@ -175,10 +178,13 @@ fn finish(grip: Grip, angle_rad: f64, cx: &ToolContext) -> (FoldTool, Vec<ToolCo
     let angle_deg = snap_angle_deg(angle_rad.to_degrees());
     if angle_deg.abs() < MIN_FOLD_DEG {
         let preview = grip_preview(&grip, 0.0, cx);
-        return (FoldTool::Selected(grip), vec![ToolCommand::Preview(preview)]);
+        return (FoldTool::Selected(grip), vec![ToolCommand::Preview(Box::new(preview))]);
     }
     if let Some(message) = blocked_by_pin(&grip, cx) {
-        return (FoldTool::Idle, vec![ToolCommand::Preview(Preview::default()), ToolCommand::Message(message)]);
+        return (
+            FoldTool::Idle,
+            vec![ToolCommand::Preview(Box::default()), ToolCommand::Message(message)],
+        );
     }
     let op = Op::Fold {
         at: xy(grip.plan.touched.world),
@@ -188,16 +194,16 @@ fn finish(grip: Grip, angle_rad: f64, cx: &ToolContext) -> (FoldTool, Vec<ToolCo
         unfold: false,
     };
     let commit = ToolCommand::Commit { ops: vec![op], title: fold_title(angle_deg), kind: CommitKind::Fold };
-    (FoldTool::Idle, vec![ToolCommand::Preview(Preview::default()), commit])
+    (FoldTool::Idle, vec![ToolCommand::Preview(Box::default()), commit])
 }
 
 fn restore(before: Option<Grip>, cx: &ToolContext) -> (FoldTool, Vec<ToolCommand>) {
     match before {
         Some(sel) => {
             let preview = grip_preview(&sel, 0.0, cx);
-            (FoldTool::Selected(sel), vec![ToolCommand::Preview(preview)])
+            (FoldTool::Selected(sel), vec![ToolCommand::Preview(Box::new(preview))])
         }
-        None => (FoldTool::Idle, vec![ToolCommand::Preview(Preview::default())]),
+        None => (FoldTool::Idle, vec![ToolCommand::Preview(Box::default())]),
     }
 }
 
@@ -252,7 +258,7 @@ fn rotating_commands(grip: &Grip, angle_rad: f64, cx: &ToolContext) -> Vec<ToolC
         }
         None => snap_angle_deg(angle_rad.to_degrees()).to_radians(),
     };
-    commands.push(ToolCommand::Preview(grip_preview(grip, angle, cx)));
+    commands.push(ToolCommand::Preview(Box::new(grip_preview(grip, angle, cx))));
     commands
 }
 

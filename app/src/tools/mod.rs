@@ -88,7 +88,7 @@ pub enum CommitKind {
 #[derive(Clone, Debug)]
 pub enum ToolCommand {
     /// Show this preview (replacing the previous one).
-    Preview(Preview),
+    Preview(Box<Preview>),
     /// Apply these ops as one undo step.
     Commit { ops: Vec<Op>, title: String, kind: CommitKind },
     /// Tell the user something (why a fold cannot be made, ...).

@@ -46,10 +46,6 @@ impl Snapped {
     pub fn free(world: DVec3) -> Self {
         Self { world, kind: SnapKind::Free, vertex: None }
     }
-    /// World (x, y): what a crease op takes.
-    pub fn xy(&self) -> DVec2 {
-        self.world.truncate()
-    }
 }
 
 /// Snaps a stroke's start (or any lone point): vertices, midpoints, divisions, points on edges.

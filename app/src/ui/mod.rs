@@ -1,0 +1,288 @@
+//! The egui side of the app: the panels ([`panels`]), the file and new-sheet windows, and the commands they emit,
+//! applied to the app state once per frame ([`apply`]). Files are named in a path field (no file dialog crate;
+//! it works the same everywhere).
+
+pub mod panels;
+
+use std::path::{Path, PathBuf};
+
+use egui::{Button, RichText, Vec2};
+use kamiori_core::crease_pattern::CreasePattern;
+use kamiori_core::{Color, Document, Layers, Op, PaperShape, PaperSize, PaperSpec, SolverMode, TurnAxis, fold_file};
+use kamiori_render::cp::{CpOptions, render_png, render_svg};
+
+use crate::app_state::AppState;
+use crate::camera_control::NamedView;
+use crate::platform;
+use crate::tools::ToolKind;
+use panels::TARGET_PT;
+
+/// What the user asked for this frame.
+#[derive(Clone, Debug, PartialEq)]
+pub enum UiCommand {
+    SetTool(ToolKind),
+    SetLayers(Layers),
+    PinsStay(bool),
+    Undo,
+    Redo,
+    LookDown,
+    Frame(NamedView),
+    TurnOver,
+    Rotate(f64),
+    Solver(SolverMode),
+    ShowStep(Option<usize>),
+    RenameStep(usize, String),
+    NewSheet(PaperSpec),
+    File(FileAction, PathBuf),
+    DismissMessage,
+}
+
+/// The file windows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FileAction {
+    Open,
+    SaveScript,
+    SaveFold,
+    ExportCp,
+    ExportPicture,
+}
+
+impl FileAction {
+    fn title(self) -> &'static str {
+        match self {
+            FileAction::Open => "Open a fold script or FOLD file",
+            FileAction::SaveScript => "Save the fold script (.json)",
+            FileAction::SaveFold => "Save as FOLD (.fold)",
+            FileAction::ExportCp => "Export the crease pattern (.png or .svg)",
+            FileAction::ExportPicture => "Export a picture of the model (.png)",
+        }
+    }
+    fn default_name(self) -> &'static str {
+        match self {
+            FileAction::Open | FileAction::SaveScript => "kamiori.json",
+            FileAction::SaveFold => "kamiori.fold",
+            FileAction::ExportCp => "kamiori-cp.svg",
+            FileAction::ExportPicture => "kamiori.png",
+        }
+    }
+}
+
+/// The panels' own state (what is being edited or asked), apart from the document.
+#[derive(Clone, Debug)]
+pub struct UiState {
+    pub file: Option<FileAction>,
+    pub path_text: String,
+    pub new_sheet_open: bool,
+    pub new_rect: bool,
+    pub new_width: f64,
+    pub new_height: f64,
+    pub new_front: [u8; 3],
+    pub new_back: [u8; 3],
+    pub editing: Option<usize>,
+    pub edit_text: String,
+}
+
+impl Default for UiState {
+    fn default() -> Self {
+        let paper = PaperSpec::default();
+        Self {
+            file: None,
+            path_text: String::new(),
+            new_sheet_open: false,
+            new_rect: false,
+            new_width: 1.0,
+            new_height: 1.5,
+            new_front: paper.front.0,
+            new_back: paper.back.0,
+            editing: None,
+            edit_text: String::new(),
+        }
+    }
+}
+
+/// Lays out the panels and windows; returns the commands and the canvas rectangle left free (points).
+pub fn build(
+    ui: &mut egui::Ui,
+    app: &AppState,
+    st: &mut UiState,
+    caption: Option<&str>,
+) -> (Vec<UiCommand>, egui::Rect) {
+    let mut out = Vec::new();
+    egui::Panel::left("tools").resizable(false).exact_size(panels::PANEL_WIDTH_PT).show(ui, |ui| {
+        egui::ScrollArea::vertical().show(ui, |ui| panels::tools_panel(ui, app, &mut out));
+    });
+    egui::Panel::right("steps").resizable(false).exact_size(panels::PANEL_WIDTH_PT).show(ui, |ui| {
+        panels::steps_panel(ui, app, st, &mut out);
+    });
+    let free = ui.available_rect_before_wrap();
+    let ctx = ui.ctx().clone();
+    if let Some(text) = caption {
+        egui::Area::new(egui::Id::unique("kamiori caption")).fixed_pos(free.left_top() + Vec2::new(12.0, 10.0)).show(
+            &ctx,
+            |ui| {
+                ui.add(egui::Label::new(RichText::new(text).size(20.0).color(egui::Color32::WHITE)).extend());
+            },
+        );
+    }
+    if let Some(step) = app.viewing_step {
+        let text = format!("Step {} of {}", step + 1, app.doc().steps().len());
+        egui::Area::new(egui::Id::unique("kamiori viewing")).fixed_pos(free.left_top() + Vec2::new(12.0, 10.0)).show(
+            &ctx,
+            |ui| {
+                ui.add(egui::Label::new(RichText::new(text).size(20.0).color(egui::Color32::WHITE)).extend());
+            },
+        );
+    }
+    file_window(&ctx, st, &mut out);
+    new_sheet_window(&ctx, st, &mut out);
+    if let Some(m) = &app.message {
+        panels::message_bar(&ctx, &m.text, &mut out);
+    }
+    (out, free)
+}
+
+fn file_window(ctx: &egui::Context, st: &mut UiState, out: &mut Vec<UiCommand>) {
+    let Some(action) = st.file else { return };
+    if st.path_text.is_empty() {
+        st.path_text = action.default_name().to_string();
+    }
+    let mut open = true;
+    let mut done = false;
+    egui::Window::new(action.title()).collapsible(false).resizable(false).open(&mut open).show(ctx, |ui| {
+        ui.label("Path:");
+        let edit = ui.add(
+            egui::TextEdit::singleline(&mut st.path_text).desired_width(360.0).min_size(Vec2::new(360.0, TARGET_PT)),
+        );
+        let enter = edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+        ui.horizontal(|ui| {
+            if ui.add(Button::new(RichText::new("OK").size(16.0)).min_size(Vec2::new(100.0, TARGET_PT))).clicked()
+                || enter
+            {
+                out.push(UiCommand::File(action, PathBuf::from(st.path_text.trim())));
+                done = true;
+            }
+            if ui.add(Button::new(RichText::new("Cancel").size(16.0)).min_size(Vec2::new(100.0, TARGET_PT))).clicked() {
+                done = true;
+            }
+        });
+    });
+    if done || !open {
+        st.file = None;
+        st.path_text.clear();
+    }
+}
+
+fn new_sheet_window(ctx: &egui::Context, st: &mut UiState, out: &mut Vec<UiCommand>) {
+    if !st.new_sheet_open {
+        return;
+    }
+    let mut open = true;
+    let mut done = false;
+    egui::Window::new("New sheet").collapsible(false).resizable(false).open(&mut open).show(ctx, |ui| {
+        ui.horizontal(|ui| {
+            if ui.add(Button::selectable(!st.new_rect, "Square").min_size(Vec2::new(110.0, TARGET_PT))).clicked() {
+                st.new_rect = false;
+            }
+            if ui.add(Button::selectable(st.new_rect, "Rectangle").min_size(Vec2::new(110.0, TARGET_PT))).clicked() {
+                st.new_rect = true;
+            }
+        });
+        if st.new_rect {
+            ui.horizontal(|ui| {
+                ui.label("Width");
+                ui.add(egui::DragValue::new(&mut st.new_width).range(0.1..=10.0).speed(0.01));
+                ui.label("Height");
+                ui.add(egui::DragValue::new(&mut st.new_height).range(0.1..=10.0).speed(0.01));
+            });
+        }
+        ui.horizontal(|ui| {
+            ui.label("Front");
+            ui.color_edit_button_srgb(&mut st.new_front);
+            ui.label("Back");
+            ui.color_edit_button_srgb(&mut st.new_back);
+        });
+        if ui
+            .add(Button::new(RichText::new("Start folding").size(16.0)).min_size(Vec2::new(220.0, TARGET_PT)))
+            .clicked()
+        {
+            let (shape, size) = if st.new_rect {
+                (PaperShape::Rect, Some(PaperSize::Dims([st.new_width, st.new_height])))
+            } else {
+                (PaperShape::Square, None)
+            };
+            let paper = PaperSpec { shape, size, points: None, front: Color(st.new_front), back: Color(st.new_back) };
+            out.push(UiCommand::NewSheet(paper));
+            done = true;
+        }
+    });
+    if done || !open {
+        st.new_sheet_open = false;
+    }
+}
+
+/// Applies a command. A picture export needs the GPU: its path is handed back for the window to draw.
+pub fn apply(app: &mut AppState, command: UiCommand) -> Option<PathBuf> {
+    match command {
+        UiCommand::SetTool(kind) => app.settings.active = kind,
+        UiCommand::SetLayers(layers) => app.settings.layers = layers,
+        UiCommand::PinsStay(on) => app.settings.pins_stay = on,
+        UiCommand::Undo => app.undo(),
+        UiCommand::Redo => app.redo(),
+        UiCommand::LookDown => {
+            app.view.look_down();
+            app.revision += 1;
+        }
+        UiCommand::Frame(named) => app.frame(named),
+        UiCommand::TurnOver => app.button_op(Op::TurnOver { axis: TurnAxis::Vertical }, "Turn over"),
+        UiCommand::Rotate(degrees) => app.button_op(Op::RotateModel { degrees }, "Rotate"),
+        UiCommand::Solver(mode) => app.set_solver(mode),
+        UiCommand::ShowStep(step) => {
+            app.viewing_step = step;
+            app.revision += 1;
+        }
+        UiCommand::RenameStep(i, title) => app.rename_step(i, &title),
+        UiCommand::NewSheet(paper) => match Document::new(paper) {
+            Ok(doc) => app.replace_document(doc),
+            Err(e) => app.say(format!("That sheet cannot be made: {e}")),
+        },
+        UiCommand::File(FileAction::ExportPicture, path) => return Some(path),
+        UiCommand::File(action, path) => {
+            let result = file_action(app, action, &path);
+            match result {
+                Ok(done) => app.say(done),
+                Err(e) => app.say(e),
+            }
+        }
+        UiCommand::DismissMessage => app.message = None,
+    }
+    None
+}
+
+fn file_action(app: &mut AppState, action: FileAction, path: &Path) -> Result<String, String> {
+    match action {
+        FileAction::Open => {
+            let text = platform::read_text(path)?;
+            let doc = fold_file::read_document(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+            app.replace_document(doc);
+            Ok(format!("Opened {}.", path.display()))
+        }
+        FileAction::SaveScript => {
+            platform::write_bytes(path, app.doc().script().to_json().as_bytes())?;
+            Ok(format!("Saved {}.", path.display()))
+        }
+        FileAction::SaveFold => {
+            let json = serde_json::to_string_pretty(&fold_file::to_fold(app.doc())).map_err(|e| e.to_string())?;
+            platform::write_bytes(path, json.as_bytes())?;
+            Ok(format!("Saved {}.", path.display()))
+        }
+        FileAction::ExportCp => {
+            let cp = CreasePattern::from_mesh(&app.doc().model().mesh);
+            let opts = CpOptions::default();
+            let svg = path.extension().and_then(|e| e.to_str()).is_some_and(|e| e.eq_ignore_ascii_case("svg"));
+            let bytes = if svg { render_svg(&cp, &opts).map(String::into_bytes) } else { render_png(&cp, &opts) };
+            platform::write_bytes(path, &bytes.map_err(|e| e.to_string())?)?;
+            Ok(format!("Exported the crease pattern to {}.", path.display()))
+        }
+        FileAction::ExportPicture => Err("pictures are drawn by the window".into()),
+    }
+}

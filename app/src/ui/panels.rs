@@ -1,0 +1,196 @@
+//! The egui panels around the canvas. They read the app state and emit [`UiCommand`]s, applied once per frame
+//! (egui's model): the panels never change the document themselves.
+
+use egui::{Button, Color32, RichText, Ui, Vec2};
+use kamiori_core::{Layers, SolverMode};
+
+use super::{FileAction, UiCommand, UiState};
+use crate::app_state::AppState;
+use crate::camera_control::NamedView;
+use crate::tools::ToolKind;
+
+/// Every button is at least this big, in points: a finger's target.
+pub const TARGET_PT: f32 = 44.0;
+/// Width of the side panels, in points.
+pub const PANEL_WIDTH_PT: f32 = 196.0;
+
+fn big(ui: &mut Ui, label: &str, selected: bool) -> bool {
+    let button = Button::selectable(selected, RichText::new(label).size(17.0))
+        .min_size(Vec2::new(ui.available_width(), TARGET_PT));
+    ui.add(button).clicked()
+}
+
+fn pair(ui: &mut Ui, a: (&str, bool), b: (&str, bool)) -> (bool, bool) {
+    let w = (ui.available_width() - ui.spacing().item_spacing.x) / 2.0;
+    let mut out = (false, false);
+    ui.horizontal(|ui| {
+        out.0 =
+            ui.add(Button::selectable(a.1, RichText::new(a.0).size(16.0)).min_size(Vec2::new(w, TARGET_PT))).clicked();
+        out.1 =
+            ui.add(Button::selectable(b.1, RichText::new(b.0).size(16.0)).min_size(Vec2::new(w, TARGET_PT))).clicked();
+    });
+    out
+}
+
+/// The left panel: tools, layers, pins, undo, the view and the model's turns, the solver.
+pub fn tools_panel(ui: &mut Ui, app: &AppState, out: &mut Vec<UiCommand>) {
+    ui.add_space(6.0);
+    ui.heading("Kamiori");
+    ui.separator();
+    ui.label("Tool (finger, mouse)");
+    for kind in [ToolKind::Fold, ToolKind::Crease, ToolKind::Pin] {
+        if big(ui, kind.label(), app.settings.active == kind) {
+            out.push(UiCommand::SetTool(kind));
+        }
+    }
+    ui.label(RichText::new("A pen always creases.").small());
+    ui.separator();
+    ui.label("Layers");
+    let l = app.settings.layers;
+    let (top, all) = pair(ui, ("Top", l == Layers::Top), ("All", l == Layers::All));
+    if top {
+        out.push(UiCommand::SetLayers(Layers::Top));
+    }
+    if all {
+        out.push(UiCommand::SetLayers(Layers::All));
+    }
+    if big(ui, "Pins stay", app.settings.pins_stay) {
+        out.push(UiCommand::PinsStay(!app.settings.pins_stay));
+    }
+    ui.separator();
+    let w = (ui.available_width() - ui.spacing().item_spacing.x) / 2.0;
+    ui.horizontal(|ui| {
+        if ui
+            .add_enabled(
+                app.can_undo(),
+                Button::new(RichText::new("Undo").size(16.0)).min_size(Vec2::new(w, TARGET_PT)),
+            )
+            .clicked()
+        {
+            out.push(UiCommand::Undo);
+        }
+        if ui
+            .add_enabled(
+                app.can_redo(),
+                Button::new(RichText::new("Redo").size(16.0)).min_size(Vec2::new(w, TARGET_PT)),
+            )
+            .clicked()
+        {
+            out.push(UiCommand::Redo);
+        }
+    });
+    ui.separator();
+    ui.label("View");
+    let (top, iso) = pair(ui, ("Top", false), ("3D", false));
+    if top {
+        out.push(UiCommand::LookDown);
+    }
+    if iso {
+        out.push(UiCommand::Frame(NamedView::Iso));
+    }
+    if big(ui, "From below", false) {
+        out.push(UiCommand::Frame(NamedView::Bottom));
+    }
+    if big(ui, "Reset view", false) {
+        out.push(UiCommand::Frame(NamedView::Top));
+    }
+    ui.label("Model");
+    if big(ui, "Turn over", false) {
+        out.push(UiCommand::TurnOver);
+    }
+    let (left, right) = pair(ui, ("Left 90°", false), ("Right 90°", false));
+    if left {
+        out.push(UiCommand::Rotate(90.0));
+    }
+    if right {
+        out.push(UiCommand::Rotate(-90.0));
+    }
+    ui.separator();
+    ui.label("Solver");
+    let s = app.doc().solver();
+    let (d, f) = pair(ui, ("Default", s == SolverMode::Default), ("2006", s == SolverMode::Furuta2006));
+    if d {
+        out.push(UiCommand::Solver(SolverMode::Default));
+    }
+    if f {
+        out.push(UiCommand::Solver(SolverMode::Furuta2006));
+    }
+}
+
+/// The right panel: files, and the list of steps (tap to see the model then; titles editable).
+pub fn steps_panel(ui: &mut Ui, app: &AppState, st: &mut UiState, out: &mut Vec<UiCommand>) {
+    ui.add_space(6.0);
+    let (new, open) = pair(ui, ("New", false), ("Open", false));
+    if new {
+        st.new_sheet_open = true;
+    }
+    if open {
+        st.file = Some(FileAction::Open);
+    }
+    let (save, fold) = pair(ui, ("Save", false), ("FOLD", false));
+    if save {
+        st.file = Some(FileAction::SaveScript);
+    }
+    if fold {
+        st.file = Some(FileAction::SaveFold);
+    }
+    let (cp, pic) = pair(ui, ("CP", false), ("Picture", false));
+    if cp {
+        st.file = Some(FileAction::ExportCp);
+    }
+    if pic {
+        st.file = Some(FileAction::ExportPicture);
+    }
+    ui.separator();
+    ui.heading("Steps");
+    if big(ui, "Now", app.viewing_step.is_none()) {
+        out.push(UiCommand::ShowStep(None));
+    }
+    egui::ScrollArea::vertical().show(ui, |ui| {
+        for (i, step) in app.doc().steps().iter().enumerate() {
+            let viewing = app.viewing_step == Some(i);
+            if st.editing == Some(i) {
+                let edit = ui.add(
+                    egui::TextEdit::singleline(&mut st.edit_text).min_size(Vec2::new(ui.available_width(), TARGET_PT)),
+                );
+                if edit.lost_focus() {
+                    out.push(UiCommand::RenameStep(i, st.edit_text.clone()));
+                    st.editing = None;
+                }
+                continue;
+            }
+            let label = format!("{}. {}", i + 1, step.title);
+            let response = ui.add(
+                Button::selectable(viewing, RichText::new(label).size(15.0))
+                    .min_size(Vec2::new(ui.available_width(), TARGET_PT)),
+            );
+            if response.clicked() {
+                if viewing {
+                    st.editing = Some(i);
+                    st.edit_text = step.title.clone();
+                } else {
+                    out.push(UiCommand::ShowStep(Some(i)));
+                }
+            }
+        }
+        if !app.doc().steps().is_empty() {
+            ui.label(RichText::new("Tap a step to see it; tap it again to rename it.").small());
+        }
+    });
+}
+
+/// The message line at the bottom of the canvas.
+pub fn message_bar(ctx: &egui::Context, text: &str, out: &mut Vec<UiCommand>) {
+    egui::Area::new(egui::Id::unique("kamiori message"))
+        .anchor(egui::Align2::CENTER_BOTTOM, Vec2::new(0.0, -16.0))
+        .show(ctx, |ui| {
+            egui::Frame::popup(ui.style()).fill(Color32::from_rgb(0x3a, 0x2a, 0x10)).show(ui, |ui| {
+                ui.horizontal(|ui| {
+                    ui.label(RichText::new(text).size(16.0).color(Color32::WHITE));
+                    if ui.add(Button::new("OK").min_size(Vec2::splat(TARGET_PT))).clicked() {
+                        out.push(UiCommand::DismissMessage);
+                    }
+                });
+            });
+        });
+}

@@ -1,0 +1,612 @@
+//! The window: winit events in, the canvas and the egui panels out, drawn with wgpu (the renderer's pass, then
+//! egui's over it). Touches that land on the canvas go to the app's own input pipeline and never to egui, so
+//! egui's gestures cannot swallow a second finger; touches and clicks on the panels go to egui.
+
+use std::collections::HashMap;
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Instant;
+
+use glam::DVec2;
+use kamiori_core::Document;
+use kamiori_render::gpu::{Overlays, RgbaImage, Scene, save_png};
+use winit::application::ApplicationHandler;
+use winit::event::{ElementState, TouchPhase, WindowEvent};
+use winit::event_loop::{ActiveEventLoop, EventLoop};
+use winit::window::{Window, WindowId};
+
+use crate::app_state::AppState;
+use crate::demo::DemoPlayer;
+use crate::input::PointerTranslator;
+use crate::platform::{self, Clock};
+use crate::ui::{self, UiState};
+
+/// The window's first size, in logical pixels.
+const WINDOW_SIZE: [f64; 2] = [1200.0, 760.0];
+/// After a demo ends, the screenshot waits this long (seconds) so the last frame shows the final state.
+const SCREENSHOT_HOLD_S: f64 = 0.3;
+/// Pictures exported from the app are this large.
+const PICTURE_SIZE: [u32; 2] = [1024, 1024];
+
+/// What the window starts with.
+pub enum Launch {
+    Document(Document),
+    Demo { player: Box<DemoPlayer>, screenshot: Option<PathBuf> },
+}
+
+/// Opens the window and runs until it closes. A failure to open or draw comes back as its message.
+pub fn run(launch: Launch) -> Result<(), String> {
+    let app = platform::run_event_loop(|event_loop| WindowApp::new(event_loop, launch))?;
+    match app.failure {
+        Some(message) => Err(message),
+        None => Ok(()),
+    }
+}
+
+/// The GPU resources of the window.
+struct Gpu {
+    surface: wgpu::Surface<'static>,
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    config: wgpu::SurfaceConfiguration,
+    renderer: kamiori_render::gpu::Renderer,
+    egui_renderer: egui_wgpu::Renderer,
+    adapter_name: String,
+}
+
+struct Demo {
+    player: Box<DemoPlayer>,
+    screenshot: Option<PathBuf>,
+}
+
+/// Time spent per frame, averaged over a second and printed with `KAMIORI_FRAME_STATS=1`.
+#[derive(Default)]
+struct FrameStats {
+    since: Option<Instant>,
+    frames: u32,
+    input_s: f64,
+    scene_s: f64,
+    ui_s: f64,
+    render_s: f64,
+    faces: usize,
+}
+
+struct WindowApp {
+    instance: wgpu::Instance,
+    window: Option<Arc<Window>>,
+    gpu: Option<Gpu>,
+    egui_ctx: egui::Context,
+    egui_state: Option<egui_winit::State>,
+    state: AppState,
+    ui: UiState,
+    translator: PointerTranslator,
+    clock: Clock,
+    /// Touches down now, and whether each belongs to the canvas (else to egui).
+    touch_on_canvas: HashMap<u64, bool>,
+    /// Whether the mouse buttons held now were pressed on the canvas.
+    mouse_on_canvas: Option<bool>,
+    mouse_buttons: u32,
+    /// The canvas rectangle the panels leave free, in points.
+    free_pt: egui::Rect,
+    scene: Option<(u64, Scene)>,
+    demo: Option<Demo>,
+    failure: Option<String>,
+    stats: FrameStats,
+    show_stats: bool,
+    input_s: f64,
+}
+
+impl WindowApp {
+    fn new(event_loop: &EventLoop<()>, launch: Launch) -> Self {
+        let desc =
+            wgpu::InstanceDescriptor::new_with_display_handle_from_env(Box::new(event_loop.owned_display_handle()));
+        let instance = wgpu::Instance::new(desc);
+        let (doc, demo) = match launch {
+            Launch::Document(doc) => (doc, None),
+            Launch::Demo { player, screenshot } => (player.doc().clone(), Some(Demo { player, screenshot })),
+        };
+        let free = [DVec2::ZERO, DVec2::new(WINDOW_SIZE[0], WINDOW_SIZE[1])];
+        Self {
+            instance,
+            window: None,
+            gpu: None,
+            egui_ctx: egui::Context::default(),
+            egui_state: None,
+            state: AppState::new(doc, [WINDOW_SIZE[0] as u32, WINDOW_SIZE[1] as u32], free),
+            ui: UiState::default(),
+            translator: PointerTranslator::default(),
+            clock: Clock::start(),
+            touch_on_canvas: HashMap::new(),
+            mouse_on_canvas: None,
+            mouse_buttons: 0,
+            free_pt: egui::Rect::NOTHING,
+            scene: None,
+            demo,
+            failure: None,
+            stats: FrameStats::default(),
+            show_stats: std::env::var_os("KAMIORI_FRAME_STATS").is_some(),
+            input_s: 0.0,
+        }
+    }
+
+    fn open(&mut self, event_loop: &ActiveEventLoop) -> Result<(), String> {
+        let attributes = Window::default_attributes()
+            .with_title("Kamiori")
+            .with_inner_size(winit::dpi::LogicalSize::new(WINDOW_SIZE[0], WINDOW_SIZE[1]));
+        let window = Arc::new(event_loop.create_window(attributes).map_err(|e| format!("cannot open a window: {e}"))?);
+        let gpu = pollster::block_on(Gpu::new(&self.instance, window.clone()))?;
+        let max_texture = gpu.device.limits().max_texture_dimension_2d as usize;
+        self.egui_state = Some(egui_winit::State::new(
+            self.egui_ctx.clone(),
+            egui::ViewportId::ROOT,
+            &window,
+            Some(window.scale_factor() as f32),
+            None,
+            Some(max_texture),
+        ));
+        self.gpu = Some(gpu);
+        window.request_redraw();
+        self.window = Some(window);
+        Ok(())
+    }
+
+    /// Whether a point (physical pixels) lies on the canvas and not on an egui panel or window.
+    fn canvas_owns(&self, pos_px: DVec2) -> bool {
+        let ppp = self.egui_ctx.pixels_per_point();
+        let pos = egui::pos2((pos_px.x / f64::from(ppp)) as f32, (pos_px.y / f64::from(ppp)) as f32);
+        self.free_pt.contains(pos) && self.egui_ctx.layer_id_at(pos).is_none_or(|l| l.order == egui::Order::Background)
+    }
+
+    /// Sends an input event to the canvas or to egui.
+    fn route(&mut self, window: &Window, event: &WindowEvent) {
+        let now = self.clock.now_s();
+        let to_canvas = match event {
+            WindowEvent::Touch(t) => {
+                let pos = DVec2::new(t.location.x, t.location.y);
+                match t.phase {
+                    TouchPhase::Started => {
+                        let owns = self.canvas_owns(pos);
+                        self.touch_on_canvas.insert(t.id, owns);
+                        owns
+                    }
+                    TouchPhase::Moved => self.touch_on_canvas.get(&t.id).copied().unwrap_or(false),
+                    TouchPhase::Ended | TouchPhase::Cancelled => self.touch_on_canvas.remove(&t.id).unwrap_or(false),
+                }
+            }
+            WindowEvent::CursorMoved { .. } | WindowEvent::CursorLeft { .. } => {
+                // Both hear the cursor: egui for hover, the canvas for drags it owns.
+                self.feed_canvas(event, now);
+                false
+            }
+            WindowEvent::MouseInput { state, .. } => {
+                let owner = match self.mouse_on_canvas {
+                    Some(owner) => owner,
+                    None => {
+                        let pos = self.translator.mouse_pos_px();
+                        self.free_pt != egui::Rect::NOTHING && self.canvas_owns(pos)
+                    }
+                };
+                self.mouse_on_canvas = Some(owner);
+                match state {
+                    ElementState::Pressed => self.mouse_buttons += 1,
+                    ElementState::Released => self.mouse_buttons = self.mouse_buttons.saturating_sub(1),
+                }
+                if self.mouse_buttons == 0 {
+                    self.mouse_on_canvas = None;
+                }
+                owner
+            }
+            WindowEvent::MouseWheel { .. } => self.canvas_owns(self.translator.mouse_pos_px()),
+            _ => false,
+        };
+        if to_canvas {
+            self.feed_canvas(event, now);
+        } else if let Some(egui_state) = &mut self.egui_state {
+            let _ = egui_state.on_window_event(window, event);
+        }
+    }
+
+    fn feed_canvas(&mut self, event: &WindowEvent, now: f64) {
+        let start = Instant::now();
+        for input in self.translator.translate(event, now) {
+            self.state.handle(input);
+        }
+        self.input_s += start.elapsed().as_secs_f64();
+    }
+
+    /// One frame: the demo moves on, egui lays out and its commands apply, the scene is drawn, egui over it.
+    fn frame(&mut self, event_loop: &ActiveEventLoop) -> Result<(), String> {
+        let (Some(window), Some(egui_state)) = (self.window.clone(), self.egui_state.as_mut()) else { return Ok(()) };
+        let now = self.clock.now_s();
+        let ui_start = Instant::now();
+        if let Some(demo) = &mut self.demo {
+            let before = demo.player.progress();
+            demo.player.advance(now);
+            if demo.player.progress() != before {
+                self.state.follow_document(demo.player.doc());
+                if let Some(e) = demo.player.error() {
+                    self.state.say(format!("The demo stopped: {e}"));
+                }
+            }
+        }
+        let caption = self.demo.as_ref().and_then(|d| d.player.caption());
+        let raw = egui_state.take_egui_input(&window);
+        let mut commands = Vec::new();
+        let mut free = egui::Rect::NOTHING;
+        let (state, ui_state) = (&self.state, &mut self.ui);
+        let mut output = self.egui_ctx.run_ui(raw, |ui| {
+            let (c, f) = ui::build(ui, state, ui_state, caption.as_deref());
+            commands = c;
+            free = f;
+        });
+        egui_state.handle_platform_output(&window, output.platform_output);
+        let mut picture = None;
+        for c in commands {
+            picture = ui::apply(&mut self.state, c).or(picture);
+        }
+        self.free_pt = free;
+        let mut textures = std::mem::take(&mut output.textures_delta);
+        let Some(gpu) = &mut self.gpu else {
+            textures.clear();
+            return Ok(());
+        };
+        let size = [gpu.config.width, gpu.config.height];
+        let ppp = output.pixels_per_point;
+        let free_px = [
+            DVec2::new(f64::from(free.min.x * ppp), f64::from(free.min.y * ppp)),
+            DVec2::new(f64::from(free.max.x * ppp), f64::from(free.max.y * ppp)),
+        ];
+        self.state.resize(size, free_px);
+        let ui_s = ui_start.elapsed().as_secs_f64();
+
+        let scene_start = Instant::now();
+        let (scene, overlays) = match &self.demo {
+            Some(demo) => {
+                let model = demo.player.display_model(now);
+                let overlays = Overlays { axis: demo.player.axis(), ..Overlays::default() };
+                (Scene::from_model(&model, demo.player.doc().paper()), overlays)
+            }
+            None => {
+                let key = self.state.revision;
+                let scene = match self.scene.take() {
+                    Some((k, s)) if k == key => s,
+                    _ => Scene::from_model(self.state.display_model(), self.state.paper()),
+                };
+                (scene, self.state.overlays())
+            }
+        };
+        let scene_s = scene_start.elapsed().as_secs_f64();
+
+        let render_start = Instant::now();
+        let jobs = self.egui_ctx.tessellate(output.shapes, ppp);
+        for (id, deltas) in &textures.set {
+            for delta in deltas {
+                gpu.egui_renderer.update_texture(&gpu.device, &gpu.queue, *id, delta);
+            }
+        }
+        let screen = egui_wgpu::ScreenDescriptor { size_in_pixels: size, pixels_per_point: ppp };
+        gpu.renderer.pixels_per_point = ppp;
+        let camera = self.state.view.camera;
+        match gpu.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(frame) | wgpu::CurrentSurfaceTexture::Suboptimal(frame) => {
+                let view = frame.texture.create_view(&wgpu::TextureViewDescriptor::default());
+                gpu.draw(&view, size, &scene, &overlays, &camera, Some((&jobs, &screen)));
+                window.pre_present_notify();
+                gpu.queue.present(frame);
+            }
+            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
+                gpu.surface.configure(&gpu.device, &gpu.config)
+            }
+            _ => {}
+        }
+        let shot = self.demo.as_ref().and_then(|d| {
+            let due = d.player.done_at_s().is_some_and(|t| now >= t + SCREENSHOT_HOLD_S);
+            d.screenshot.clone().filter(|_| due)
+        });
+        let mut shot_result = Ok(());
+        if let Some(path) = shot {
+            shot_result = gpu
+                .capture(size, &scene, &overlays, &camera, Some((&jobs, &screen)))
+                .and_then(|image| save_png(&image, &path).map_err(|e| e.to_string()).map(|()| image))
+                .map(|image| {
+                    eprintln!(
+                        "kamiori: saved {} ({}x{}, {})",
+                        path.display(),
+                        image.width,
+                        image.height,
+                        gpu.adapter_name
+                    );
+                });
+            event_loop.exit();
+        }
+        if let Some(path) = picture {
+            let picture_scene = Scene::from_model(self.state.doc().model(), self.state.paper());
+            let mut cam = self.state.view;
+            cam.viewport_px = PICTURE_SIZE;
+            cam.free_px = [DVec2::ZERO, DVec2::new(f64::from(PICTURE_SIZE[0]), f64::from(PICTURE_SIZE[1]))];
+            let (min, max) = crate::app_state::sheet_box(self.state.doc());
+            cam.frame(crate::camera_control::NamedView::Top, min, max);
+            cam.camera.rotation = self.state.view.camera.rotation;
+            cam.camera.projection = self.state.view.camera.projection;
+            let result = gpu
+                .capture(PICTURE_SIZE, &picture_scene, &Overlays::default(), &cam.camera, None)
+                .and_then(|image| save_png(&image, &path).map_err(|e| e.to_string()));
+            match result {
+                Ok(()) => self.state.say(format!("Saved a picture to {}.", path.display())),
+                Err(e) => self.state.say(e),
+            }
+        }
+        for id in &textures.free {
+            gpu.egui_renderer.free_texture(id);
+        }
+        textures.clear();
+        shot_result?;
+        let render_s = render_start.elapsed().as_secs_f64();
+        let faces = scene.faces.len();
+        self.scene = Some((self.state.revision, scene));
+        self.record(ui_s, scene_s, render_s, faces);
+        Ok(())
+    }
+
+    fn record(&mut self, ui_s: f64, scene_s: f64, render_s: f64, faces: usize) {
+        let s = &mut self.stats;
+        s.frames += 1;
+        s.input_s += std::mem::take(&mut self.input_s);
+        s.ui_s += ui_s;
+        s.scene_s += scene_s;
+        s.render_s += render_s;
+        s.faces = faces;
+        let since = *s.since.get_or_insert_with(Instant::now);
+        let elapsed = since.elapsed().as_secs_f64();
+        if elapsed >= 1.0 {
+            if self.show_stats {
+                let n = f64::from(s.frames);
+                let ms = |x: f64| 1000.0 * x / n;
+                eprintln!(
+                    "kamiori frame: {:.1} fps, {:.2} ms/frame: input+tools {:.2}, ui {:.2}, scene {:.2}, render+present {:.2} ({} faces)",
+                    n / elapsed,
+                    1000.0 * elapsed / n,
+                    ms(s.input_s),
+                    ms(s.ui_s),
+                    ms(s.scene_s),
+                    ms(s.render_s),
+                    s.faces
+                );
+            }
+            *s = FrameStats { since: Some(Instant::now()), ..FrameStats::default() };
+        }
+    }
+}
+
+impl ApplicationHandler for WindowApp {
+    fn resumed(&mut self, event_loop: &ActiveEventLoop) {
+        if self.failure.is_some() {
+            event_loop.exit();
+            return;
+        }
+        if self.window.is_none()
+            && let Err(e) = self.open(event_loop)
+        {
+            self.failure = Some(e);
+            event_loop.exit();
+        }
+    }
+
+    fn window_event(&mut self, event_loop: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
+        let Some(window) = self.window.clone() else { return };
+        match &event {
+            WindowEvent::CloseRequested => event_loop.exit(),
+            WindowEvent::Resized(size) => {
+                if let Some(gpu) = &mut self.gpu {
+                    gpu.resize(size.width, size.height);
+                }
+                if let Some(s) = &mut self.egui_state {
+                    let _ = s.on_window_event(&window, &event);
+                }
+            }
+            WindowEvent::RedrawRequested => {
+                if let Err(e) = self.frame(event_loop) {
+                    self.failure = Some(e);
+                    event_loop.exit();
+                }
+            }
+            _ => self.route(&window, &event),
+        }
+        window.request_redraw_if(self.needs_redraw(&event));
+    }
+
+    fn about_to_wait(&mut self, _event_loop: &ActiveEventLoop) {
+        let animating = self.demo.as_ref().is_some_and(|d| d.player.done_at_s().is_none() || d.screenshot.is_some());
+        if let Some(window) = &self.window
+            && (animating || self.state.busy() || self.show_stats)
+        {
+            window.request_redraw();
+        }
+    }
+}
+
+impl WindowApp {
+    fn needs_redraw(&self, event: &WindowEvent) -> bool {
+        !matches!(event, WindowEvent::RedrawRequested)
+    }
+}
+
+/// `request_redraw` when a condition holds.
+trait RedrawIf {
+    fn request_redraw_if(&self, yes: bool);
+}
+
+impl RedrawIf for Window {
+    fn request_redraw_if(&self, yes: bool) {
+        if yes {
+            self.request_redraw();
+        }
+    }
+}
+
+impl Gpu {
+    async fn new(instance: &wgpu::Instance, window: Arc<Window>) -> Result<Self, String> {
+        let size = window.inner_size();
+        let surface = instance.create_surface(window).map_err(|e| format!("cannot draw into the window: {e}"))?;
+        let adapter = instance
+            .request_adapter(&wgpu::RequestAdapterOptions { compatible_surface: Some(&surface), ..Default::default() })
+            .await
+            .map_err(|e| {
+                format!(
+                    "no graphics adapter found ({e}); install a Vulkan driver, e.g. `apt-get install mesa-vulkan-drivers libvulkan1`"
+                )
+            })?;
+        let (device, queue) = adapter
+            .request_device(&wgpu::DeviceDescriptor { label: Some("kamiori window"), ..Default::default() })
+            .await
+            .map_err(|e| format!("the graphics device could not be opened: {e}"))?;
+        let caps = surface.get_capabilities(&adapter);
+        let format = caps
+            .formats
+            .iter()
+            .copied()
+            .find(wgpu::TextureFormat::is_srgb)
+            .or(caps.formats.first().copied())
+            .ok_or("the window offers no pixel format")?;
+        let config = wgpu::SurfaceConfiguration {
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+            format,
+            width: size.width.max(1),
+            height: size.height.max(1),
+            present_mode: wgpu::PresentMode::AutoVsync,
+            desired_maximum_frame_latency: 2,
+            alpha_mode: caps.alpha_modes.first().copied().unwrap_or(wgpu::CompositeAlphaMode::Auto),
+            view_formats: vec![],
+            color_space: wgpu::SurfaceColorSpace::Auto,
+        };
+        surface.configure(&device, &config);
+        let renderer = kamiori_render::gpu::Renderer::new(&device, format);
+        let egui_renderer = egui_wgpu::Renderer::new(&device, format, egui_wgpu::RendererOptions::default());
+        let info = adapter.get_info();
+        Ok(Self {
+            surface,
+            device,
+            queue,
+            config,
+            renderer,
+            egui_renderer,
+            adapter_name: format!("{} ({:?})", info.name, info.backend),
+        })
+    }
+
+    fn resize(&mut self, width: u32, height: u32) {
+        if width > 0 && height > 0 {
+            self.config.width = width;
+            self.config.height = height;
+            self.surface.configure(&self.device, &self.config);
+        }
+    }
+
+    /// Encodes and submits one frame into `target`: the scene's pass, then egui's over it.
+    fn draw(
+        &mut self,
+        target: &wgpu::TextureView,
+        size: [u32; 2],
+        scene: &Scene,
+        overlays: &Overlays,
+        camera: &kamiori_render::gpu::Camera,
+        egui: Option<(&[egui::ClippedPrimitive], &egui_wgpu::ScreenDescriptor)>,
+    ) {
+        let mut encoder =
+            self.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("kamiori frame") });
+        self.renderer.draw(&self.device, &self.queue, &mut encoder, target, size, scene, overlays, camera);
+        let mut extra = Vec::new();
+        if let Some((jobs, screen)) = egui {
+            extra = self.egui_renderer.update_buffers(&self.device, &self.queue, &mut encoder, jobs, screen);
+            let pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("egui"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: target,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations { load: wgpu::LoadOp::Load, store: wgpu::StoreOp::Store },
+                })],
+                depth_stencil_attachment: None,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            self.egui_renderer.render(&mut pass.forget_lifetime(), jobs, screen);
+        }
+        self.queue.submit(extra.into_iter().chain(std::iter::once(encoder.finish())));
+    }
+
+    /// Draws a frame into a texture of the window's format and reads it back (the screenshot, pictures).
+    fn capture(
+        &mut self,
+        size: [u32; 2],
+        scene: &Scene,
+        overlays: &Overlays,
+        camera: &kamiori_render::gpu::Camera,
+        egui: Option<(&[egui::ClippedPrimitive], &egui_wgpu::ScreenDescriptor)>,
+    ) -> Result<RgbaImage, String> {
+        let extent = wgpu::Extent3d { width: size[0], height: size[1], depth_or_array_layers: 1 };
+        let texture = self.device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("kamiori capture"),
+            size: extent,
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: self.config.format,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+            view_formats: &[],
+        });
+        let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
+        self.draw(&view, size, scene, overlays, camera, egui);
+        let padded_row =
+            (size[0] * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+        let buffer = self.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("kamiori capture readback"),
+            size: u64::from(padded_row) * u64::from(size[1]),
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        let mut encoder =
+            self.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("kamiori capture copy") });
+        encoder.copy_texture_to_buffer(
+            texture.as_image_copy(),
+            wgpu::TexelCopyBufferInfo {
+                buffer: &buffer,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(padded_row),
+                    rows_per_image: Some(size[1]),
+                },
+            },
+            extent,
+        );
+        self.queue.submit(std::iter::once(encoder.finish()));
+        let (sender, receiver) = std::sync::mpsc::channel();
+        let slice = buffer.slice(..);
+        slice.map_async(wgpu::MapMode::Read, move |r| {
+            let _ = sender.send(r);
+        });
+        self.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| format!("reading the frame back failed: {e}"))?;
+        receiver.recv().map_err(|e| e.to_string())?.map_err(|e| format!("reading the frame back failed: {e}"))?;
+        let row = (size[0] * 4) as usize;
+        let mut pixels = Vec::with_capacity(row * size[1] as usize);
+        {
+            let mapped = slice.get_mapped_range().map_err(|e| format!("reading the frame back failed: {e}"))?;
+            for chunk in mapped.chunks(padded_row as usize).take(size[1] as usize) {
+                pixels.extend_from_slice(&chunk[..row]);
+            }
+        }
+        buffer.unmap();
+        if matches!(self.config.format, wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb) {
+            for p in pixels.chunks_exact_mut(4) {
+                p.swap(0, 2);
+            }
+        }
+        for p in pixels.chunks_exact_mut(4) {
+            p[3] = 255; // the window is opaque
+        }
+        Ok(RgbaImage { width: size[0], height: size[1], pixels })
+    }
+}
