@@ -1,0 +1,157 @@
+//! The real `kamiori` window under Xvfb: `--demo SCRIPT --screenshot OUT.png` plays a script and saves the
+//! window's last frame; the picture must show the paper on the table in the canvas and the egui panels beside it.
+//!
+//! Needs `xvfb-run` (`apt-get install -y --no-install-recommends xvfb xauth mesa-vulkan-drivers libvulkan1`);
+//! without it the test says so and passes. It builds the binary itself (`cargo build -p kamiori-app`, a no-op
+//! when it is fresh) and finds it under `CARGO_TARGET_DIR` or the workspace's `target/`.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+use kamiori_render::gpu::{RgbaImage, load_png};
+
+/// The demo must finish and save within this long (debug build, software renderer).
+const RUN_LIMIT: Duration = Duration::from_secs(180);
+/// A channel of lit paper may differ this much from the paper's colour (lighting, antialiasing).
+const PAPER_TOLERANCE: i32 = 40;
+/// Flat colours (table, panels) are drawn exactly but for antialiased edges.
+const FLAT_TOLERANCE: i32 = 6;
+
+fn workspace() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().map(Path::to_path_buf).unwrap_or_else(|| PathBuf::from(".."))
+}
+
+fn kamiori_binary() -> PathBuf {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let status = Command::new(cargo)
+        .args(["build", "-p", "kamiori-app", "--quiet"])
+        .current_dir(workspace())
+        .status()
+        .expect("cargo runs");
+    assert!(status.success(), "cargo build -p kamiori-app failed");
+    let target = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| workspace().join("target"));
+    let target = if target.is_absolute() { target } else { workspace().join(target) };
+    let bin = target.join("debug").join("kamiori");
+    assert!(bin.exists(), "no binary at {}", bin.display());
+    bin
+}
+
+fn have_xvfb() -> bool {
+    Command::new("sh").args(["-c", "command -v xvfb-run"]).stdout(Stdio::null()).status().is_ok_and(|s| s.success())
+}
+
+/// Runs the demo of `script` under Xvfb and returns the screenshot.
+fn screenshot(bin: &Path, script: &Path, name: &str) -> RgbaImage {
+    let dir = std::env::temp_dir().join(format!("kamiori-app-window-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let xdg = dir.join("xdg");
+    std::fs::create_dir_all(&xdg).expect("xdg dir");
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        std::fs::set_permissions(&xdg, std::fs::Permissions::from_mode(0o700)).expect("chmod");
+    }
+    let out = dir.join("shot.png");
+    let mut child = Command::new("xvfb-run")
+        .args(["-a", "-s", "-screen 0 1280x800x24"])
+        .arg(bin)
+        .arg("--demo")
+        .arg(script)
+        .arg("--screenshot")
+        .arg(&out)
+        .env("XDG_RUNTIME_DIR", &xdg)
+        .current_dir(workspace())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("xvfb-run starts");
+    let start = Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().expect("wait") {
+            break status;
+        }
+        if start.elapsed() > RUN_LIMIT {
+            let _ = child.kill();
+            panic!("the demo did not finish within {RUN_LIMIT:?}");
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    };
+    let mut stderr = String::new();
+    if let Some(mut e) = child.stderr.take() {
+        use std::io::Read;
+        let _ = e.read_to_string(&mut stderr);
+    }
+    assert!(status.success(), "kamiori --demo failed ({status}): {stderr}");
+    load_png(&out).unwrap_or_else(|e| panic!("{e}; stderr: {stderr}"))
+}
+
+fn near(p: [u8; 4], c: [u8; 3], tolerance: i32) -> bool {
+    (0..3).all(|i| (i32::from(p[i]) - i32::from(c[i])).abs() <= tolerance)
+}
+
+/// The share of pixels in the box [x0, x1) x [y0, y1) (fractions of the picture) near colour `c`.
+fn share(img: &RgbaImage, [x0, x1, y0, y1]: [f64; 4], c: [u8; 3]) -> f64 {
+    let tolerance = if c == TABLE || c == PANEL { FLAT_TOLERANCE } else { PAPER_TOLERANCE };
+    let (w, h) = (f64::from(img.width), f64::from(img.height));
+    let (mut hits, mut all) = (0usize, 0usize);
+    for y in (y0 * h) as u32..(y1 * h) as u32 {
+        for x in (x0 * w) as u32..(x1 * w) as u32 {
+            all += 1;
+            if img.pixel(x, y).is_some_and(|p| near(p, c, tolerance)) {
+                hits += 1;
+            }
+        }
+    }
+    hits as f64 / all.max(1) as f64
+}
+
+const FRONT: [u8; 3] = [0xc8, 0x10, 0x2e];
+const BACK: [u8; 3] = [0xf4, 0xf1, 0xea];
+const TABLE: [u8; 3] = kamiori_render::gpu::TABLE_COLOR;
+/// egui's dark panel fill.
+const PANEL: [u8; 3] = [0x1b, 0x1b, 0x1b];
+/// The canvas, between the side panels (fractions of the window).
+const CANVAS: [f64; 4] = [0.2, 0.8, 0.02, 0.98];
+
+fn assert_panels(img: &RgbaImage) {
+    for (side, region) in [("left", [0.0, 0.15, 0.0, 1.0]), ("right", [0.85, 1.0, 0.0, 1.0])] {
+        let s = share(img, region, PANEL);
+        assert!(s > 0.3, "the {side} panel shows egui's panel colour: {s:.3}");
+        assert!(share(img, region, TABLE) < 0.05, "the {side} panel is not table");
+    }
+}
+
+#[test]
+fn the_demo_screenshot_shows_the_folded_paper_and_the_panels() {
+    if !have_xvfb() {
+        eprintln!("skipped: xvfb-run is not installed");
+        return;
+    }
+    let bin = kamiori_binary();
+    let img = screenshot(&bin, &workspace().join("assets/scripts/fold-in-half.json"), "half");
+    assert!(img.width >= 800 && img.height >= 600, "{}x{}", img.width, img.height);
+    // Folded in half toward the viewer: the top view shows the back of the flap on the lower half, the table above.
+    let back = share(&img, CANVAS, BACK);
+    assert!(back > 0.25, "the paper's back shows in the canvas: {back:.3}");
+    assert!(share(&img, [0.3, 0.7, 0.1, 0.35], TABLE) > 0.9, "the folded-away half leaves table above");
+    assert_panels(&img);
+
+    // A flap folded 135 degrees leaves the front of the lower half in view beside the back of the flap.
+    let dir = std::env::temp_dir().join(format!("kamiori-app-window-script-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let script = dir.join("open-fold.json");
+    std::fs::write(
+        &script,
+        r##"{ "format": "kamiori-script", "version": 1,
+          "paper": { "shape": "square", "front": "#c8102e", "back": "#f4f1ea" },
+          "steps": [ { "title": "Fold most of the way", "ops": [
+            { "op": "crease", "from": [0.0, 0.5], "to": [1.0, 0.5] },
+            { "op": "fold", "at": [0.5, 0.9], "angle": 135 } ] } ] }"##,
+    )
+    .expect("script written");
+    let img = screenshot(&bin, &script, "open");
+    let (front, back) = (share(&img, CANVAS, FRONT), share(&img, CANVAS, BACK));
+    assert!(front > 0.03 && back > 0.03, "both sides show: front {front:.3}, back {back:.3}");
+    assert_panels(&img);
+}
