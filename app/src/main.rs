@@ -32,12 +32,14 @@ fn main() {
         Some(Command::Fold { script, output }) => cli::run_fold(script, output),
         Some(Command::Cp(a)) => cmd_cp::run(a),
         Some(Command::Render(a)) => cmd_render::run(a),
-        Some(Command::Open { file }) => cli::load_document(file).and_then(|doc| run_window(window::Launch::Document(doc))),
+        Some(Command::Open { file }) => {
+            cli::load_document(file).and_then(|doc| run_window(window::Launch::Document(Box::new(doc))))
+        }
         None => match &args.demo {
             Some(script) => demo_launch(script, args.screenshot.clone()).and_then(run_window),
             None => Document::new(PaperSpec::default())
                 .map_err(|e| Failure::Internal(e.to_string()))
-                .and_then(|doc| run_window(window::Launch::Document(doc))),
+                .and_then(|doc| run_window(window::Launch::Document(Box::new(doc)))),
         },
     };
     if let Err(failure) = result {

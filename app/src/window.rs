@@ -30,7 +30,7 @@ const PICTURE_SIZE: [u32; 2] = [1024, 1024];
 
 /// What the window starts with.
 pub enum Launch {
-    Document(Document),
+    Document(Box<Document>),
     Demo { player: Box<DemoPlayer>, screenshot: Option<PathBuf> },
 }
 
@@ -102,7 +102,7 @@ impl WindowApp {
             wgpu::InstanceDescriptor::new_with_display_handle_from_env(Box::new(event_loop.owned_display_handle()));
         let instance = wgpu::Instance::new(desc);
         let (doc, demo) = match launch {
-            Launch::Document(doc) => (doc, None),
+            Launch::Document(doc) => (*doc, None),
             Launch::Demo { player, screenshot } => (player.doc().clone(), Some(Demo { player, screenshot })),
         };
         let free = [DVec2::ZERO, DVec2::new(WINDOW_SIZE[0], WINDOW_SIZE[1])];

@@ -181,10 +181,7 @@ fn finish(grip: Grip, angle_rad: f64, cx: &ToolContext) -> (FoldTool, Vec<ToolCo
         return (FoldTool::Selected(grip), vec![ToolCommand::Preview(Box::new(preview))]);
     }
     if let Some(message) = blocked_by_pin(&grip, cx) {
-        return (
-            FoldTool::Idle,
-            vec![ToolCommand::Preview(Box::default()), ToolCommand::Message(message)],
-        );
+        return (FoldTool::Idle, vec![ToolCommand::Preview(Box::default()), ToolCommand::Message(message)]);
     }
     let op = Op::Fold {
         at: xy(grip.plan.touched.world),
