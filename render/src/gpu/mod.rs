@@ -38,6 +38,8 @@ pub use offscreen::Offscreen;
 pub use overlays::{Circle, Overlays};
 pub use renderer::{MSAA_SAMPLES, Renderer, TABLE_COLOR};
 pub use scene::{LineKind, Scene, SceneEdge, SceneFace};
+/// The wgpu this renderer is built with, for callers that need its types.
+pub use wgpu;
 
 /// What can go wrong drawing a picture.
 #[derive(Debug, thiserror::Error)]
@@ -113,4 +115,27 @@ pub fn load_png(path: impl AsRef<Path>) -> Result<RgbaImage, RenderError> {
     }
     pixels.truncate(info.buffer_size());
     Ok(RgbaImage { width: info.width, height: info.height, pixels })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn missing_adapter_says_what_to_install() {
+        let message = RenderError::NoAdapter("No suitable graphics adapter found".into()).to_string();
+        assert!(message.contains("mesa-vulkan-drivers"), "{message}");
+    }
+
+    #[test]
+    fn png_round_trips() {
+        let image = RgbaImage { width: 2, height: 1, pixels: vec![1, 2, 3, 255, 200, 100, 50, 128] };
+        let path = std::env::temp_dir().join(format!("kamiori-png-{}.png", std::process::id()));
+        save_png(&image, &path).expect("writes");
+        let back = load_png(&path).expect("reads");
+        let _ = std::fs::remove_file(&path);
+        assert_eq!(back, image);
+        assert_eq!(back.pixel(1, 0), Some([200, 100, 50, 128]));
+        assert_eq!(back.pixel(2, 0), None);
+    }
 }

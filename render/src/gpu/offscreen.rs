@@ -7,8 +7,10 @@ use super::renderer::Renderer;
 use super::scene::Scene;
 use super::{RenderError, RgbaImage};
 
-/// Offscreen pictures are 8-bit sRGB.
-const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+/// Offscreen pictures are 8-bit RGBA; by default the target is sRGB and the hardware encodes.
+const DEFAULT_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+/// The formats that read back as [`RgbaImage`] bytes without swizzling.
+const FORMATS: [wgpu::TextureFormat; 2] = [wgpu::TextureFormat::Rgba8UnormSrgb, wgpu::TextureFormat::Rgba8Unorm];
 const BYTES_PER_PIXEL: u32 = 4;
 
 /// A target texture and its read-back buffer, for one size.
@@ -34,6 +36,14 @@ impl Offscreen {
     /// Opens a headless device (backends from `WGPU_BACKEND`, else whatever the system offers). Fails with
     /// [`RenderError::NoAdapter`], saying what to install, where there is no graphics driver at all.
     pub fn new() -> Result<Self, RenderError> {
+        Self::with_format(DEFAULT_FORMAT)
+    }
+
+    /// As [`Offscreen::new`], drawing into `Rgba8UnormSrgb` (the default) or `Rgba8Unorm` (where the shaders
+    /// encode sRGB themselves, as on a window surface without an sRGB format). Other formats fall back to the
+    /// default.
+    pub fn with_format(format: wgpu::TextureFormat) -> Result<Self, RenderError> {
+        let format = if FORMATS.contains(&format) { format } else { DEFAULT_FORMAT };
         let adapter = find_adapter()?;
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
             label: Some("kamiori offscreen"),
@@ -41,7 +51,7 @@ impl Offscreen {
             ..Default::default()
         }))
         .map_err(|e| RenderError::Device(e.to_string()))?;
-        let renderer = Renderer::new(&device, FORMAT);
+        let renderer = Renderer::new(&device, format);
         Ok(Self { device, queue, renderer, target: None, adapter: adapter.get_info() })
     }
 
@@ -104,7 +114,7 @@ impl Offscreen {
             mip_level_count: 1,
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
-            format: FORMAT,
+            format: self.renderer.target_format(),
             usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
             view_formats: &[],
         });
