@@ -27,6 +27,7 @@ use cli::{Cli, Command, Failure};
 use kamiori_core::{Document, PaperSpec, Script};
 
 fn main() {
+    give_mesa_a_runtime_dir();
     let args = Cli::parse();
     let result = match &args.command {
         Some(Command::Fold { script, output }) => cli::run_fold(script, output),
@@ -46,6 +47,32 @@ fn main() {
         eprintln!("kamiori: {}", failure.message());
         std::process::exit(failure.exit_code());
     }
+}
+
+/// Mesa's Vulkan device-select layer complains on every start when `XDG_RUNTIME_DIR` is unset (headless machines,
+/// CI): give it a private one, as a login session would.
+#[allow(unsafe_code)]
+fn give_mesa_a_runtime_dir() {
+    if std::env::var_os("XDG_RUNTIME_DIR").is_some() {
+        return;
+    }
+    let dir = std::env::temp_dir().join("kamiori-runtime");
+    if std::fs::create_dir_all(&dir).is_ok() && make_private(&dir) {
+        // SAFETY: called first thing in `main`, before any thread exists, so nothing reads the environment
+        // concurrently.
+        unsafe { std::env::set_var("XDG_RUNTIME_DIR", &dir) };
+    }
+}
+
+#[cfg(unix)]
+fn make_private(dir: &Path) -> bool {
+    use std::os::unix::fs::PermissionsExt;
+    std::fs::set_permissions(dir, std::fs::Permissions::from_mode(0o700)).is_ok()
+}
+
+#[cfg(not(unix))]
+fn make_private(_dir: &Path) -> bool {
+    false
 }
 
 fn run_window(launch: window::Launch) -> Result<(), Failure> {
