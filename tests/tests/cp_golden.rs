@@ -244,6 +244,9 @@ fn border_is_black_and_background_white() {
     let left_border = (0..p.width() / 4).find(|&x| rgba(&p, x, y) == [0, 0, 0, 255]);
     assert!(left_border.is_some(), "a black pixel on the left border");
     assert!(is_white(rgba(&p, 0, 0)) && is_white(rgba(&p, p.width() / 2, y)));
+    // The PNG writer drops alpha for an opaque picture: antialiased ink must not leave it translucent.
+    let ink = draw(&every_assignment(), CpStyle::Diagram, false);
+    assert!(ink.pixels().iter().all(|c| c.alpha() == 255), "every pixel opaque on white");
 }
 
 #[test]
