@@ -411,3 +411,60 @@ mod tests {
         assert_eq!(read(&v), Err(CreasePatternError::NoExtent));
     }
 }
+
+#[cfg(test)]
+mod never_panics {
+    use super::*;
+    use proptest::prelude::*;
+    use serde_json::json;
+
+    fn number() -> impl Strategy<Value = Value> {
+        prop_oneof![
+            (-2.0f64..2.0).prop_map(|x| json!(x)),
+            Just(json!(1e308)),
+            Just(json!(-1e308)),
+            Just(json!("x")),
+            Just(Value::Null),
+        ]
+    }
+
+    fn fold_object() -> impl Strategy<Value = Value> {
+        let point = prop::collection::vec(number(), 1..4);
+        let index = prop_oneof![(0u64..8).prop_map(|i| json!(i)), Just(json!(-1)), Just(json!(2.5))];
+        let edge = prop::collection::vec(index.clone(), 1..4);
+        let letter = prop::sample::select(vec!["B", "M", "V", "F", "U", "C", "J", "X", ""]).prop_map(|s| json!(s));
+        (
+            prop::collection::vec(point, 0..8),
+            prop::collection::vec(edge, 0..10),
+            prop::option::of(prop::collection::vec(letter, 0..10)),
+            prop::option::of(prop::collection::vec(prop::collection::vec(index, 0..5), 0..6)),
+            prop::sample::select(vec!["creasePattern", "foldedForm"]),
+        )
+            .prop_map(|(coords, edges, letters, faces, class)| {
+                let mut v = json!({ "vertices_coords": coords, "edges_vertices": edges, "frame_classes": [class] });
+                if let Some(l) = letters {
+                    v["edges_assignment"] = json!(l);
+                }
+                if let Some(f) = faces {
+                    v["faces_vertices"] = json!(f);
+                }
+                v
+            })
+    }
+
+    proptest! {
+        // A fixed seed, as in core/tests/properties.rs, so a failure repeats; 256 cases by default.
+        #![proptest_config(ProptestConfig {
+            cases: std::env::var("PROPTEST_CASES").ok().and_then(|c| c.parse().ok()).unwrap_or(256),
+            rng_seed: proptest::test_runner::RngSeed::Fixed(0x6b61_6d69),
+            failure_persistence: None,
+            ..ProptestConfig::default()
+        })]
+        #[test]
+        fn any_fold_object_is_read_or_refused_without_panic(v in fold_object()) {
+            if let Ok(cp) = read(&v) {
+                prop_assert!(cp.bounds().is_some());
+            }
+        }
+    }
+}

@@ -61,3 +61,37 @@ pub enum CpRenderError {
     #[error("PNG encoding failed: {0}")]
     Encode(String),
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::DVec2;
+    use kamiori_core::crease_pattern::{Assignment, CreaseLine, CreasePattern};
+
+    fn pattern(a: DVec2, b: DVec2) -> CreasePattern {
+        CreasePattern { lines: vec![CreaseLine { a, b, assignment: Assignment::Valley, fold_angle_deg: None }] }
+    }
+
+    #[test]
+    fn extreme_and_degenerate_patterns_are_drawn_or_refused_without_panic() {
+        let opts = CpOptions { size_px: 64, ..CpOptions::default() };
+        let huge = pattern(DVec2::splat(-1e308), DVec2::splat(1e308));
+        let _ = render_png(&huge, &opts);
+        let _ = render_svg(&huge, &opts);
+        let point = pattern(DVec2::ONE, DVec2::ONE);
+        assert_eq!(render_png(&point, &opts), Err(CpRenderError::Empty));
+        assert_eq!(render_svg(&CreasePattern::default(), &opts), Err(CpRenderError::Empty));
+        let flat = pattern(DVec2::ZERO, DVec2::X);
+        let p = render_pixmap(&flat, &opts).expect("a horizontal line draws");
+        assert_eq!(p.width(), 64);
+    }
+
+    #[test]
+    fn sizes_outside_the_range_are_refused() {
+        let cp = pattern(DVec2::ZERO, DVec2::ONE);
+        for size_px in [0, MIN_SIZE_PX - 1, MAX_SIZE_PX + 1] {
+            let opts = CpOptions { size_px, ..CpOptions::default() };
+            assert_eq!(render_png(&cp, &opts), Err(CpRenderError::BadSize { size_px }));
+        }
+    }
+}
