@@ -12,7 +12,7 @@ use crate::input::{
 };
 use crate::tools::crease_tool::CREASE_STEP_TITLE;
 use crate::tools::{
-    CommitKind, CreaseTool, FoldTool, HeldPin, PinTool, Preview, ToolCommand, ToolContext, ToolKind, xy,
+    CommitKind, CreaseTool, DragTool, FoldTool, HeldPin, PinTool, Preview, ToolCommand, ToolContext, ToolKind, xy,
 };
 use crate::view::cast;
 
@@ -27,11 +27,13 @@ pub struct Settings {
     pub pins_stay: bool,
     /// Tilt the view when a fold's rotation plane is seen edge-on (restored on lift).
     pub nudge_view: bool,
+    /// Folds return flat after folding: fold-and-unfold, to precrease.
+    pub unfold: bool,
 }
 
 impl Default for Settings {
     fn default() -> Self {
-        Self { active: ToolKind::Fold, layers: Layers::All, pins_stay: false, nudge_view: true }
+        Self { active: ToolKind::Fold, layers: Layers::All, pins_stay: false, nudge_view: true, unfold: false }
     }
 }
 
@@ -62,6 +64,7 @@ struct Tools {
     crease: CreaseTool,
     fold: FoldTool,
     pin: PinTool,
+    drag: DragTool,
 }
 
 /// A finger holding the paper now.
@@ -214,8 +217,13 @@ impl AppState {
         let Some(kind) = self.gesture_tool else { return };
         let commands = {
             let held: Vec<HeldPin> = self.held.iter().filter(|h| !h.stays).map(|h| h.pin).collect();
-            let cx =
-                ToolContext { model: self.doc.model(), view: &self.view, layers: self.settings.layers, held: &held };
+            let cx = ToolContext {
+                model: self.doc.model(),
+                view: &self.view,
+                layers: self.settings.layers,
+                held: &held,
+                unfold: self.settings.unfold,
+            };
             match kind {
                 ToolKind::Crease => {
                     let (next, out) = std::mem::take(&mut self.tools.crease).handle(g, &cx);
@@ -230,6 +238,11 @@ impl AppState {
                 ToolKind::Pin => {
                     let (next, out) = self.tools.pin.handle(g, &cx);
                     self.tools.pin = next;
+                    out
+                }
+                ToolKind::Drag => {
+                    let (next, out) = std::mem::take(&mut self.tools.drag).handle(g, &cx);
+                    self.tools.drag = next;
                     out
                 }
             }
@@ -308,7 +321,7 @@ impl AppState {
         let mut trial = self.doc.clone();
         let renamed = place_step(&mut trial, title, kind);
         let temporary: Vec<DVec3> = self.held.iter().filter(|h| !h.stays).map(|h| h.pin.world).collect();
-        let wrap = kind == CommitKind::Fold && !temporary.is_empty();
+        let wrap = matches!(kind, CommitKind::Fold | CommitKind::Pull) && !temporary.is_empty();
         let mut applied = 0;
         let result = (|| {
             if wrap {

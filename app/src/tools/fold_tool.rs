@@ -188,7 +188,7 @@ fn finish(grip: Grip, angle_rad: f64, cx: &ToolContext) -> (FoldTool, Vec<ToolCo
         angle: angle_deg,
         axis: grip.axis,
         layers: cx.layers,
-        unfold: false,
+        unfold: cx.unfold,
     };
     let commit = ToolCommand::Commit { ops: vec![op], title: fold_title(angle_deg), kind: CommitKind::Fold };
     (FoldTool::Idle, vec![ToolCommand::Preview(Box::default()), commit])

@@ -3,6 +3,7 @@
 //! ops to be committed as one undo step. A cancelled gesture commits nothing.
 
 pub mod crease_tool;
+pub mod drag_tool;
 pub mod fold_tool;
 pub mod pin_tool;
 pub mod snap;
@@ -13,6 +14,7 @@ use kamiori_core::{FaceId, Layers, Model, Op};
 use crate::view::ScreenView;
 
 pub use crease_tool::CreaseTool;
+pub use drag_tool::DragTool;
 pub use fold_tool::FoldTool;
 pub use pin_tool::PinTool;
 
@@ -22,6 +24,8 @@ pub enum ToolKind {
     Crease,
     Fold,
     Pin,
+    /// Pull the paper by a point (`Op::Drag`).
+    Drag,
 }
 
 impl ToolKind {
@@ -30,6 +34,7 @@ impl ToolKind {
             ToolKind::Crease => "Crease",
             ToolKind::Fold => "Fold",
             ToolKind::Pin => "Pin",
+            ToolKind::Drag => "Pull",
         }
     }
 }
@@ -49,6 +54,8 @@ pub struct ToolContext<'a> {
     pub layers: Layers,
     /// Fingers holding the paper right now.
     pub held: &'a [HeldPin],
+    /// Folds return flat after folding (a precrease: `unfold: true`).
+    pub unfold: bool,
 }
 
 /// A circle drawn in 3D (the fold's rotation guide).
@@ -80,6 +87,8 @@ pub enum CommitKind {
     Crease,
     /// A fold closes the step it joins.
     Fold,
+    /// Its own step, with the fingers' pins recorded around it like a fold's.
+    Pull,
     /// Its own step.
     Other,
 }

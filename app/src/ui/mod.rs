@@ -23,6 +23,8 @@ pub enum UiCommand {
     SetTool(ToolKind),
     SetLayers(Layers),
     PinsStay(bool),
+    /// Folds return flat (precrease) or stay.
+    UnfoldAfterFold(bool),
     Undo,
     Redo,
     LookDown,
@@ -226,6 +228,7 @@ pub fn apply(app: &mut AppState, command: UiCommand) -> Option<PathBuf> {
         UiCommand::SetTool(kind) => app.settings.active = kind,
         UiCommand::SetLayers(layers) => app.settings.layers = layers,
         UiCommand::PinsStay(on) => app.settings.pins_stay = on,
+        UiCommand::UnfoldAfterFold(on) => app.settings.unfold = on,
         UiCommand::Undo => app.undo(),
         UiCommand::Redo => app.redo(),
         UiCommand::LookDown => {

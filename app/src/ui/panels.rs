@@ -38,7 +38,7 @@ pub fn tools_panel(ui: &mut Ui, app: &AppState, out: &mut Vec<UiCommand>) {
     ui.heading("Kamiori");
     ui.separator();
     ui.label("Tool (finger, mouse)");
-    for kind in [ToolKind::Fold, ToolKind::Crease, ToolKind::Pin] {
+    for kind in [ToolKind::Fold, ToolKind::Crease, ToolKind::Pin, ToolKind::Drag] {
         if big(ui, kind.label(), app.settings.active == kind) {
             out.push(UiCommand::SetTool(kind));
         }
@@ -56,6 +56,9 @@ pub fn tools_panel(ui: &mut Ui, app: &AppState, out: &mut Vec<UiCommand>) {
     }
     if big(ui, "Pins stay", app.settings.pins_stay) {
         out.push(UiCommand::PinsStay(!app.settings.pins_stay));
+    }
+    if big(ui, "Fold & unfold", app.settings.unfold) {
+        out.push(UiCommand::UnfoldAfterFold(!app.settings.unfold));
     }
     ui.separator();
     let w = (ui.available_width() - ui.spacing().item_spacing.x) / 2.0;

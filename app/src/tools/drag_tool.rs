@@ -1,0 +1,112 @@
+//! The drag tool: grab the paper under the pointer and pull that point; pins (the document's and a second
+//! finger's) hold, creases give way, faces stay rigid. The pointer moves the grabbed point in the plane through it
+//! that faces the viewer; lifting makes `Op::Drag`, which goes only as far as the paper allows.
+
+use glam::{DVec2, DVec3};
+use kamiori_core::Op;
+
+use super::{CommitKind, Preview, ToolCommand, ToolContext, xy};
+use crate::input::gesture::TAP_SLOP_PX;
+use crate::input::{PointerId, ToolGesture, ToolPhase};
+use crate::view::{cast, ray_plane};
+
+/// The drag tool's state.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub enum DragTool {
+    #[default]
+    Idle,
+    /// Holding the material point that was under `start_px`, now pulled toward `target`.
+    Pulling { pointer: PointerId, start_px: DVec2, grab: DVec3, target: DVec3 },
+}
+
+impl DragTool {
+    /// One gesture event in, the next state and the commands out.
+    pub fn handle(self, g: &ToolGesture, cx: &ToolContext) -> (Self, Vec<ToolCommand>) {
+        match (self, g.phase) {
+            (DragTool::Idle, ToolPhase::Begin) => grab(g, cx),
+            (DragTool::Pulling { pointer, start_px, grab, .. }, ToolPhase::Move) if pointer == g.pointer => {
+                let target = pulled_to(grab, g.pos_px, cx).unwrap_or(grab);
+                let preview = pull_preview(grab, target);
+                (DragTool::Pulling { pointer, start_px, grab, target }, vec![preview])
+            }
+            (DragTool::Pulling { pointer, start_px, grab, target }, ToolPhase::End { .. }) if pointer == g.pointer => {
+                let clear = ToolCommand::Preview(Box::default());
+                if (g.pos_px - start_px).length() <= TAP_SLOP_PX {
+                    return (DragTool::Idle, vec![clear]);
+                }
+                let op = Op::Drag { at: xy(grab), to: target.to_array() };
+                (
+                    DragTool::Idle,
+                    vec![clear, ToolCommand::Commit { ops: vec![op], title: "Pull".into(), kind: CommitKind::Pull }],
+                )
+            }
+            (DragTool::Pulling { .. }, ToolPhase::Cancel) => {
+                (DragTool::Idle, vec![ToolCommand::Preview(Box::default())])
+            }
+            (state, _) => (state, Vec::new()),
+        }
+    }
+}
+
+fn grab(g: &ToolGesture, cx: &ToolContext) -> (DragTool, Vec<ToolCommand>) {
+    match cast(&cx.model.mesh, cx.view, g.pos_px).filter(|h| h.face.is_some()) {
+        Some(hit) => {
+            let state =
+                DragTool::Pulling { pointer: g.pointer, start_px: g.pos_px, grab: hit.world, target: hit.world };
+            (state, vec![pull_preview(hit.world, hit.world)])
+        }
+        None => (DragTool::Idle, vec![ToolCommand::Message("Touch the paper to pull it.".into())]),
+    }
+}
+
+/// Where the pointer puts the grabbed point: on the plane through it that faces the viewer.
+fn pulled_to(grab: DVec3, screen_px: DVec2, cx: &ToolContext) -> Option<DVec3> {
+    let (origin, dir) = cx.view.ray(screen_px);
+    ray_plane(origin, dir, grab, -dir)
+}
+
+fn pull_preview(grab: DVec3, target: DVec3) -> ToolCommand {
+    ToolCommand::Preview(Box::new(Preview {
+        stroke: Some([grab, target]),
+        snap_markers: vec![target],
+        ..Preview::default()
+    }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::input::PointerKind;
+    use crate::view::{ScreenView, TopView};
+    use kamiori_core::{Document, Layers, PaperSpec};
+
+    fn gesture(phase: ToolPhase, pos_px: DVec2) -> ToolGesture {
+        ToolGesture { phase, pointer: PointerId(1), kind: PointerKind::Finger, pos_px, pressure: 1.0, time_s: 0.0 }
+    }
+
+    #[test]
+    fn a_pull_across_the_screen_commits_one_drag_and_a_cancel_nothing() {
+        let doc = Document::new(PaperSpec::default()).expect("sheet");
+        let view = TopView { px_per_unit: 400.0, origin_px: DVec2::new(0.0, 400.0) };
+        let cx = ToolContext { model: doc.model(), view: &view, layers: Layers::All, held: &[], unfold: false };
+        let start = view.project(DVec3::new(0.5, 0.5, 0.0));
+        let (tool, _) = DragTool::Idle.handle(&gesture(ToolPhase::Begin, start), &cx);
+        let to = view.project(DVec3::new(0.7, 0.6, 0.0));
+        let (tool, _) = tool.handle(&gesture(ToolPhase::Move, to), &cx);
+        let (cancelled, out) = tool.clone().handle(&gesture(ToolPhase::Cancel, to), &cx);
+        assert_eq!(cancelled, DragTool::Idle);
+        assert!(!out.iter().any(|c| matches!(c, ToolCommand::Commit { .. })));
+        let (_, out) = tool.handle(&gesture(ToolPhase::End { tap: false }, to), &cx);
+        let ops: Vec<&Op> = out
+            .iter()
+            .filter_map(|c| match c {
+                ToolCommand::Commit { ops, .. } => Some(ops),
+                _ => None,
+            })
+            .flatten()
+            .collect();
+        let [Op::Drag { at, to }] = ops.as_slice() else { panic!("one drag: {ops:?}") };
+        assert!((DVec2::from(*at) - DVec2::splat(0.5)).length() < 1e-6);
+        assert!((DVec3::from(*to) - DVec3::new(0.7, 0.6, 0.0)).length() < 1e-6);
+    }
+}
