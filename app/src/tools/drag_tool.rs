@@ -1,6 +1,6 @@
 //! The drag tool: grab the paper under the pointer and pull that point; pins (the document's and a second
-//! finger's) hold, creases give way, faces stay rigid. The pointer moves the grabbed point in the plane through it
-//! that faces the viewer; lifting makes `Op::Drag`, which goes only as far as the paper allows.
+//! finger's) hold, creases give way, faces stay rigid. The pointer moves the grabbed point
+//! on the pointer's ray (see [`pulled_to`]); lifting makes `Op::Drag`, which goes only as far as the paper allows.
 
 use glam::{DVec2, DVec3};
 use kamiori_core::Op;
@@ -59,10 +59,27 @@ fn grab(g: &ToolGesture, cx: &ToolContext) -> (DragTool, Vec<ToolCommand>) {
     }
 }
 
-/// Where the pointer puts the grabbed point: on the plane through it that faces the viewer.
+/// Where the pointer puts the grabbed point. Held paper swings about its pins as a hand feels it: the point stays
+/// as far from the nearest pin as it is now, on the pointer's ray, on the side toward the viewer (so a pull on a
+/// flat sheet seen from the top lifts it). Free paper moves in the plane through the point facing the viewer.
 fn pulled_to(grab: DVec3, screen_px: DVec2, cx: &ToolContext) -> Option<DVec3> {
     let (origin, dir) = cx.view.ray(screen_px);
-    ray_plane(origin, dir, grab, -dir)
+    let pins = cx.model.pins.iter().map(|p| p.world).chain(cx.held.iter().map(|h| h.world));
+    let nearest = pins.min_by(|a, b| (*a - grab).length().total_cmp(&(*b - grab).length()));
+    match nearest {
+        Some(pin) => Some(ray_sphere_or_nearest(origin, dir, pin, (grab - pin).length())),
+        None => ray_plane(origin, dir, grab, -dir),
+    }
+}
+
+/// The first point where the ray meets the sphere, or the ray's point nearest to the sphere when it misses.
+fn ray_sphere_or_nearest(origin: DVec3, dir: DVec3, centre: DVec3, radius: f64) -> DVec3 {
+    let to_centre = centre - origin;
+    let along = to_centre.dot(dir);
+    let closest = origin + dir * along;
+    let miss2 = (closest - centre).length_squared();
+    let r2 = radius * radius;
+    if miss2 <= r2 { closest - dir * (r2 - miss2).sqrt() } else { closest }
 }
 
 fn pull_preview(grab: DVec3, target: DVec3) -> ToolCommand {
@@ -75,6 +92,13 @@ fn pull_preview(grab: DVec3, target: DVec3) -> ToolCommand {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn a_pull_on_pinned_paper_seen_from_above_lifts_it() {
+        let target =
+            super::ray_sphere_or_nearest(DVec3::new(0.5, 0.6, 10.0), DVec3::NEG_Z, DVec3::new(0.5, 0.25, 0.0), 0.5);
+        assert!((target - DVec3::new(0.5, 0.6, (0.25f64 - 0.35 * 0.35).sqrt())).length() < 1e-12, "{target}");
+    }
+
     use super::*;
     use crate::input::PointerKind;
     use crate::view::{ScreenView, TopView};
