@@ -150,7 +150,7 @@ pub fn read_document(text: &str) -> Result<Document, FoldFormatError> {
         let embedded = value.get(SCRIPT_KEY).ok_or(FoldFormatError::NotOurs)?;
         Script::from_value(embedded)?
     };
-    Ok(Document::from_script(&script).map_err(FoldFormatError::Script)?)
+    Document::from_script(&script).map_err(FoldFormatError::Script)
 }
 
 impl From<crate::error::PaperError> for FoldFormatError {

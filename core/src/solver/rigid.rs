@@ -98,7 +98,7 @@ impl RigidSolver {
         self.start.extend_from_slice(positions);
         self.steps += 1;
         if let Some(d) = drag {
-            if self.steps % self.params.memory_refresh_steps.max(1) == 0 {
+            if self.steps.is_multiple_of(self.params.memory_refresh_steps.max(1)) {
                 for hinge in &mut self.hinges {
                     hinge.remember(positions);
                 }
@@ -242,7 +242,7 @@ fn match_free_face(positions: &mut [DVec3], verts: &[usize], sheet: &[DVec2]) ->
 fn closest_orthonormal_pair(u: DVec3, v: DVec3) -> Option<[DVec3; 2]> {
     let (a, b, d) = (u.dot(u), u.dot(v), v.dot(v));
     let det = a * d - b * b;
-    if !(det > 1e-30 * (a + d) * (a + d)) {
+    if det.is_nan() || det <= 1e-30 * (a + d) * (a + d) {
         return None;
     }
     let s = det.sqrt();
