@@ -87,6 +87,11 @@ impl Document {
     pub fn thickness(&self) -> f64 {
         self.script.thickness.unwrap_or(DEFAULT_THICKNESS * self.model.mesh.size())
     }
+    /// Per face, the offset (world space, sheet units) that lifts it to its layer: the paper's thickness times the
+    /// number of layers under it, along its plane's upper side (see [`crate::layers`]).
+    pub fn layer_offsets(&self) -> Vec<glam::DVec3> {
+        self.model.stacking().offsets(self.thickness())
+    }
     pub fn params(&self) -> &SolverParams {
         &self.params
     }
@@ -138,7 +143,8 @@ impl Document {
 
     fn apply_in(&mut self, step: usize, op: Op) -> Result<OpReport, OpError> {
         let mut next = self.model.clone();
-        let cx = OpContext { mode: self.solver(), params: &self.params, step };
+        let params = SolverParams { contact_thickness: Some(self.thickness()), ..self.params };
+        let cx = OpContext { mode: self.solver(), params: &params, step, thickness: self.thickness() };
         let report = next.apply(&op, cx)?;
         if cfg!(debug_assertions) {
             next.mesh.validate()?;

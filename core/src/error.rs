@@ -45,6 +45,21 @@ pub enum FoldError {
     MovesPinned,
     #[error("the fold angle must be a finite number of degrees")]
     BadAngle,
+    #[error(
+        "the top flap is joined to the layers under it beyond the axis: it cannot turn alone without tearing them; \
+         crease those layers along the axis too, or fold with `layers: all`"
+    )]
+    FlapBound,
+    #[error(
+        "paper lies on the flap on the side it would turn to: the flap would pass through it; turn the other way, \
+         or fold those layers with it (`layers: all`)"
+    )]
+    LayerInTheWay,
+    #[error(
+        "at {0:.1}° of the turn the flap would pass through paper that does not move with it; fold less far, or move \
+         that paper first"
+    )]
+    PassesThrough(f64),
 }
 
 /// A broken mesh invariant, found by [`crate::Mesh::validate`].

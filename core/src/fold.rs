@@ -8,9 +8,10 @@ use crate::crease::Layers;
 use crate::error::FoldError;
 use crate::geom::{cross2, line_distance3, segment_distance};
 use crate::ids::{EdgeId, FaceId, VertexId};
+use crate::layers::{Landing, stacking, upper_side};
 use crate::mesh::{EdgeKind, Mesh};
 use crate::pick::{Hit, faces_under};
-use crate::tolerance::AXIS_EPS;
+use crate::tolerance::{APPROACH_ANGLE, APPROACH_EPS, AXIS_EPS};
 
 /// A fold ready to run: the axis, the faces that turn and the direction that is "toward the viewer".
 #[derive(Clone, Debug, PartialEq)]
@@ -54,8 +55,12 @@ pub fn plan_fold(
         seeds.extend(under.iter().map(|h| h.face).filter(|&f| f != touched.face && touches_axis(f)));
     }
     let moving = flood_without_crossing(mesh, &seeds, &on_axis);
-    if wraps_around_axis(mesh, &moving, &on_axis) {
-        return Err(FoldError::WouldTear);
+    // A top flap that reached, through a closed fold, layers the axis does not divide would have to tear them.
+    let tear = if layers == Layers::Top && moving.len() > 1 { FoldError::FlapBound } else { FoldError::WouldTear };
+    if wraps_around_axis(mesh, &moving, &on_axis)
+        || moving.iter().any(|&f| straddles_axis(mesh, f, axis_origin, axis_dir))
+    {
+        return Err(tear);
     }
     let moving_vertices = moving_off_axis(mesh, &moving, &on_axis)?;
     if moving.iter().any(|f| pinned.contains(f)) {
@@ -160,6 +165,19 @@ fn flood_without_crossing(mesh: &Mesh, seeds: &[FaceId], on_axis: &dyn Fn(Vertex
     mesh.face_ids().filter(|f| seen[f.index()]).collect()
 }
 
+/// Whether a face lies in a plane with the axis line and has corners on both sides of it: turning it about the
+/// axis would tear it, since paper only bends along creases.
+fn straddles_axis(mesh: &Mesh, face: FaceId, origin: DVec3, dir: DVec3) -> bool {
+    let n = mesh.face_normal(face);
+    let eps = AXIS_EPS * mesh.size();
+    let pts = mesh.face_world(face);
+    if n == DVec3::ZERO || n.dot(dir).abs() > AXIS_EPS || n.dot(pts[0] - origin).abs() > eps {
+        return false;
+    }
+    let side = |p: DVec3| dir.cross(p - origin).dot(n);
+    pts.iter().any(|&p| side(p) > eps) && pts.iter().any(|&p| side(p) < -eps)
+}
+
 /// Whether the moving faces reach both sides of an axis edge (around its end): the axis does not divide them.
 fn wraps_around_axis(mesh: &Mesh, moving: &[FaceId], on_axis: &dyn Fn(VertexId) -> bool) -> bool {
     let mut is_moving = vec![false; mesh.face_count()];
@@ -226,6 +244,46 @@ pub fn rotate(mesh: &mut Mesh, plan: &FoldPlan, angle_rad: f64) {
     }
 }
 
+/// Whether a face with world normal `normal` sees its plane from the other side after the rotation `turn`: its
+/// plane's upper side ([`upper_side`]) now points against where the turn carried the old one, so the order of the
+/// layers in that plane reads in reverse.
+pub fn flips(normal: DVec3, turn: impl Fn(DVec3) -> DVec3) -> bool {
+    normal != DVec3::ZERO && upper_side(turn(normal)).dot(turn(upper_side(normal))) < 0.0
+}
+
+/// How the fold of `plan` by `angle_rad` restacks: `before` and `after` are the mesh before and after the turn.
+/// A flap face that now lies in one plane with a face that stayed, overlapping it, came down onto it from the side
+/// its centre lies on when the fold is turned back by [`APPROACH_ANGLE`].
+pub fn landing(before: &Mesh, after: &Mesh, plan: &FoldPlan, angle_rad: f64) -> Landing {
+    let turn = Rotation::about(plan.axis_dir, angle_rad);
+    let flipped = plan.moving.iter().map(|&f| flips(before.face_normal(f), |v| turn.apply(v))).collect();
+    let mut in_flap = vec![false; after.face_count()];
+    plan.moving.iter().for_each(|f| in_flap[f.index()] = true);
+    let stacks: Vec<i64> = after.faces().map(|(_, f)| f.stack).collect();
+    let stacked = stacking(after, &after.world_positions(), &stacks);
+    let back = Rotation::about(plan.axis_dir, -APPROACH_ANGLE * angle_rad.signum());
+    let toward_viewer = angle_rad > 0.0;
+    let landed_on = stacked
+        .pairs
+        .iter()
+        .filter(|(a, b)| in_flap[a.index()] != in_flap[b.index()])
+        .map(|&(a, b)| {
+            let (flap, stayed) = if in_flap[a.index()] { (a, b) } else { (b, a) };
+            let centre = face_centre(after, flap);
+            let earlier = plan.axis_origin + back.apply(centre - plan.axis_origin);
+            let side = stacked.up[stayed.index()].dot(earlier - centre);
+            let from_above = if side.abs() <= APPROACH_EPS * after.size() { toward_viewer } else { side > 0.0 };
+            (stayed, from_above)
+        })
+        .collect();
+    Landing { flap: plan.moving.clone(), flipped, landed_on, toward_viewer }
+}
+
+fn face_centre(mesh: &Mesh, face: FaceId) -> DVec3 {
+    let pts = mesh.face_world(face);
+    pts.iter().copied().sum::<DVec3>() / pts.len() as f64
+}
+
 /// A rotation about a unit axis (Rodrigues), with exact sine and cosine at multiples of a quarter turn so that a
 /// 180° fold lands exactly flat.
 #[derive(Clone, Copy, Debug)]
@@ -254,5 +312,20 @@ impl Rotation {
     pub fn apply(&self, v: DVec3) -> DVec3 {
         let k = self.axis;
         v * self.cos + k.cross(v) * self.sin + k * k.dot(v) * (1.0 - self.cos)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn two_quarter_turns_flip_a_plane_once_like_one_half_turn() {
+        let quarter = Rotation::about(DVec3::X, std::f64::consts::FRAC_PI_2);
+        let half = Rotation::about(DVec3::X, std::f64::consts::PI);
+        assert!(flips(DVec3::Z, |v| half.apply(v)));
+        let first = flips(DVec3::Z, |v| quarter.apply(v));
+        let second = flips(quarter.apply(DVec3::Z), |v| quarter.apply(v));
+        assert!(first != second, "exactly one of the two quarter turns flips the plane");
     }
 }

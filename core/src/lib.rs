@@ -25,6 +25,7 @@
 //! the default top view; the flat sheet lies in z = 0 with (x, y) = (u, v), front up. Angles are degrees in ops
 //! and files, radians inside. A valley fold angle is positive, a mountain negative, relative to the front.
 
+pub mod contact;
 pub mod crease;
 pub mod crease_pattern;
 pub mod document;

@@ -4,11 +4,13 @@ use std::collections::BTreeSet;
 
 use glam::{DVec2, DVec3};
 
+use crate::contact::check_sweep;
 use crate::crease::cut;
 use crate::error::{FoldError, OpError};
-use crate::fold::{FoldPlan, Rotation, plan_fold, rotate};
+use crate::fold::{FoldPlan, Rotation, flips, landing, plan_fold, rotate};
 use crate::geom::in_convex;
 use crate::ids::FaceId;
+use crate::layers::{Stacking, restack, stacking};
 use crate::mesh::Mesh;
 use crate::op::{Op, TurnAxis};
 use crate::pick::pick_top;
@@ -59,6 +61,8 @@ pub struct OpContext<'a> {
     pub params: &'a SolverParams,
     /// The step (0-based) new creases are recorded in.
     pub step: usize,
+    /// The paper's thickness (sheet units): how far apart stacked layers lie for contact.
+    pub thickness: f64,
 }
 
 impl Model {
@@ -66,6 +70,12 @@ impl Model {
     pub fn new(mesh: Mesh) -> Self {
         let velocities = vec![DVec3::ZERO; mesh.vertex_count()];
         Self { mesh, pins: Vec::new(), velocities }
+    }
+
+    /// The layers of the paper as it lies now (see [`crate::layers`]).
+    pub fn stacking(&self) -> Stacking {
+        let stacks: Vec<i64> = self.mesh.faces().map(|(_, f)| f.stack).collect();
+        stacking(&self.mesh, &self.mesh.world_positions(), &stacks)
     }
 
     /// Faces held by pins (every face whose sheet outline contains a pinned point).
@@ -133,11 +143,14 @@ impl Model {
     }
 
     fn fold(&mut self, plan: &FoldPlan, angle_rad: f64, cx: OpContext) -> Result<(), OpError> {
+        check_sweep(&self.mesh, plan, angle_rad)?;
+        let before = self.mesh.clone();
         match cx.mode {
             SolverMode::Default => rotate(&mut self.mesh, plan, angle_rad),
             SolverMode::Furuta2006 => self.fold_by_springs(plan, angle_rad, cx)?,
         }
-        restack_flap(&mut self.mesh, &plan.moving, angle_rad > 0.0);
+        let landing = landing(&before, &self.mesh, plan, angle_rad);
+        restack(&mut self.mesh, &landing);
         Ok(())
     }
 
@@ -177,10 +190,19 @@ impl Model {
                 TurnAxis::Horizontal => DVec3::new(p.x, 2.0 * centre.y - p.y, 2.0 * centre.z - p.z),
             })
             .collect();
+        let flip: fn(DVec3) -> DVec3 = match axis {
+            TurnAxis::Vertical => |n: DVec3| DVec3::new(-n.x, n.y, -n.z),
+            TurnAxis::Horizontal => |n: DVec3| DVec3::new(n.x, -n.y, -n.z),
+        };
+        // A plane that now faces the other way reads its layers in reverse; an upright one along the turn's axis
+        // does not.
+        let flipped: Vec<bool> = self.mesh.face_ids().map(|f| flips(self.mesh.face_normal(f), flip)).collect();
         self.mesh.set_world_positions(&positions);
         for f in self.mesh.face_ids() {
-            let s = self.mesh.face(f).stack;
-            self.mesh.set_stack(f, -s);
+            if flipped[f.index()] {
+                let s = self.mesh.face(f).stack;
+                self.mesh.set_stack(f, -s);
+            }
         }
         self.velocities.iter_mut().for_each(|v| *v = DVec3::ZERO);
     }
@@ -284,22 +306,6 @@ impl Model {
                 pin.world = map.world_of(pin.sheet);
             }
         }
-    }
-}
-
-/// A flap turned toward the viewer lands on top of everything, away from the viewer underneath, and in both
-/// cases its own layers come out in reverse order.
-fn restack_flap(mesh: &mut Mesh, flap: &[FaceId], toward_viewer: bool) {
-    if flap.is_empty() {
-        return;
-    }
-    let all: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
-    let (lo, hi) = (all.iter().copied().min().unwrap_or(0), all.iter().copied().max().unwrap_or(0));
-    let flap_stacks: Vec<i64> = flap.iter().map(|f| mesh.face(*f).stack).collect();
-    let (flo, fhi) = (flap_stacks.iter().copied().min().unwrap_or(0), flap_stacks.iter().copied().max().unwrap_or(0));
-    for (&f, &s) in flap.iter().zip(&flap_stacks) {
-        let new = if toward_viewer { hi + 1 + (fhi - s) } else { lo - 1 - (s - flo) };
-        mesh.set_stack(f, new);
     }
 }
 

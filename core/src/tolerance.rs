@@ -30,3 +30,13 @@ pub const PIN_PICK_RADIUS: f64 = 0.02;
 
 /// A crease whose fold angle is within this many degrees of zero is flat (assignment `F`).
 pub const FLAT_ANGLE_EPS_DEG: f64 = 1e-4;
+
+/// Faces whose unit upper-side normals differ by less than this (in length) are parallel: they may stack.
+pub const COPLANAR_NORMAL_EPS: f64 = 1e-7;
+
+/// The angle (radians) a fold is turned back by to see from which side its flap came down onto a layer.
+pub const APPROACH_ANGLE: f64 = 1e-3;
+
+/// A flap whose turned-back centre lies within this (times the sheet size) of a layer's plane came from no side
+/// that can be told; the fold's direction (toward the viewer or away) decides.
+pub const APPROACH_EPS: f64 = 1e-9;

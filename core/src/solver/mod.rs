@@ -17,6 +17,7 @@ pub use rigid::{RigidParams, RigidSolver};
 use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
 
+use crate::contact::Contact;
 use crate::error::SolverError;
 use crate::geom::widest_triangle;
 use crate::ids::FaceId;
@@ -49,6 +50,9 @@ pub struct SolverParams {
     pub max_settle_steps: usize,
     /// A position farther than this (times the sheet size) from the origin counts as a blow-up.
     pub blowup_distance: f64,
+    /// Contact between faces that are not neighbours, keeping them this far apart (sheet units): the document
+    /// sets it to the paper's thickness for every op. `None` lets faces pass through each other (the 2006 model).
+    pub contact_thickness: Option<f64>,
 }
 
 impl Default for SolverParams {
@@ -61,6 +65,7 @@ impl Default for SolverParams {
             drag_settle_velocity: 1e-10,
             max_settle_steps: 20_000,
             blowup_distance: 1e3,
+            contact_thickness: None,
         }
     }
 }
@@ -107,6 +112,12 @@ impl DragTarget {
 /// A drag is judged still over windows of this many steps.
 const DRAG_WINDOW_STEPS: usize = 64;
 
+/// The solver a settle runs, built for the mesh's current topology.
+enum Stepper {
+    Rigid(RigidSolver),
+    Furuta(FurutaSolver),
+}
+
 /// How a settle ended.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SettleReport {
@@ -130,20 +141,26 @@ pub fn settle(
     let mut vel = velocities.clone();
     vel.resize(positions.len(), DVec3::ZERO);
     let size = mesh.size();
-    let mut step_fn: Box<dyn FnMut(&mut [DVec3], &mut [DVec3]) -> StepStats> = match mode {
-        SolverMode::Default => {
-            let mut solver = RigidSolver::new(mesh, params.rigid);
-            Box::new(move |p, _v| solver.step(p, fixed, drag.as_ref()))
-        }
-        SolverMode::Furuta2006 => {
-            let mut solver = FurutaSolver::new(mesh, params.furuta);
-            Box::new(move |p, v| solver.step(p, v, fixed, drag.as_ref()))
-        }
+    let mut stepper = match mode {
+        SolverMode::Default => Stepper::Rigid(RigidSolver::new(mesh, params.rigid)),
+        SolverMode::Furuta2006 => Stepper::Furuta(FurutaSolver::new(mesh, params.furuta)),
     };
     let mut report = SettleReport { steps: 0, settled: false, last: StepStats::default() };
     let mut window_start = positions.clone();
+    // Contact runs after each step of either solver; a mesh with nothing near anything else has none (no cost).
+    let mut contact = params.contact_thickness.and_then(|t| Contact::new(mesh, t));
+    let mut step_start = Vec::new();
     while report.steps < max_steps {
-        report.last = step_fn(&mut positions, &mut vel);
+        if contact.is_some() {
+            step_start.clone_from(&positions);
+        }
+        report.last = match &mut stepper {
+            Stepper::Rigid(solver) => solver.step(&mut positions, fixed, drag.as_ref()),
+            Stepper::Furuta(solver) => solver.step(&mut positions, &mut vel, fixed, drag.as_ref()),
+        };
+        if let Some(c) = contact.as_mut() {
+            c.project(&mut positions, &step_start, fixed);
+        }
         report.steps += 1;
         if !report.last.max_move.is_finite()
             || positions.iter().any(|p| !p.is_finite() || p.length() > params.blowup_distance * size)
@@ -153,7 +170,7 @@ pub fn settle(
         // A drag toward an unreachable target never loses its residual: it is still once nothing moves over a
         // whole window of steps (single steps can be tiny while creases slowly give way).
         let still = match drag {
-            Some(_) if report.steps % DRAG_WINDOW_STEPS != 0 => false,
+            Some(_) if !report.steps.is_multiple_of(DRAG_WINDOW_STEPS) => false,
             Some(_) => {
                 let moved = positions.iter().zip(&window_start).fold(0.0f64, |m, (p, q)| m.max((*p - *q).length()));
                 window_start.copy_from_slice(&positions);

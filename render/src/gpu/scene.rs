@@ -1,9 +1,9 @@
 //! What the renderer draws, as plain data: the faces and edges of a model in f32 world space, with layer ranks.
 //!
-//! ## Layers without thickness
-//! The core has no paper thickness yet, so a folded flap lies exactly on the paper under it. Faces are grouped
-//! by the plane they lie in; within a plane, each face's **layer** is the rank of its stack hint among the
-//! distinct stack values of that plane (0 = farthest from the top-view viewer). The shader nudges a face's
+//! ## Layers
+//! The core's mesh has zero thickness, so a folded flap lies exactly on the paper under it. Each face's **layer**
+//! is the core's ([`kamiori_core::layers::stacking`]): how many layers lie under it where it lies, along its
+//! plane's upper side (0 = on nothing), the same index that lifts it by the paper's thickness. The shader nudges a face's
 //! depth toward the camera by `layer * layer_gap` when the camera sees the plane's upper side (the side facing
 //! +z) and away from it when it sees the underside, so the top view shows the top layer and the bottom view
 //! the bottom one. Only the depth moves: nothing shifts on screen.
@@ -15,11 +15,6 @@ use kamiori_core::{Color, EdgeKind, FaceId, Mesh, Model, PaperSpec};
 /// Depth gap between adjacent layers of one plane, in sheet sizes. Large enough for a 32-bit depth buffer to
 /// resolve at any framing the camera allows; small against any real separation of the paper.
 pub const LAYER_GAP: f64 = 2e-4;
-/// Faces whose planes differ by less than this (times the sheet size) in offset count as coincident layers.
-/// Half the layer gap: faces closer than that could not be told apart by depth anyway.
-pub const COPLANAR_EPS: f64 = 1e-4;
-/// Faces whose unit normals differ by less than this (in length) count as parallel.
-pub const PARALLEL_EPS: f64 = 1e-4;
 /// A normal's z below this counts as horizontal when choosing a plane's upper side.
 const UPRIGHT_EPS: f64 = 1e-9;
 
@@ -46,7 +41,7 @@ pub struct SceneFace {
     pub up_sign: f32,
     /// The core's stack hint (higher = nearer the top-view viewer among coincident faces).
     pub stack: i64,
-    /// Rank of `stack` among the faces of the same plane, from 0 (lowest).
+    /// How many layers lie under this face where it lies, along its plane's upper side (0 = on nothing).
     pub layer: u32,
 }
 
@@ -81,7 +76,6 @@ pub struct Scene {
 #[derive(Clone, Copy, Debug)]
 struct Plane {
     up: DVec3,
-    offset: f64,
 }
 
 impl Scene {
@@ -90,7 +84,8 @@ impl Scene {
         let mesh = &model.mesh;
         let (sheet_min, sheet_max) = bounds2(mesh.outline());
         let planes: Vec<Option<Plane>> = mesh.face_ids().map(|f| face_plane(mesh, f)).collect();
-        let layers = layer_ranks(mesh, &planes);
+        let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
+        let layers = kamiori_core::layers::stacking(mesh, &mesh.world_positions(), &stacks).layer;
         let faces = mesh
             .faces()
             .map(|(id, face)| {
@@ -146,9 +141,7 @@ fn face_plane(mesh: &Mesh, face: FaceId) -> Option<Plane> {
         return None;
     }
     let up = upper_side(normal);
-    let corners = mesh.face_world(face);
-    let centre = corners.iter().copied().sum::<DVec3>() / corners.len() as f64;
-    Some(Plane { up, offset: up.dot(centre) })
+    Some(Plane { up })
 }
 
 /// The normal turned toward +z (for an upright plane: toward +y, then +x), so coincident faces facing either way
@@ -156,31 +149,6 @@ fn face_plane(mesh: &Mesh, face: FaceId) -> Option<Plane> {
 fn upper_side(normal: DVec3) -> DVec3 {
     let key = [normal.z, normal.y, normal.x].into_iter().find(|c| c.abs() > UPRIGHT_EPS).unwrap_or(1.0);
     if key < 0.0 { -normal } else { normal }
-}
-
-/// Per face, the rank of its stack among the distinct stacks of the faces in its plane.
-fn layer_ranks(mesh: &Mesh, planes: &[Option<Plane>]) -> Vec<u32> {
-    let eps = COPLANAR_EPS * mesh.size();
-    let mut groups: Vec<(Plane, Vec<usize>)> = Vec::new();
-    for (i, plane) in planes.iter().enumerate() {
-        let Some(plane) = plane else { continue };
-        let same = |g: &Plane| (g.up - plane.up).length() < PARALLEL_EPS && (g.offset - plane.offset).abs() < eps;
-        match groups.iter_mut().find(|(g, _)| same(g)) {
-            Some((_, members)) => members.push(i),
-            None => groups.push((*plane, vec![i])),
-        }
-    }
-    let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
-    let mut layers = vec![0; planes.len()];
-    for (_, members) in groups {
-        let mut distinct: Vec<i64> = members.iter().map(|&i| stacks[i]).collect();
-        distinct.sort_unstable();
-        distinct.dedup();
-        for i in members {
-            layers[i] = distinct.binary_search(&stacks[i]).unwrap_or(0) as u32;
-        }
-    }
-    layers
 }
 
 /// The border and crease edges with their kinds; facet edges (splits of a non-convex sheet) are not drawn.

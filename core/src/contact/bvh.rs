@@ -1,0 +1,159 @@
+//! A bounding-volume hierarchy over the faces' axis-aligned boxes (world space): built once per topology,
+//! refitted from the current positions every solver step.
+
+use glam::DVec3;
+
+/// Faces per leaf.
+const LEAF_FACES: usize = 4;
+
+/// An axis-aligned box in world space.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Aabb {
+    pub min: DVec3,
+    pub max: DVec3,
+}
+
+impl Aabb {
+    pub const EMPTY: Aabb = Aabb { min: DVec3::MAX, max: DVec3::MIN };
+
+    /// The box around some points, grown by `margin` on every side.
+    pub fn around(points: impl Iterator<Item = DVec3>, margin: f64) -> Self {
+        let b = points.fold(Self::EMPTY, |b, p| Aabb { min: b.min.min(p), max: b.max.max(p) });
+        Aabb { min: b.min - DVec3::splat(margin), max: b.max + DVec3::splat(margin) }
+    }
+
+    pub fn union(self, o: Self) -> Self {
+        Aabb { min: self.min.min(o.min), max: self.max.max(o.max) }
+    }
+
+    pub fn contains(&self, p: DVec3) -> bool {
+        p.cmpge(self.min).all() && p.cmple(self.max).all()
+    }
+
+    pub fn meets(&self, o: &Self) -> bool {
+        self.min.cmple(o.max).all() && o.min.cmple(self.max).all()
+    }
+}
+
+/// A node: a box and either two children or a run of faces.
+#[derive(Clone, Copy, Debug)]
+struct Node {
+    bounds: Aabb,
+    /// For a leaf, the first index into `order`; for an inner node, the second child (the first follows it).
+    first: u32,
+    /// Faces in a leaf; 0 for an inner node.
+    count: u32,
+}
+
+/// The hierarchy. Children come after their parent in `nodes`, so a reverse sweep refits bottom-up.
+#[derive(Clone, Debug, Default)]
+pub struct Bvh {
+    nodes: Vec<Node>,
+    order: Vec<u32>,
+}
+
+impl Bvh {
+    /// Builds over `boxes` (one per face) by median splits along the widest spread of their centres.
+    pub fn build(boxes: &[Aabb]) -> Self {
+        let mut bvh = Bvh {
+            nodes: Vec::with_capacity(2 * boxes.len() / LEAF_FACES + 1),
+            order: (0..boxes.len() as u32).collect(),
+        };
+        if !boxes.is_empty() {
+            bvh.split(boxes, 0, boxes.len());
+        }
+        bvh
+    }
+
+    fn split(&mut self, boxes: &[Aabb], lo: usize, hi: usize) -> usize {
+        let id = self.nodes.len();
+        let bounds = self.order[lo..hi].iter().fold(Aabb::EMPTY, |b, &f| b.union(boxes[f as usize]));
+        self.nodes.push(Node { bounds, first: lo as u32, count: (hi - lo) as u32 });
+        if hi - lo <= LEAF_FACES {
+            return id;
+        }
+        let centre = |f: u32| (boxes[f as usize].min + boxes[f as usize].max) * 0.5;
+        let spread =
+            self.order[lo..hi].iter().fold(Aabb::EMPTY, |b, &f| b.union(Aabb { min: centre(f), max: centre(f) }));
+        let extent = spread.max - spread.min;
+        let axis = if extent.x >= extent.y && extent.x >= extent.z {
+            0
+        } else if extent.y >= extent.z {
+            1
+        } else {
+            2
+        };
+        let mid = (lo + hi) / 2;
+        self.order[lo..hi].select_nth_unstable_by(mid - lo, |&a, &b| centre(a)[axis].total_cmp(&centre(b)[axis]));
+        self.split(boxes, lo, mid);
+        let second = self.split(boxes, mid, hi);
+        self.nodes[id].first = second as u32;
+        self.nodes[id].count = 0;
+        id
+    }
+
+    /// Refits every box to new face boxes (same faces, same tree).
+    pub fn refit(&mut self, boxes: &[Aabb]) {
+        for i in (0..self.nodes.len()).rev() {
+            let n = self.nodes[i];
+            self.nodes[i].bounds = if n.count > 0 {
+                let run = &self.order[n.first as usize..(n.first + n.count) as usize];
+                run.iter().fold(Aabb::EMPTY, |b, &f| b.union(boxes[f as usize]))
+            } else {
+                self.nodes[i + 1].bounds.union(self.nodes[n.first as usize].bounds)
+            };
+        }
+    }
+
+    /// Calls `visit` with every face whose box meets `query`.
+    pub fn query(&self, query: &Aabb, boxes: &[Aabb], mut visit: impl FnMut(usize)) {
+        if self.nodes.is_empty() {
+            return;
+        }
+        let mut stack = [0u32; 64];
+        let mut top = 1;
+        while top > 0 {
+            top -= 1;
+            let id = stack[top];
+            let n = self.nodes[id as usize];
+            if !n.bounds.meets(query) {
+                continue;
+            }
+            if n.count > 0 {
+                for &f in &self.order[n.first as usize..(n.first + n.count) as usize] {
+                    if boxes[f as usize].meets(query) {
+                        visit(f as usize);
+                    }
+                }
+            } else if top + 2 <= stack.len() {
+                // Median splits keep the depth near log2(faces / LEAF_FACES): 64 entries never run out.
+                stack[top] = id + 1;
+                stack[top + 1] = n.first;
+                top += 2;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn query_finds_exactly_the_boxes_that_meet() {
+        let boxes: Vec<Aabb> = (0..50)
+            .map(|i| {
+                let p = DVec3::new(i as f64, (i % 7) as f64, 0.0);
+                Aabb { min: p, max: p + DVec3::splat(0.5) }
+            })
+            .collect();
+        let mut bvh = Bvh::build(&boxes);
+        bvh.refit(&boxes);
+        let q = Aabb { min: DVec3::new(10.2, -1.0, -1.0), max: DVec3::new(13.1, 10.0, 1.0) };
+        let mut found = Vec::new();
+        bvh.query(&q, &boxes, |f| found.push(f));
+        found.sort_unstable();
+        let expected: Vec<usize> = (0..50).filter(|&i| boxes[i].meets(&q)).collect();
+        assert_eq!(found, expected);
+    }
+}

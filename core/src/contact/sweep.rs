@@ -1,0 +1,157 @@
+//! The sweep of a kinematic fold: a flap may not lift into the layers on it, nor pass through paper on its way.
+//!
+//! A fold in the default mode is an exact rotation, so instead of pushing vertices out (as the projection does)
+//! the whole turn is checked before it is made, and refused if it would pass through paper: a refusal is
+//! repeatable in scripts, where a clamped fold would silently do less than was asked. Two things are checked:
+//! - **lift-off**: a flap face and a face that stays lie in one stack; the flap may not start moving toward it
+//!   (the order puts that face on the side the flap turns to: the flap would pass through it at once);
+//! - **the turn**: at every [`SWEEP_STEP_RAD`] of the turn (strictly between its start and its end, where flaps
+//!   rest flat on their stacks) no flap face may cross a face that stays and shares no vertex with it.
+
+use glam::DVec3;
+
+use super::bvh::{Aabb, Bvh};
+use crate::error::FoldError;
+use crate::fold::{FoldPlan, Rotation};
+use crate::ids::FaceId;
+use crate::layers::{polygon_normal, stacking};
+use crate::mesh::Mesh;
+use crate::tolerance::{APPROACH_ANGLE, APPROACH_EPS, STACK_EPS};
+
+/// The turn is checked at this angular increment (radians): fine enough that a flap cannot step over a face.
+pub const SWEEP_STEP_RAD: f64 = 1.0 * std::f64::consts::PI / 180.0;
+
+/// Checks that the fold of `plan` by `angle_rad` neither lifts a flap into its own stack nor passes through paper.
+pub fn check_sweep(mesh: &Mesh, plan: &FoldPlan, angle_rad: f64) -> Result<(), FoldError> {
+    let mut in_flap = vec![false; mesh.face_count()];
+    plan.moving.iter().for_each(|f| in_flap[f.index()] = true);
+    lift_off(mesh, plan, angle_rad, &in_flap)?;
+    turn(mesh, plan, angle_rad, &in_flap)
+}
+
+fn lift_off(mesh: &Mesh, plan: &FoldPlan, angle_rad: f64, in_flap: &[bool]) -> Result<(), FoldError> {
+    let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
+    let layers = stacking(mesh, &mesh.world_positions(), &stacks);
+    let ahead = Rotation::about(plan.axis_dir, APPROACH_ANGLE * angle_rad.signum());
+    for &(lo, hi) in &layers.pairs {
+        if in_flap[lo.index()] == in_flap[hi.index()] {
+            continue;
+        }
+        let flap = if in_flap[lo.index()] { lo } else { hi };
+        let centre = centre(mesh, flap);
+        let moved = plan.axis_origin + ahead.apply(centre - plan.axis_origin);
+        let rise = layers.up[lo.index()].dot(moved - centre);
+        let into = if flap == lo { rise > APPROACH_EPS * mesh.size() } else { rise < -APPROACH_EPS * mesh.size() };
+        if into {
+            return Err(FoldError::LayerInTheWay);
+        }
+    }
+    Ok(())
+}
+
+fn turn(mesh: &Mesh, plan: &FoldPlan, angle_rad: f64, in_flap: &[bool]) -> Result<(), FoldError> {
+    let stayed: Vec<FaceId> = mesh.face_ids().filter(|f| !in_flap[f.index()]).collect();
+    let boxes: Vec<Aabb> = stayed.iter().map(|&f| Aabb::around(mesh.face_world(f).into_iter(), 0.0)).collect();
+    let bvh = Bvh::build(&boxes);
+    let steps = (angle_rad.abs() / SWEEP_STEP_RAD).ceil() as usize;
+    let eps = STACK_EPS * mesh.size();
+    let mut positions = mesh.world_positions();
+    for k in 1..steps {
+        let angle = angle_rad * k as f64 / steps as f64;
+        let rotation = Rotation::about(plan.axis_dir, angle);
+        for &v in &plan.moving_vertices {
+            positions[v.index()] = plan.axis_origin + rotation.apply(mesh.vertex(v).world - plan.axis_origin);
+        }
+        for &m in &plan.moving {
+            let corners: Vec<DVec3> = mesh.face(m).vertices.iter().map(|v| positions[v.index()]).collect();
+            let mut hit = false;
+            bvh.query(&Aabb::around(corners.iter().copied(), eps), &boxes, |i| {
+                let s = stayed[i];
+                let shares = mesh.face(s).vertices.iter().any(|v| mesh.face(m).vertices.contains(v));
+                hit |= !shares && crosses(&corners, &mesh.face_world(s), eps);
+            });
+            if hit {
+                return Err(FoldError::PassesThrough(angle.to_degrees()));
+            }
+        }
+    }
+    Ok(())
+}
+
+fn centre(mesh: &Mesh, face: FaceId) -> DVec3 {
+    let pts = mesh.face_world(face);
+    pts.iter().copied().sum::<DVec3>() / pts.len() as f64
+}
+
+/// Whether two convex polygons (world corners) cross each other: each has corners more than `eps` on both
+/// sides of the other's plane, and their cuts along the line where the planes meet overlap by more than `eps`.
+pub fn crosses(p: &[DVec3], q: &[DVec3], eps: f64) -> bool {
+    let (np, nq) = (polygon_normal(p), polygon_normal(q));
+    let line = np.cross(nq);
+    if line.length() <= STACK_EPS {
+        return false; // parallel: stacked or apart, never crossing
+    }
+    let line = line.normalize();
+    let (Some(a), Some(b)) = (cut(p, nq, q[0], line, eps), cut(q, np, p[0], line, eps)) else {
+        return false;
+    };
+    a.1.min(b.1) - a.0.max(b.0) > eps
+}
+
+/// Where polygon `p` meets the plane through `origin` with normal `n`, as an interval along `line`; `None` unless
+/// it has corners more than `eps` on both sides.
+fn cut(p: &[DVec3], n: DVec3, origin: DVec3, line: DVec3, eps: f64) -> Option<(f64, f64)> {
+    let d: Vec<f64> = p.iter().map(|&x| n.dot(x - origin)).collect();
+    if !(d.iter().any(|&x| x > eps) && d.iter().any(|&x| x < -eps)) {
+        return None;
+    }
+    let (mut lo, mut hi) = (f64::MAX, f64::MIN);
+    let k = p.len();
+    for i in 0..k {
+        let j = (i + 1) % k;
+        let point = if d[i].abs() <= eps {
+            Some(p[i])
+        } else if (d[i] > 0.0) != (d[j] > 0.0) && d[j].abs() > eps {
+            Some(p[i].lerp(p[j], d[i] / (d[i] - d[j])))
+        } else {
+            None
+        };
+        if let Some(x) = point {
+            lo = lo.min(line.dot(x));
+            hi = hi.max(line.dot(x));
+        }
+    }
+    (lo <= hi).then_some((lo, hi))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_square_through_another_crosses_it_and_one_beside_it_does_not() {
+        let flat = [
+            DVec3::new(0.0, 0.0, 0.0),
+            DVec3::new(1.0, 0.0, 0.0),
+            DVec3::new(1.0, 1.0, 0.0),
+            DVec3::new(0.0, 1.0, 0.0),
+        ];
+        let upright = |x: f64| {
+            [
+                DVec3::new(x, 0.5, -0.5),
+                DVec3::new(x, 0.5, 0.5),
+                DVec3::new(x + 0.1, 0.5, 0.5),
+                DVec3::new(x + 0.1, 0.5, -0.5),
+            ]
+        };
+        assert!(crosses(&flat, &upright(0.4), 1e-9));
+        assert!(!crosses(&flat, &upright(2.0), 1e-9));
+        let resting = [
+            DVec3::new(0.5, 0.5, 0.0),
+            DVec3::new(0.5, 0.5, 1.0),
+            DVec3::new(0.6, 0.5, 1.0),
+            DVec3::new(0.6, 0.5, 0.0),
+        ];
+        assert!(!crosses(&flat, &resting, 1e-9), "standing on it is touching, not crossing");
+    }
+}
