@@ -33,6 +33,13 @@ fn stacked(n: usize, folds: usize) -> Mesh {
     doc.model().mesh.clone()
 }
 
+/// "<layers>layers_<faces>faces", the layers counted from the mesh.
+fn label(mesh: &Mesh) -> String {
+    let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
+    let layers = kamiori_core::layers::stacking(mesh, &mesh.world_positions(), &stacks).layer.into_iter().max();
+    format!("{}layers_{}faces", layers.unwrap_or(0) + 1, mesh.face_count())
+}
+
 fn bench_mesh(c: &mut Criterion, group: &str, name: String, mesh: &Mesh) {
     let Some(mut contact) = Contact::new(mesh, 1e-3) else { return };
     let start = mesh.world_positions();
@@ -47,15 +54,15 @@ fn bench_mesh(c: &mut Criterion, group: &str, name: String, mesh: &Mesh) {
 }
 
 fn contact_steps(c: &mut Criterion) {
-    // 18×18 = 324 faces: 2, 4, 8, 16 layers.
+    // A 16×16 grid, ~256 faces before the folds cut any: 2, 4, 8, 16 layers.
     for folds in 1..=4 {
-        let mesh = stacked(18, folds);
-        bench_mesh(c, "contact_step_by_layers", format!("{}layers_{}faces", 1 << folds, mesh.face_count()), &mesh);
+        let mesh = stacked(16, folds);
+        bench_mesh(c, "contact_step_by_layers", label(&mesh), &mesh);
     }
-    // 16 layers: growing meshes.
-    for n in [8, 18, 32] {
+    // 16 layers: growing meshes (grid lines at every fold line, so every fold is made).
+    for n in [8, 16, 20, 32] {
         let mesh = stacked(n, 4);
-        bench_mesh(c, "contact_step_by_faces", format!("16layers_{}faces", mesh.face_count()), &mesh);
+        bench_mesh(c, "contact_step_by_faces", label(&mesh), &mesh);
     }
 }
 

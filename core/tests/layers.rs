@@ -167,3 +167,91 @@ fn a_flap_dragged_down_into_the_sheet_under_it_stays_on_top() {
     }
     assert!(isometry_error(mesh) < 1e-6 * mesh.size(), "rigid once settled: {}", isometry_error(mesh));
 }
+
+#[test]
+fn a_flap_folded_back_and_forth_many_times_never_crosses_another() {
+    let mut doc = letter_fold();
+    let axis = Some([[0.0, 1.0 / 3.0], [0.75, 1.0 / 3.0]]);
+    for round in 0..10 {
+        // Unfold the top flap (the bottom third) up and back, then fold it down again.
+        let up = Op::Fold { at: [0.375, 0.5], angle: 180.0, axis, layers: Layers::Top, unfold: false };
+        doc.apply(up).unwrap_or_else(|e| panic!("round {round}: unfold: {e}"));
+        let down = Op::Fold { at: [0.375, 0.1], angle: 180.0, axis, layers: Layers::Top, unfold: false };
+        doc.apply(down).unwrap_or_else(|e| panic!("round {round}: fold back: {e}"));
+        let offsets = doc.layer_offsets();
+        let z = |s| lifted_z(&doc, &offsets, face_at(&doc, s));
+        let t = doc.thickness();
+        assert!(
+            (z([0.3, 0.5]), z([0.3, 0.9]), z([0.3, 0.1])) == (0.0, t, 2.0 * t) || {
+                let (a, b, c) = (z([0.3, 0.5]), z([0.3, 0.9]), z([0.3, 0.1]));
+                a.abs() < 1e-12 && (b - t).abs() < 1e-12 && (c - 2.0 * t).abs() < 1e-12
+            }
+        );
+    }
+}
+
+mod random {
+    use super::*;
+    use kamiori_core::contact::crosses;
+    use proptest::prelude::*;
+    use proptest::test_runner::RngSeed;
+
+    fn point() -> impl Strategy<Value = [f64; 2]> {
+        (-0.1f64..1.1, -0.1f64..1.1).prop_map(|(x, y)| [x, y])
+    }
+
+    fn op() -> impl Strategy<Value = Op> {
+        let angle = prop_oneof![Just(180.0), Just(-180.0), Just(90.0), -179.0f64..179.0];
+        let layers = prop_oneof![Just(Layers::All), Just(Layers::Top)];
+        prop_oneof![
+            2 => (point(), point()).prop_map(|(from, to)| crease(from, to)),
+            3 => (point(), angle, layers).prop_map(|(at, angle, layers)| Op::Fold { at, angle, axis: None, layers, unfold: false }),
+            1 => Just(Op::TurnOver { axis: kamiori_core::TurnAxis::Vertical }),
+        ]
+    }
+
+    /// 48 cases from a fixed seed, as in properties.rs.
+    fn config() -> ProptestConfig {
+        ProptestConfig { cases: 48, rng_seed: RngSeed::Fixed(0x6c61_7965), ..ProptestConfig::default() }
+    }
+
+    /// Checks that every `faceOrders` entry agrees with the lifted layers, and that no two faces that share no
+    /// vertex cross each other.
+    fn check(doc: &Document) -> Result<(), TestCaseError> {
+        let mesh = &doc.model().mesh;
+        let positions = mesh.world_positions();
+        let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
+        let offsets = doc.layer_offsets();
+        for [f, g, s] in kamiori_core::layers::face_orders(mesh, &positions, &stacks) {
+            let (f, g) = (FaceId(f as u32), FaceId(g as u32));
+            let n = mesh.face_normal(g);
+            let g0 = mesh.vertex(mesh.face(g).vertices[0]).world + offsets[g.index()];
+            for v in &mesh.face(f).vertices {
+                let d = (mesh.vertex(*v).world + offsets[f.index()] - g0).dot(n);
+                prop_assert!(d * s as f64 > 0.0, "vertex {v:?} of face {f:?} lies on the wrong side of {g:?}: {d}");
+            }
+        }
+        let eps = 1e-7 * mesh.size();
+        for f in mesh.face_ids() {
+            for g in mesh.face_ids().filter(|g| g.index() > f.index()) {
+                let shares = mesh.face(f).vertices.iter().any(|v| mesh.face(g).vertices.contains(v));
+                prop_assert!(shares || !crosses(&mesh.face_world(f), &mesh.face_world(g), eps), "{f:?} crosses {g:?}");
+            }
+        }
+        Ok(())
+    }
+
+    proptest! {
+        #![proptest_config(config())]
+
+        #[test]
+        fn random_folds_keep_every_layer_on_its_side(ops in prop::collection::vec(op(), 1..12)) {
+            let mut doc = Document::new(kamiori_core::PaperSpec::default()).expect("square");
+            for op in ops {
+                if doc.apply(op).is_ok() {
+                    check(&doc)?;
+                }
+            }
+        }
+    }
+}

@@ -11,4 +11,4 @@ mod sweep;
 
 pub use bvh::{Aabb, Bvh};
 pub use project::Contact;
-pub use sweep::check_sweep;
+pub use sweep::{check_sweep, crosses};
