@@ -62,11 +62,10 @@ impl Hinge {
 pub struct RigidSolver {
     faces: Vec<FaceShape>,
     face_verts: Vec<usize>,
+    /// Each face's sheet corners relative to its centre.
     face_sheet: Vec<DVec2>,
     hinges: Vec<Hinge>,
     params: RigidParams,
-    /// Positions at the start of the step (scratch, kept to avoid an allocation per step).
-    start: Vec<DVec3>,
     /// Steps taken, for the memory refresh.
     steps: usize,
 }
@@ -78,13 +77,17 @@ impl RigidSolver {
         let (mut face_verts, mut face_sheet) = (Vec::new(), Vec::new());
         for (_, face) in mesh.faces() {
             faces.push(FaceShape { start: face_verts.len() as u32, len: face.vertices.len() as u32 });
+            // Sheet corners relative to the face's centre: shape matching ignores where the rest shape sits,
+            // and centred offsets spare the step a pass.
+            let centre =
+                face.vertices.iter().map(|&v| mesh.vertex(v).sheet).sum::<DVec2>() / face.vertices.len() as f64;
             for &v in &face.vertices {
                 face_verts.push(v.index());
-                face_sheet.push(mesh.vertex(v).sheet);
+                face_sheet.push(mesh.vertex(v).sheet - centre);
             }
         }
         let hinges = build_hinges(mesh, params.crease_memory);
-        Self { faces, face_verts, face_sheet, hinges, params, start: Vec::new(), steps: 0 }
+        Self { faces, face_verts, face_sheet, hinges, params, steps: 0 }
     }
 
     /// Number of crease-memory constraints (for benchmarks and reports).
@@ -94,8 +97,6 @@ impl RigidSolver {
 
     /// One projection pass: drag, crease memory, then faces (last, so each step ends as rigid as it can).
     pub fn step(&mut self, positions: &mut [DVec3], fixed: &[bool], drag: Option<&DragTarget>) -> StepStats {
-        self.start.clear();
-        self.start.extend_from_slice(positions);
         self.steps += 1;
         if let Some(d) = drag {
             if self.steps.is_multiple_of(self.params.memory_refresh_steps.max(1)) {
@@ -121,9 +122,9 @@ impl RigidSolver {
                 }
             }
         }
-        let max_move =
-            positions.iter().zip(&self.start).fold(0.0f64, |m, (p, s)| m.max((*p - *s).length_squared())).sqrt();
-        StepStats { max_move, residual }
+        // The faces' largest correction stands for the step's motion (whatever the hinges or the pull move, the
+        // faces must follow): it vanishes once the paper is still. Drags judge stillness over windows instead.
+        StepStats { max_move: residual, residual }
     }
 }
 
@@ -213,13 +214,13 @@ fn match_face(positions: &mut [DVec3], fixed: &[bool], verts: &[usize], sheet: &
 }
 
 /// [`match_face`] for a face with no held vertex (the common case): unit masses, one pass to fit.
-fn match_free_face(positions: &mut [DVec3], verts: &[usize], sheet: &[DVec2]) -> f64 {
+/// `offsets` are the face's sheet corners relative to its centre.
+fn match_free_face(positions: &mut [DVec3], verts: &[usize], offsets: &[DVec2]) -> f64 {
     let n = verts.len() as f64;
-    let q0 = sheet.iter().copied().sum::<DVec2>() / n;
     let (mut c, mut au, mut av) = (DVec3::ZERO, DVec3::ZERO, DVec3::ZERO);
-    for (&v, &s) in verts.iter().zip(sheet) {
+    for (&v, &q) in verts.iter().zip(offsets) {
         // With the sheet offsets q centred, sum (x - c) q^T = sum x q^T: no second pass for the centre.
-        let (x, q) = (positions[v], s - q0);
+        let x = positions[v];
         c += x;
         au += x * q.x;
         av += x * q.y;
@@ -229,8 +230,7 @@ fn match_free_face(positions: &mut [DVec3], verts: &[usize], sheet: &[DVec2]) ->
         return 0.0;
     };
     let mut residual = 0.0f64;
-    for (&v, &s) in verts.iter().zip(sheet) {
-        let q = s - q0;
+    for (&v, &q) in verts.iter().zip(offsets) {
         let goal = c + ru * q.x + rv * q.y;
         residual = residual.max((goal - positions[v]).length_squared());
         positions[v] = goal;
@@ -278,8 +278,7 @@ fn match_hinge(positions: &mut [DVec3], fixed: &[bool], hinge: &mut Hinge, held:
     let r = DMat3::from_quat(hinge.rotation);
     for (k, &v) in hinge.verts.iter().enumerate() {
         if !fixed[v] {
-            let goal = c + r * (hinge.rest[k] - r0);
-            positions[v] += (goal - positions[v]) * hinge.stiffness;
+            positions[v] += (c + r * (hinge.rest[k] - r0) - positions[v]) * hinge.stiffness;
         }
     }
 }
