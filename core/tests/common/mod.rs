@@ -41,18 +41,7 @@ pub fn world_at(doc: &Document, sheet: [f64; 2]) -> DVec3 {
 
 /// The largest difference between an edge's (or face diagonal's) 3D length and its sheet length.
 pub fn isometry_error(mesh: &Mesh) -> f64 {
-    let mut worst = 0.0f64;
-    for (f, face) in mesh.faces() {
-        let _ = f;
-        let v = &face.vertices;
-        for a in 0..v.len() {
-            for b in a + 1..v.len() {
-                let (p, q) = (mesh.vertex(v[a]), mesh.vertex(v[b]));
-                worst = worst.max(((p.world - q.world).length() - (p.sheet - q.sheet).length()).abs());
-            }
-        }
-    }
-    worst
+    mesh.rigidity_error()
 }
 
 /// The largest distance of a face's vertex from the face's plane.
