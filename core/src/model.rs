@@ -112,7 +112,10 @@ impl Model {
                 if !angle.is_finite() {
                     return Err(FoldError::BadAngle.into());
                 }
-                if !unfold {
+                if unfold {
+                    // Folded and returned: the paper must have been able to make the fold.
+                    check_sweep(&self.mesh, &plan, angle.to_radians())?;
+                } else {
                     self.fold(&plan, angle.to_radians(), cx)?;
                 }
                 OpReport::default()
@@ -157,7 +160,8 @@ impl Model {
     /// The paper's way: only the touched face is driven, in small turns; springs carry the rest along.
     fn fold_by_springs(&mut self, plan: &FoldPlan, angle_rad: f64, cx: OpContext) -> Result<(), OpError> {
         let touched: Vec<usize> = self.mesh.face(plan.touched.face).vertices.iter().map(|v| v.index()).collect();
-        let start: Vec<DVec3> = touched.iter().map(|&v| self.mesh.world_positions()[v]).collect();
+        let positions = self.mesh.world_positions();
+        let start: Vec<DVec3> = touched.iter().map(|&v| positions[v]).collect();
         let mut fixed = self.held_vertices();
         for &v in &touched {
             fixed[v] = true;
