@@ -1,29 +1,11 @@
-//! `kamiori`: the tablet app and the command line in one binary.
-//!
-//! The app's pipeline, one module per arrow: `input::pointer` (winit events -> `PointerEvent`) ->
-//! `input::gesture` (`GestureRecognizer` -> `Gesture`) -> `tools` (a gesture -> preview and ops) ->
-//! `app_state` (ops -> `Document::apply`, one gesture = one undo step) -> `window` (the scene and the egui
-//! panels, drawn with wgpu). Platform things (files, clock, the event loop's start) live in `platform`.
-
-mod app_state;
-mod camera_control;
-mod cli;
-mod cmd_cp;
-mod cmd_render;
-mod demo;
-mod input;
-mod platform;
-#[cfg(test)]
-mod scripted_tests;
-mod tools;
-mod ui;
-mod view;
-mod window;
+//! `kamiori`: the tablet app and the command line in one binary (the app itself is the `kamiori_app` library,
+//! which the browser build in `app/web` shares).
 
 use std::path::{Path, PathBuf};
 
 use clap::Parser;
-use cli::{Cli, Command, Failure};
+use kamiori_app::cli::{self, Cli, Command, Failure};
+use kamiori_app::{cmd_cp, cmd_render, demo, platform, window};
 use kamiori_core::{Document, PaperSpec, Script};
 
 fn main() {

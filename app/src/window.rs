@@ -5,7 +5,6 @@
 use std::collections::HashMap;
 use std::path::PathBuf;
 use std::sync::Arc;
-use std::time::Instant;
 
 use glam::DVec2;
 use kamiori_core::Document;
@@ -18,7 +17,7 @@ use winit::window::{Window, WindowId};
 use crate::app_state::AppState;
 use crate::demo::DemoPlayer;
 use crate::input::PointerTranslator;
-use crate::platform::{self, Clock};
+use crate::platform::{self, Clock, Instant};
 use crate::ui::{self, UiState};
 
 /// The window's first size, in logical pixels.
@@ -35,12 +34,23 @@ pub enum Launch {
 }
 
 /// Opens the window and runs until it closes. A failure to open or draw comes back as its message.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn run(launch: Launch) -> Result<(), String> {
     let app = platform::run_event_loop(|event_loop| WindowApp::new(event_loop, launch))?;
     match app.failure {
         Some(message) => Err(message),
         None => Ok(()),
     }
+}
+
+/// Starts the app on the page's canvas and returns at once; `note` is said on the first frame.
+#[cfg(target_arch = "wasm32")]
+pub fn spawn(launch: Launch, note: Option<String>) -> Result<(), String> {
+    platform::spawn_event_loop(|event_loop| {
+        let mut app = WindowApp::new(event_loop, launch);
+        app.web = Some(crate::web::WebSide::new(note));
+        app
+    })
 }
 
 /// The GPU resources of the window.
@@ -72,6 +82,8 @@ struct FrameStats {
 }
 
 struct WindowApp {
+    /// The desktop's wgpu instance (the page makes its own once it knows which backend it gets).
+    #[cfg_attr(target_arch = "wasm32", allow(dead_code))]
     instance: wgpu::Instance,
     window: Option<Arc<Window>>,
     gpu: Option<Gpu>,
@@ -94,6 +106,12 @@ struct WindowApp {
     stats: FrameStats,
     show_stats: bool,
     input_s: f64,
+    /// The browser's side of the window (files, the pen, the test hook, the stored document).
+    #[cfg(target_arch = "wasm32")]
+    web: Option<crate::web::WebSide>,
+    /// The GPU, once the page's asynchronous set-up has made it.
+    #[cfg(target_arch = "wasm32")]
+    gpu_slot: std::rc::Rc<std::cell::RefCell<Option<Result<Gpu, String>>>>,
 }
 
 impl WindowApp {
@@ -126,6 +144,10 @@ impl WindowApp {
             stats: FrameStats::default(),
             show_stats: std::env::var_os("KAMIORI_FRAME_STATS").is_some(),
             input_s: 0.0,
+            #[cfg(target_arch = "wasm32")]
+            web: None,
+            #[cfg(target_arch = "wasm32")]
+            gpu_slot: Default::default(),
         }
     }
 
@@ -133,18 +155,25 @@ impl WindowApp {
         let attributes = Window::default_attributes()
             .with_title("Kamiori")
             .with_inner_size(winit::dpi::LogicalSize::new(WINDOW_SIZE[0], WINDOW_SIZE[1]));
+        let attributes = platform::window_attributes(attributes);
         let window = Arc::new(event_loop.create_window(attributes).map_err(|e| format!("cannot open a window: {e}"))?);
-        let gpu = pollster::block_on(Gpu::new(&self.instance, window.clone()))?;
-        let max_texture = gpu.device.limits().max_texture_dimension_2d as usize;
+        #[cfg(not(target_arch = "wasm32"))]
+        let (gpu, max_texture) = {
+            let gpu = pollster::block_on(Gpu::new(&self.instance, window.clone()))?;
+            let max_texture = gpu.device.limits().max_texture_dimension_2d as usize;
+            (Some(gpu), Some(max_texture))
+        };
+        #[cfg(target_arch = "wasm32")]
+        let (gpu, max_texture) = (self.start_web_gpu(event_loop, &window), None);
         self.egui_state = Some(egui_winit::State::new(
             self.egui_ctx.clone(),
             egui::ViewportId::ROOT,
             &window,
             Some(window.scale_factor() as f32),
             None,
-            Some(max_texture),
+            max_texture,
         ));
-        self.gpu = Some(gpu);
+        self.gpu = gpu;
         window.request_redraw();
         self.window = Some(window);
         Ok(())
@@ -208,7 +237,13 @@ impl WindowApp {
 
     fn feed_canvas(&mut self, event: &WindowEvent, now: f64) {
         let start = Instant::now();
+        #[cfg(target_arch = "wasm32")]
+        if let Some(web) = &self.web {
+            self.translator.mouse_is_pen = web.pen_active();
+        }
         for input in self.translator.translate(event, now) {
+            #[cfg(target_arch = "wasm32")]
+            let input = self.web.as_ref().map_or(input, |web| web.patched(input));
             self.state.handle(input);
         }
         self.input_s += start.elapsed().as_secs_f64();
@@ -216,6 +251,12 @@ impl WindowApp {
 
     /// One frame: the demo moves on, egui lays out and its commands apply, the scene is drawn, egui over it.
     fn frame(&mut self, event_loop: &ActiveEventLoop) -> Result<(), String> {
+        // The page's GPU comes a little after its first frames: egui waits for it (its first frame carries the
+        // font texture, which must reach the GPU).
+        #[cfg(target_arch = "wasm32")]
+        if !self.web_before_frame()? {
+            return Ok(());
+        }
         let (Some(window), Some(egui_state)) = (self.window.clone(), self.egui_state.as_mut()) else { return Ok(()) };
         let now = self.clock.now_s();
         let ui_start = Instant::now();
@@ -240,6 +281,10 @@ impl WindowApp {
             free = f;
         });
         egui_state.handle_platform_output(&window, output.platform_output);
+        #[cfg(target_arch = "wasm32")]
+        if let Some(web) = &self.web {
+            web.after_ui(&mut self.state, &mut self.ui);
+        }
         let mut picture = None;
         for c in commands {
             picture = ui::apply(&mut self.state, c).or(picture);
@@ -328,9 +373,16 @@ impl WindowApp {
             cam.frame(crate::camera_control::NamedView::Top, min, max);
             cam.camera.rotation = self.state.view.camera.rotation;
             cam.camera.projection = self.state.view.camera.projection;
+            #[cfg(not(target_arch = "wasm32"))]
             let result = gpu
                 .capture(PICTURE_SIZE, &picture_scene, &Overlays::default(), &cam.camera, None)
                 .and_then(|image| save_png(&image, &path).map_err(|e| e.to_string()));
+            // Reading a frame back blocks, which a page cannot do: the browser build exports the crease pattern.
+            #[cfg(target_arch = "wasm32")]
+            let result: Result<(), String> = {
+                let _ = (&picture_scene, &cam);
+                Err("Pictures of the model are not exported in the browser yet: export the crease pattern (CP).".into())
+            };
             match result {
                 Ok(()) => self.state.say(format!("Saved a picture to {}.", path.display())),
                 Err(e) => self.state.say(e),
@@ -343,6 +395,11 @@ impl WindowApp {
         shot_result?;
         let render_s = render_start.elapsed().as_secs_f64();
         let faces = scene.faces.len();
+        #[cfg(target_arch = "wasm32")]
+        if let Some(web) = &mut self.web {
+            let done = self.demo.as_ref().map(|d| d.player.done_at_s().is_some());
+            web.after_frame(&self.state, window.scale_factor(), &gpu.adapter_name, done);
+        }
         self.scene = Some((self.state.revision, scene));
         self.record(ui_s, scene_s, render_s, faces);
         Ok(())
@@ -393,6 +450,10 @@ impl ApplicationHandler for WindowApp {
     }
 
     fn window_event(&mut self, event_loop: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
+        #[cfg(target_arch = "wasm32")]
+        if let Some(web) = &self.web {
+            web.trace(&event);
+        }
         let Some(window) = self.window.clone() else { return };
         match &event {
             WindowEvent::CloseRequested => event_loop.exit(),
@@ -444,6 +505,57 @@ impl RedrawIf for Window {
     }
 }
 
+/// The limits the window's device asks for: wgpu's defaults, or in the browser what WebGL2 guarantees.
+#[cfg(not(target_arch = "wasm32"))]
+fn device_limits(_adapter: &wgpu::Adapter) -> wgpu::Limits {
+    wgpu::Limits::default()
+}
+
+#[cfg(target_arch = "wasm32")]
+fn device_limits(adapter: &wgpu::Adapter) -> wgpu::Limits {
+    wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits())
+}
+
+#[cfg(target_arch = "wasm32")]
+impl WindowApp {
+    /// Sets the GPU up in the page's own time (it cannot block): the result lands in `gpu_slot`.
+    fn start_web_gpu(&mut self, event_loop: &ActiveEventLoop, window: &Arc<Window>) -> Option<Gpu> {
+        let backend = self.web.as_ref().map_or(crate::web::Backend::Auto, |w| w.backend);
+        if let Some(web) = &self.web {
+            let wake = window.clone();
+            web.set_wake(Box::new(move || wake.request_redraw()));
+        }
+        let (slot, window, display) = (self.gpu_slot.clone(), window.clone(), event_loop.owned_display_handle());
+        wasm_bindgen_futures::spawn_local(async move {
+            let instance = crate::web::instance(backend, display).await;
+            let gpu = Gpu::new(&instance, window.clone()).await;
+            *slot.borrow_mut() = Some(gpu);
+            window.request_redraw();
+        });
+        None
+    }
+
+    /// Takes the GPU when it is ready, and the page's files, before a frame. Returns whether the GPU is there.
+    fn web_before_frame(&mut self) -> Result<bool, String> {
+        if self.gpu.is_none()
+            && let Some(gpu) = self.gpu_slot.borrow_mut().take()
+        {
+            let mut gpu = gpu.inspect_err(|e| crate::web::show_error(e))?;
+            if let Some(window) = &self.window {
+                let size = window.inner_size();
+                gpu.resize(size.width, size.height);
+            }
+            self.gpu = Some(gpu);
+        }
+        let Some(web) = &mut self.web else { return Ok(self.gpu.is_some()) };
+        if let Some(doc) = web.before_frame(&self.egui_ctx, &mut self.state) {
+            self.demo = None;
+            self.state.replace_document(doc);
+        }
+        Ok(self.gpu.is_some())
+    }
+}
+
 impl Gpu {
     async fn new(instance: &wgpu::Instance, window: Arc<Window>) -> Result<Self, String> {
         let size = window.inner_size();
@@ -457,7 +569,11 @@ impl Gpu {
                 )
             })?;
         let (device, queue) = adapter
-            .request_device(&wgpu::DeviceDescriptor { label: Some("kamiori window"), ..Default::default() })
+            .request_device(&wgpu::DeviceDescriptor {
+                label: Some("kamiori window"),
+                required_limits: device_limits(&adapter),
+                ..Default::default()
+            })
             .await
             .map_err(|e| format!("the graphics device could not be opened: {e}"))?;
         let caps = surface.get_capabilities(&adapter);
@@ -480,8 +596,18 @@ impl Gpu {
             color_space: wgpu::SurfaceColorSpace::Auto,
         };
         surface.configure(&device, &config);
+        // A browser's WebGL2 may lack what a shader needs: say so instead of stopping with a panic.
+        #[cfg(target_arch = "wasm32")]
+        let scopes = [wgpu::ErrorFilter::Internal, wgpu::ErrorFilter::Validation].map(|f| device.push_error_scope(f));
         let renderer = kamiori_render::gpu::Renderer::new(&device, format);
         let egui_renderer = egui_wgpu::Renderer::new(&device, format, egui_wgpu::RendererOptions::default());
+        #[cfg(target_arch = "wasm32")]
+        for scope in scopes.into_iter().rev() {
+            if let Some(e) = scope.pop().await {
+                let backend = adapter.get_info().backend;
+                return Err(format!("this browser's graphics ({backend:?}) cannot draw Kamiori: {e}"));
+            }
+        }
         let info = adapter.get_info();
         Ok(Self {
             surface,
