@@ -6,9 +6,10 @@
 //! Paper that comes at a face from elsewhere stops one thickness short of it.
 
 mod bvh;
+mod near;
 mod project;
 mod sweep;
 
 pub use bvh::{Aabb, Bvh};
-pub use project::Contact;
+pub use project::{CONTACT_SKIN, Contact};
 pub use sweep::{check_sweep, crosses};
