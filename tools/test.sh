@@ -12,8 +12,7 @@ cargo test --workspace --locked
 
 # ---- The browser build (app/web, issue 6; appended by the web build's owner) ----
 # Debian's Chromium, the wasm32 target and wasm-bindgen-cli (app/web/build.sh installs those two), the site, then
-# the browser tests with real touches. WebGPU only for now: WebGL2 needs render's shaders without
-# @interpolate(linear) (app/web/README.md). Cold cost on 2 cores: about 12 minutes (wasm-bindgen-cli 4, the wasm
+# the browser tests with real touches, on WebGPU and on WebGL2. Cold cost on 2 cores: about 12 minutes (wasm-bindgen-cli 4, the wasm
 # build 6, Chromium 1, the tests 1); warm: about 3.
 if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1 && ! dpkg -s chromium >/dev/null 2>&1; then
     apt-get update -q
@@ -21,4 +20,4 @@ if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1 && ! dpkg -s chromiu
 fi
 sh app/web/build.sh
 (cd app/web/tests && npm ci --no-audit --no-fund)
-KAMIORI_WEB_BACKENDS="${KAMIORI_WEB_BACKENDS:-webgpu}" node app/web/tests/run.mjs
+KAMIORI_WEB_BACKENDS="${KAMIORI_WEB_BACKENDS:-webgpu,webgl}" node app/web/tests/run.mjs

@@ -14,8 +14,11 @@ struct LineIn {
 struct LineOut {
     @builtin(position) clip: vec4<f32>,
     @location(0) color: vec4<f32>,
-    @location(1) @interpolate(linear) along_px: f32,
+    // Pixels along the line, times the corner's clip w, and that w: their perspective-correct interpolations
+    // divide to the screen-linear distance (WebGL2 has no `@interpolate(linear)`).
+    @location(1) along_px_w: f32,
     @location(2) @interpolate(flat) dash_px: f32,
+    @location(3) w: f32,
 };
 
 // A model edge lies this many layers above the nearer face beside it, so that face does not hide it.
@@ -43,7 +46,8 @@ fn widened(line: LineIn, index: u32, lift: f32) -> LineOut {
     var out: LineOut;
     out.clip = vec4<f32>(clip.xy + offset_px / half_viewport * clip.w, clip.zw);
     out.color = line.color;
-    out.along_px = corner.x * len + ahead * half_width;
+    out.along_px_w = (corner.x * len + ahead * half_width) * clip.w;
+    out.w = clip.w;
     out.dash_px = line.dash_px * frame.px_scale;
     return out;
 }
@@ -66,7 +70,8 @@ fn vs_overlay_line(@builtin(vertex_index) index: u32, line: LineIn) -> LineOut {
 
 @fragment
 fn fs_line(in: LineOut) -> @location(0) vec4<f32> {
-    if in.dash_px > 0.0 && fract(in.along_px / in.dash_px) > DASH_ON {
+    let along_px = in.along_px_w / in.w;
+    if in.dash_px > 0.0 && fract(along_px / in.dash_px) > DASH_ON {
         discard;
     }
     return encode(in.color);

@@ -9,8 +9,9 @@ struct PointIn {
 
 struct PointOut {
     @builtin(position) clip: vec4<f32>,
-    // Pixels from the centre.
-    @location(0) @interpolate(linear) local_px: vec2<f32>,
+    // Pixels from the centre. All four corners share the centre's w, so the default (perspective) interpolation
+    // is linear on screen here; no `@interpolate(linear)`, which WebGL2 lacks.
+    @location(0) local_px: vec2<f32>,
     @location(1) @interpolate(flat) radius_px: f32,
     @location(2) fill: vec4<f32>,
     @location(3) rim: vec4<f32>,
