@@ -145,6 +145,89 @@ fn a_flap_swung_onto_a_standing_flap_stops_short_instead_of_passing_through() {
     doc.apply(Op::Fold { at: [0.5, 0.9], angle: 90.0, axis, layers: Layers::Top, unfold: false }).expect("clear");
 }
 
+/// The sheet creased at y = 0.5 and at `strip` (under it), its top half turned up by 135° so that it leans over the
+/// bottom half like a roof: its plane meets the table at y = 0.5 at 45°.
+fn under_a_roof(strip: f64) -> Document {
+    square_with(&[
+        crease([-0.1, 0.5], [1.1, 0.5]),
+        crease([-0.1, strip], [1.1, strip]),
+        Op::Fold {
+            at: [0.5, 0.9],
+            angle: 135.0,
+            axis: Some([[0.0, 0.5], [1.0, 0.5]]),
+            layers: Layers::Top,
+            unfold: false,
+        },
+    ])
+}
+
+/// Folds the bottom strip (below y = `strip`) over onto the bottom half by 180°.
+fn fold_bottom_strip(doc: &mut Document, strip: f64) -> Result<(), kamiori_core::OpError> {
+    let axis = Some([[0.0, strip], [1.0, strip]]);
+    doc.apply(Op::Fold { at: [0.5, 0.05], angle: 180.0, axis, layers: Layers::Top, unfold: false }).map(|_| ())
+}
+
+#[test]
+fn a_flap_swung_through_the_gap_under_a_leaning_layer_goes_through_the_gap() {
+    // The roof passes 0.3 · sin 45° ≈ 0.212 above the crease at y = 0.2: a strip 0.2 wide turns under it (its box
+    // meets the roof's during the turn, so only the exact test lets it through) and lands on the bottom half.
+    let mut doc = under_a_roof(0.2);
+    fold_bottom_strip(&mut doc, 0.2).expect("the strip fits through the gap under the roof");
+    let offsets = doc.layer_offsets();
+    let (strip, base) = (face_at(&doc, [0.5, 0.1]), face_at(&doc, [0.5, 0.3]));
+    assert!((lifted_z(&doc, &offsets, strip) - doc.thickness()).abs() < 1e-12, "the strip lies on the bottom half");
+    assert!(lifted_z(&doc, &offsets, base).abs() < 1e-12);
+    let tip = world_at(&doc, [1.0, 0.0]);
+    assert!((tip - DVec3::new(1.0, 0.4, 0.0)).length() < 1e-9, "the strip's corner lands at y = 0.4: {tip}");
+}
+
+#[test]
+fn a_flap_too_wide_for_the_gap_under_a_leaning_layer_is_refused() {
+    // 0.25 wide, the strip would pass through the roof (0.25 · sin 45° ≈ 0.177 above its crease).
+    let mut doc = under_a_roof(0.25);
+    let before = doc.model().mesh.world_positions();
+    let err = fold_bottom_strip(&mut doc, 0.25).expect_err("passes through the roof");
+    assert!(err.to_string().contains("would pass through paper"), "{err}");
+    assert_eq!(doc.model().mesh.world_positions(), before, "a refused fold moves nothing");
+}
+
+/// The roof of [`under_a_roof`] with a crease across it at sheet y = 0.75 (world y = 0.5 - 0.25 cos 45°).
+fn roof_with_a_strip() -> (Document, Option<[[f64; 2]; 2]>) {
+    let mut doc = under_a_roof(0.2);
+    let y = 0.5 - 0.25 * std::f64::consts::FRAC_1_SQRT_2;
+    doc.apply(Op::Crease { from: [-0.1, y], to: [1.1, y], layers: Layers::Top }).expect("crease the roof");
+    (doc, Some([[0.0, y], [1.0, y]]))
+}
+
+#[test]
+fn a_flap_lands_on_a_leaning_layer_one_thickness_up_its_upper_side() {
+    // The roof's top strip (sheet y > 0.75) folded back onto the roof's visible side: it lands in the roof's
+    // tilted plane and is lifted one thickness along that plane's upper side, not along z.
+    let (mut doc, axis) = roof_with_a_strip();
+    doc.apply(Op::Fold { at: [0.5, 0.2], angle: 180.0, axis, layers: Layers::Top, unfold: false })
+        .expect("onto the roof");
+    let (strip, roof) = (face_at(&doc, [0.5, 0.9]), face_at(&doc, [0.5, 0.6]));
+    let offsets = doc.layer_offsets();
+    let lift = offsets[strip.index()] - offsets[roof.index()];
+    let up = DVec3::new(0.0, 1.0, 1.0).normalize(); // the roof's normal, turned toward +z
+    assert!((lift - up * doc.thickness()).length() < 1e-12, "lifted along the roof's upper side: {lift}");
+    let mesh = &doc.model().mesh;
+    let tip = world_at(&doc, [1.0, 1.0]);
+    assert!((tip - DVec3::new(1.0, 0.5, 0.0)).length() < 1e-9, "the strip's corner lands on the roof's hinge: {tip}");
+    assert!(isometry_error(mesh) < 1e-6 * mesh.size());
+}
+
+#[test]
+fn a_flap_turned_under_a_leaning_layer_through_the_table_is_refused() {
+    // The other way the strip would swing under the roof, and its crease is only 0.177 above the table: 0.25
+    // wide, it would pass through the bottom half.
+    let (mut doc, axis) = roof_with_a_strip();
+    let err = doc
+        .apply(Op::Fold { at: [0.5, 0.2], angle: -180.0, axis, layers: Layers::Top, unfold: false })
+        .expect_err("through the table");
+    assert!(err.to_string().contains("pass through"), "{err}");
+}
+
 /// The flap of a top strip folded down onto the sheet, with the sheet pinned where the flap does not lie.
 fn strip_on_pinned_sheet(mode: kamiori_core::SolverMode) -> Document {
     let mut doc = Document::new(kamiori_core::PaperSpec::default()).expect("square");
