@@ -1,11 +1,12 @@
 //! Contact cost per solver step: the projection ([`Contact::project`]: refit the faces, test the vertices that moved
 //! against the faces near them) on stacks of 2 to 16 layers of 289 faces, and on a 16-layer stack of growing meshes.
 //!
-//! Each is measured twice: `moving`, every vertex moved in the step (a small in-plane shift, back and forth, so
-//! nothing is pushed and the near pairs are not rebuilt: the cost of a step in the middle of a settle), and
-//! `settled`, nothing moved (the cost once a stack has come to rest while a flap elsewhere is dragged), and
-//! `rebuilding`, every vertex moved by a skin ([`kamiori_core::contact::CONTACT_SKIN`]) so that every step finds
-//! the near pairs again (the worst case, as in a settle that moves far each step).
+//! Each is measured four ways: `moving`, every vertex moved in the step (a small in-plane shift, back and forth, so
+//! nothing is pushed and the near pairs are not rebuilt: the cost of a step in the middle of a settle); `dragging`,
+//! as `moving` plus the edge pass that runs while a point is dragged ([`Contact::project_edges`]); `rebuilding`,
+//! every vertex moved by a skin ([`kamiori_core::contact::CONTACT_SKIN`]) so that every step finds the near pairs
+//! again (the worst case, as in a settle that moves far each step); and `settled`, nothing moved (the cost once a
+//! stack has come to rest).
 
 use std::hint::black_box;
 
@@ -55,8 +56,11 @@ fn bench_mesh(c: &mut Criterion, group: &str, name: String, mesh: &Mesh) {
     let fixed = vec![false; start.len()];
     let mut positions = start.clone();
     positions.iter_mut().for_each(|p| p.x += SHIFT);
-    contact.project(&mut positions, &start, &fixed); // a first step that moves builds the near pairs
-    eprintln!("{group}/{name}: {} vertices, {} near pairs", start.len(), contact.near_pair_count());
+    // A first step that moves builds the near pairs.
+    contact.project(&mut positions, &start, &fixed);
+    contact.project_edges(&mut positions, &start, &fixed);
+    let (pairs, edge_pairs) = (contact.near_pair_count(), contact.near_edge_pair_count());
+    eprintln!("{group}/{name}: {} vertices, {pairs} near pairs, {edge_pairs} near edge pairs", start.len());
     let mut group = c.benchmark_group(group);
     group.throughput(Throughput::Elements(mesh.face_count() as u64));
     group.bench_function(BenchmarkId::new("moving", &name), |b| {
@@ -68,6 +72,17 @@ fn bench_mesh(c: &mut Criterion, group: &str, name: String, mesh: &Mesh) {
             sign = -sign;
             to.iter_mut().zip(&start).for_each(|(p, s)| p.x = s.x + sign * SHIFT);
             black_box(contact.project(&mut to, &from, &fixed))
+        })
+    });
+    group.bench_function(BenchmarkId::new("dragging", &name), |b| {
+        // As `moving`, with the edge pass a drag adds.
+        let (mut from, mut to) = (start.clone(), start.clone());
+        let mut sign = 1.0;
+        b.iter(|| {
+            std::mem::swap(&mut from, &mut to);
+            sign = -sign;
+            to.iter_mut().zip(&start).for_each(|(p, s)| p.x = s.x + sign * SHIFT);
+            black_box(contact.project(&mut to, &from, &fixed) + contact.project_edges(&mut to, &from, &fixed))
         })
     });
     group.bench_function(BenchmarkId::new("rebuilding", &name), |b| {

@@ -1,5 +1,5 @@
-//! The near pairs of the contact projection, kept between solver steps: for every vertex the faces (not its own)
-//! whose boxes lie within reach of it, found with the BVH once and reused while nothing has moved far.
+//! The near pairs of the contact projection, kept between solver steps: for every vertex (and, for the edge pass,
+//! every edge) the faces (not its own) whose boxes lie within reach of it, found with the BVH once and reused while nothing has moved far.
 //!
 //! ## Why a list built at some positions stays valid
 //! The list is built at positions `B` with every vertex's path box of that step (it holds `B`) and every face's box
@@ -48,13 +48,15 @@ impl NearPairs {
                 .all(|((&p, &p0), &b)| (p - b).abs().max_element() <= reach && (p0 - b).abs().max_element() <= reach)
     }
 
-    /// Rebuilds at `positions`: for every vertex, the faces whose `boxes` (grown by half the skin) meet its path
-    /// from `start` (grown alike) and that `skip` does not rule out (its own faces); `side` gives each entry's side.
-    /// The path, not only the point: the step that rebuilds must find the faces a long move went through.
+    /// Rebuilds at `positions`: for every item (a vertex, or an edge), the faces whose `boxes` (grown by half the
+    /// skin) meet its path over the step (`paths`, one per item, grown alike) and that `skip` does not rule out
+    /// (its own faces); `side` gives each entry's side. The path, not only where it is: the step that rebuilds must
+    /// find the faces a long move went through. An edge's path holds its ends' paths, so while its ends stay within
+    /// half the skin of `positions` its path stays within its grown box: [`NearPairs::covers`] holds for edges too.
     pub(super) fn rebuild(
         &mut self,
         positions: &[DVec3],
-        start: &[DVec3],
+        paths: impl Iterator<Item = Aabb>,
         bvh: &Bvh,
         boxes: &[Aabb],
         skip: impl Fn(usize, usize) -> bool,
@@ -66,20 +68,20 @@ impl NearPairs {
         self.run_start.clear();
         self.faces.clear();
         self.sides.clear();
-        for (v, (&p, &p0)) in positions.iter().zip(start).enumerate() {
+        for (item, path) in paths.enumerate() {
             self.run_start.push(self.faces.len() as u32);
-            let query = Aabb { min: p.min(p0) - grow, max: p.max(p0) + grow };
+            let query = Aabb { min: path.min - grow, max: path.max + grow };
             bvh.query(&query, boxes, |f| {
-                if !skip(v, f) {
+                if !skip(item, f) {
                     self.faces.push(f as u32);
-                    self.sides.push(side(v, f));
+                    self.sides.push(side(item, f));
                 }
             });
         }
         self.run_start.push(self.faces.len() as u32);
     }
 
-    /// The listed entries of vertex `v`: indices into [`NearPairs::face`] and [`NearPairs::side`].
+    /// The listed entries of item `v` (a vertex, or an edge): indices into [`NearPairs::face`] and [`NearPairs::side`].
     pub(super) fn run(&self, v: usize) -> std::ops::Range<usize> {
         self.run_start[v] as usize..self.run_start[v + 1] as usize
     }

@@ -35,20 +35,24 @@ pub const CONTACT_SKIN: f64 = 0.01;
 pub struct Contact {
     face_start: Vec<u32>,
     face_verts: Vec<u32>,
+    /// Every edge of a face once, as its two vertices (for [`Contact::project_edges`]).
+    pub(super) edges: Vec<[u32; 2]>,
     /// Per vertex, the faces it is the first corner of (whose plane offsets move with it): runs in `first_of`.
     first_of_start: Vec<u32>,
     first_of: Vec<u32>,
     /// For a vertex of a layer and a face of its stack that it is not a corner of: the side (±1, along that face's
     /// normal) the order puts it on.
     stacked_side: SideMap,
-    thickness: f64,
-    coplanar: f64,
+    pub(super) thickness: f64,
+    pub(super) coplanar: f64,
     /// Per face: its box grown by the thickness, and its plane.
-    boxes: Vec<Aabb>,
-    planes: Vec<Plane>,
-    /// Over the faces' boxes; refitted only when the near pairs are found again.
-    bvh: Bvh,
+    pub(super) boxes: Vec<Aabb>,
+    pub(super) planes: Vec<Plane>,
+    /// Over the faces' boxes; refitted only when the near pairs (or the edges' faces) are found again.
+    pub(super) bvh: Bvh,
     near: NearPairs,
+    /// The near pairs of the edges (entries by index into `edges`), built on the first drag step.
+    pub(super) edge_near: NearPairs,
 }
 
 impl Contact {
@@ -58,9 +62,11 @@ impl Contact {
         let positions = mesh.world_positions();
         let (face_start, face_verts) = face_runs(mesh);
         let (first_of_start, first_of) = first_corner_runs(&face_start, &face_verts, positions.len());
+        let edges = face_edges(&face_start, &face_verts);
         let mut contact = Contact {
             face_start,
             face_verts,
+            edges,
             first_of_start,
             first_of,
             stacked_side: stacked_sides(mesh, &positions),
@@ -70,22 +76,23 @@ impl Contact {
             planes: Vec::new(),
             bvh: Bvh::default(),
             near: NearPairs::new(CONTACT_SKIN * mesh.size()),
+            edge_near: NearPairs::new(CONTACT_SKIN * mesh.size()),
         };
         contact.refit(&positions);
         contact.bvh = Bvh::build(&contact.boxes);
         contact.has_near_pairs(&positions).then_some(contact)
     }
 
-    fn face(&self, f: usize) -> &[u32] {
+    pub(super) fn face(&self, f: usize) -> &[u32] {
         &self.face_verts[self.face_start[f] as usize..self.face_start[f + 1] as usize]
     }
 
-    fn is_corner(&self, v: usize, f: usize) -> bool {
+    pub(super) fn is_corner(&self, v: usize, f: usize) -> bool {
         self.face(f).contains(&(v as u32))
     }
 
     /// Face boxes (grown by the thickness) and planes from the current positions.
-    fn refit(&mut self, positions: &[DVec3]) {
+    pub(super) fn refit(&mut self, positions: &[DVec3]) {
         let faces = self.face_start.len() - 1;
         self.boxes.clear();
         self.planes.clear();
@@ -111,6 +118,11 @@ impl Contact {
     /// How many (vertex, face) pairs the near list holds now (the most a step tests).
     pub fn near_pair_count(&self) -> usize {
         self.near.len()
+    }
+
+    /// How many (edge, face) pairs the edge pass's near list holds now (the most a drag step's edge pass tests).
+    pub fn near_edge_pair_count(&self) -> usize {
+        self.edge_near.len()
     }
 
     /// One contact pass: refits to `positions`, then pushes every free vertex that came within the thickness of a
@@ -140,7 +152,8 @@ impl Contact {
         self.bvh.refit(&self.boxes);
         let mut near = std::mem::take(&mut self.near);
         let side = |v: usize, f: usize| self.stacked_side.get(&pair_key(v as u32, f as u32)).copied().unwrap_or(0.0);
-        near.rebuild(positions, start, &self.bvh, &self.boxes, |v, f| self.is_corner(v, f), side);
+        let paths = positions.iter().zip(start).map(|(&p, &p0)| Aabb { min: p.min(p0), max: p.max(p0) });
+        near.rebuild(positions, paths, &self.bvh, &self.boxes, |v, f| self.is_corner(v, f), side);
         self.near = near;
     }
 
@@ -195,7 +208,7 @@ impl Contact {
     }
 
     /// After a push of vertex `v` to `p`: the planes of the faces it is the first corner of move with it.
-    fn moved_corner(&mut self, v: usize, p: DVec3) {
+    pub(super) fn moved_corner(&mut self, v: usize, p: DVec3) {
         let run = self.first_of_start[v] as usize..self.first_of_start[v + 1] as usize;
         for &f in &self.first_of[run] {
             let plane = &mut self.planes[f as usize];
@@ -204,7 +217,7 @@ impl Contact {
     }
 
     /// Whether `p`'s foot on the plane of face `f` (normal `n`) lies inside the face, or within a thickness of it.
-    fn lies_over(&self, f: usize, p: DVec3, n: DVec3, positions: &[DVec3]) -> bool {
+    pub(super) fn lies_over(&self, f: usize, p: DVec3, n: DVec3, positions: &[DVec3]) -> bool {
         let verts = self.face(f);
         let k = verts.len();
         (0..k).all(|i| {
@@ -217,15 +230,15 @@ impl Contact {
 
 /// A face's plane: `normal · x = offset` (world space; the normal unit, or zero for a face without area).
 #[derive(Clone, Copy, Debug)]
-struct Plane {
-    normal: DVec3,
+pub(super) struct Plane {
+    pub(super) normal: DVec3,
     /// The normal dotted with the face's first corner (sheet units).
-    offset: f64,
+    pub(super) offset: f64,
 }
 
 impl Plane {
     /// Signed distance (sheet units) of `p` from the plane along its normal.
-    fn distance(&self, p: DVec3) -> f64 {
+    pub(super) fn distance(&self, p: DVec3) -> f64 {
         self.normal.dot(p) - self.offset
     }
 }
@@ -269,6 +282,23 @@ impl Hasher for PairHasher {
     fn write_u64(&mut self, key: u64) {
         self.0 = (self.0 ^ key).wrapping_mul(0x9e37_79b9_7f4a_7c15).rotate_left(29);
     }
+}
+
+/// Every edge of a face once, as its two vertices, the lower index first.
+fn face_edges(face_start: &[u32], face_verts: &[u32]) -> Vec<[u32; 2]> {
+    let mut edges: Vec<[u32; 2]> = face_start
+        .windows(2)
+        .flat_map(|run| {
+            let verts = &face_verts[run[0] as usize..run[1] as usize];
+            (0..verts.len()).map(move |i| {
+                let (a, b) = (verts[i], verts[(i + 1) % verts.len()]);
+                [a.min(b), a.max(b)]
+            })
+        })
+        .collect();
+    edges.sort_unstable();
+    edges.dedup();
+    edges
 }
 
 /// Every face's corners as runs: `(run starts, one more than faces; corner vertex indices)`.

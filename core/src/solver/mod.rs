@@ -160,6 +160,10 @@ pub fn settle(
         };
         if let Some(c) = contact.as_mut() {
             c.project(&mut positions, &step_start, fixed);
+            // A drag can swing an edge across a layer with both its ends beside it; settles after folds cannot.
+            if drag.is_some() {
+                c.project_edges(&mut positions, &step_start, fixed);
+            }
         }
         report.steps += 1;
         if !report.last.max_move.is_finite()
