@@ -160,7 +160,8 @@ pub fn settle(
         };
         if let Some(c) = contact.as_mut() {
             c.project(&mut positions, &step_start, fixed);
-            // A drag can swing an edge across a layer with both its ends beside it; settles after folds cannot.
+            // A drag can swing an edge across a layer with both its ends beside it (the edge pass costs about twice
+            // the vertex one, so only drags pay it; folds are swept whole before they are made).
             if drag.is_some() {
                 c.project_edges(&mut positions, &step_start, fixed);
             }
