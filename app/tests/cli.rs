@@ -56,12 +56,16 @@ fn bad_scripts_exit_2_with_one_line_naming_file_step_and_op() {
         ("version.json", Some(r#"{ "format": "kamiori-script", "version": 9, "steps": [] }"#), "version 9"),
         (
             "badop.json",
-            Some(r#"{ "format": "kamiori-script", "version": 1, "steps": [ { "title": "a", "ops": [ { "op": "fold", "at": [0.5, 0.5], "angle": 90 } ] } ] }"#),
+            Some(
+                r#"{ "format": "kamiori-script", "version": 1, "steps": [ { "title": "a", "ops": [ { "op": "fold", "at": [0.5, 0.5], "angle": 90 } ] } ] }"#,
+            ),
             "step 1 op 1 (fold)",
         ),
         (
             "stroke.json",
-            Some(r#"{ "format": "kamiori-script", "version": 1, "steps": [ { "title": "a", "ops": [ { "op": "crease", "from": [3, 3], "to": [4, 4] } ] } ] }"#),
+            Some(
+                r#"{ "format": "kamiori-script", "version": 1, "steps": [ { "title": "a", "ops": [ { "op": "crease", "from": [3, 3], "to": [4, 4] } ] } ] }"#,
+            ),
             "crosses no paper",
         ),
         ("foreign.fold", Some(r#"{ "file_spec": 1.1, "vertices_coords": [[0,0]] }"#), "kamiori:script"),
@@ -78,7 +82,9 @@ fn bad_scripts_exit_2_with_one_line_naming_file_step_and_op() {
 
 #[test]
 fn every_command_has_help() {
-    for args in [vec!["--help"], vec!["fold", "--help"], vec!["cp", "--help"], vec!["render", "--help"], vec!["open", "--help"]] {
+    for args in
+        [vec!["--help"], vec!["fold", "--help"], vec!["cp", "--help"], vec!["render", "--help"], vec!["open", "--help"]]
+    {
         let out = kamiori(&args);
         assert!(out.status.success(), "{args:?}");
         assert!(String::from_utf8_lossy(&out.stdout).contains("Usage"), "{args:?}");
