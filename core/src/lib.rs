@@ -24,6 +24,14 @@
 //! Sheet space (u, v) is the unfolded paper; world space (x, y, z) is right-handed with z toward the viewer of
 //! the default top view; the flat sheet lies in z = 0 with (x, y) = (u, v), front up. Angles are degrees in ops
 //! and files, radians inside. A valley fold angle is positive, a mountain negative, relative to the front.
+//!
+//! ## The pipeline, module by module
+//! [`op::Op`] (the only way to change a document) -> [`document::Document::apply`] (on a copy; history, undo, redo,
+//! the fold script) -> [`model::Model::apply`] (one function per op) -> [`crease::cut`] / [`fold::plan_fold`] and
+//! [`fold::rotate`] / [`solver::settle`] (the `default` and `furuta2006` solvers) -> [`layers`] (stack order,
+//! thickness offsets, `faceOrders`) and [`contact`] (fold sweeps, the BVH projection) -> [`fold_file`] (FOLD out,
+//! our FOLD in) and [`crease_pattern`] (2D lines from a mesh or any FOLD). [`mesh::Mesh`] holds the geometry,
+//! [`pick`] answers "what is under this point", [`tolerance`] names every tolerance.
 
 pub mod contact;
 pub mod crease;
