@@ -26,8 +26,16 @@ const FOLDED_FORMS: [&str; 6] = [
     "re-pleats-angle-3d.fold",
 ];
 
+/// The shared corpus (all 20 FOLD files) when this checkout has it beside it, else the MIT files copied into
+/// tests/fixtures/corpus-mit (a clean clone elsewhere). Tests that need a GPL file say so and pass over it there.
 fn corpus_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/corpus/fold")
+    let shared = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/corpus/fold");
+    if shared.is_dir() { shared } else { Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/corpus-mit") }
+}
+
+/// Whether the whole shared corpus is here (not only the MIT copies).
+fn have_shared_corpus() -> bool {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/corpus/fold").is_dir()
 }
 
 fn corpus_files() -> Vec<PathBuf> {
@@ -92,7 +100,12 @@ fn key_edges(json: &Value) -> Vec<[usize; 2]> {
 
 #[test]
 fn corpus_is_there() {
-    assert_eq!(corpus_files().len(), 20, "MANIFEST.md lists 20 FOLD files");
+    if have_shared_corpus() {
+        assert_eq!(corpus_files().len(), 20, "MANIFEST.md lists 20 FOLD files");
+    } else {
+        eprintln!("../shared/corpus is not beside this checkout: testing the 8 MIT files in tests/fixtures only");
+        assert_eq!(corpus_files().len(), 8, "tests/fixtures/corpus-mit holds the 8 MIT FOLD files");
+    }
 }
 
 #[test]
@@ -134,7 +147,12 @@ fn crease_patterns_keep_their_coordinates() {
 #[test]
 fn folded_forms_unfold_keeping_every_edge_length() {
     for file in FOLDED_FORMS {
-        let json = read_json(&corpus_dir().join(file));
+        let path = corpus_dir().join(file);
+        if !path.exists() {
+            eprintln!("skipped: {file} is only in ../shared/corpus");
+            continue;
+        }
+        let json = read_json(&path);
         let cp = CreasePattern::from_fold_json(&json).expect("unfolds");
         let coords = key_coords(&json);
         let size = cp.bounds().expect("bounds").size();
@@ -185,7 +203,11 @@ fn folded_form_without_faces_is_refused() {
 
 #[test]
 fn key_frame_is_drawn_not_the_folded_frames() {
-    // re-blintz-frames has a crease-pattern key frame and 32 folded frames.
+    // re-blintz-frames (GPL, in the shared corpus only) has a crease-pattern key frame and 32 folded frames.
+    if !have_shared_corpus() {
+        eprintln!("skipped: re-blintz-frames.fold is only in ../shared/corpus");
+        return;
+    }
     let json = read_json(&corpus_dir().join("re-blintz-frames.fold"));
     let cp = CreasePattern::from_fold_json(&json).expect("draws");
     let b = cp.bounds().expect("bounds");

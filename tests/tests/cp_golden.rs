@@ -106,9 +106,9 @@ fn script_pattern(file: &str, step: Option<usize>) -> CreasePattern {
     CreasePattern::from_mesh(&model.mesh)
 }
 
-/// An MIT-licensed corpus file (see tests/golden/cp/README.md for the attribution).
+/// An MIT-licensed corpus file, copied into tests/fixtures/corpus-mit (attribution in its MANIFEST.md).
 fn corpus_pattern(file: &str) -> CreasePattern {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/corpus/fold").join(file);
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/corpus-mit").join(file);
     let text = std::fs::read_to_string(&path).expect("corpus file reads");
     let json = serde_json::from_str(&text).expect("corpus file is JSON");
     CreasePattern::from_fold_json(&json).expect("draws")
