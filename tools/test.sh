@@ -12,11 +12,16 @@ cargo test --workspace --locked
 
 # ---- The browser build (app/web, issue 6; appended by the web build's owner) ----
 # Debian's Chromium, the wasm32 target and wasm-bindgen-cli (app/web/build.sh installs those two), the site, then
-# the browser tests with real touches, on WebGPU and on WebGL2. Cold cost on 2 cores: about 12 minutes (wasm-bindgen-cli 4, the wasm
-# build 6, Chromium 1, the tests 1); warm: about 3.
-if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1 && ! dpkg -s chromium >/dev/null 2>&1; then
-    apt-get update -q
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends chromium
+# the browser tests with real touches, on WebGPU and on WebGL2. Cold cost on 2 cores: about 12 minutes
+# (wasm-bindgen-cli 4, the wasm build 6, Chromium 1, the tests 2); warm: about 3.
+KAMIORI_PACKAGES="chromium"
+command -v npm >/dev/null 2>&1 || KAMIORI_PACKAGES="$KAMIORI_PACKAGES nodejs npm"
+. tools/setup.sh
+# playwright-core needs Node.js 20 or later (Debian 12's own nodejs is 18).
+node_major=$(node -p 'process.versions.node.split(".")[0]' 2>/dev/null || echo 0)
+if [ "$node_major" -lt 20 ]; then
+    echo "tools/test.sh: the browser tests need Node.js >= 20 (found ${node_major}); install it and rerun" >&2
+    exit 1
 fi
 sh app/web/build.sh
 (cd app/web/tests && npm ci --no-audit --no-fund)
