@@ -17,7 +17,7 @@ pub fn run(args: &RenderArgs) -> Result<(), Failure> {
         None => doc.model(),
         Some(n) => step_model(&doc, n).map_err(|m| Failure::BadInput(format!("{input}: {m}")))?,
     };
-    let scene = Scene::from_model(model, doc.paper());
+    let scene = Scene::from_model(model, doc.paper(), doc.thickness());
     let camera = Camera::named(&args.view, scene.sheet_min, scene.sheet_max).ok_or_else(|| {
         Failure::BadInput(format!("--view `{}` is not one of {}", args.view, Camera::VIEW_NAMES.join(", ")))
     })?;

@@ -309,13 +309,15 @@ impl WindowApp {
             Some(demo) => {
                 let model = demo.player.display_model(now);
                 let overlays = Overlays { axis: demo.player.axis(), ..Overlays::default() };
-                (Scene::from_model(&model, demo.player.doc().paper()), overlays)
+                (Scene::from_model(&model, demo.player.doc().paper(), demo.player.doc().thickness()), overlays)
             }
             None => {
                 let key = self.state.revision;
                 let scene = match self.scene.take() {
                     Some((k, s)) if k == key => s,
-                    _ => Scene::from_model(self.state.display_model(), self.state.paper()),
+                    _ => {
+                        Scene::from_model(self.state.display_model(), self.state.paper(), self.state.doc().thickness())
+                    }
                 };
                 (scene, self.state.overlays())
             }
@@ -365,7 +367,8 @@ impl WindowApp {
             event_loop.exit();
         }
         if let Some(path) = picture {
-            let picture_scene = Scene::from_model(self.state.doc().model(), self.state.paper());
+            let picture_scene =
+                Scene::from_model(self.state.doc().model(), self.state.paper(), self.state.doc().thickness());
             let mut cam = self.state.view;
             cam.viewport_px = PICTURE_SIZE;
             cam.free_px = [DVec2::ZERO, DVec2::new(f64::from(PICTURE_SIZE[0]), f64::from(PICTURE_SIZE[1]))];

@@ -40,7 +40,7 @@ fn grid_document() -> Document {
 
 fn frame(c: &mut Criterion) {
     let doc = grid_document();
-    let scene = Scene::from_model(doc.model(), doc.paper());
+    let scene = Scene::from_model(doc.model(), doc.paper(), doc.thickness());
     let mut offscreen = Offscreen::new().unwrap_or_else(|e| panic!("{e}"));
     eprintln!("{} faces, {} edges, on {}", scene.faces.len(), scene.edges.len(), offscreen.adapter_name());
     let overlays = Overlays::default();
@@ -50,7 +50,9 @@ fn frame(c: &mut Criterion) {
             b.iter(|| offscreen.render(black_box(&scene), &overlays, &camera, FRAME_PX).map(|i| i.pixels.len()))
         });
     }
-    c.bench_function("scene_from_model", |b| b.iter(|| Scene::from_model(black_box(doc.model()), doc.paper())));
+    c.bench_function("scene_from_model", |b| {
+        b.iter(|| Scene::from_model(black_box(doc.model()), doc.paper(), doc.thickness()))
+    });
 }
 
 criterion_group! {

@@ -54,7 +54,7 @@ const CORNER_FOLD: &str = r#"{ "op": "crease", "from": [0, 0.3], "to": [0.3, 0] 
 const OPEN_CREASE: &str = r#"{ "op": "crease", "from": [0, 0.5], "to": [1, 0.5] }"#;
 
 fn scene(doc: &Document) -> Scene {
-    Scene::from_model(doc.model(), doc.paper())
+    Scene::from_model(doc.model(), doc.paper(), doc.thickness())
 }
 
 fn view(name: &str, scene: &Scene) -> Camera {
@@ -219,6 +219,41 @@ fn a_target_without_srgb_gets_the_same_colours() {
 }
 
 // ---- Goldens -------------------------------------------------------------------------------------------------
+
+/// Letter fold (thirds): the top third down, then the bottom third up over it: three layers.
+const LETTER_FOLD: &str = r#"{ "op": "crease", "from": [0, 0.6667], "to": [1, 0.6667] },
+                             { "op": "crease", "from": [0, 0.3333], "to": [1, 0.3333] },
+                             { "op": "fold", "at": [0.5, 0.9], "angle": 180 },
+                             { "op": "fold", "at": [0.5, 0.1], "angle": 180 }"#;
+
+/// Looking along +y (from in front of the sheet's bottom edge) at the letter fold's lower crease, zoomed so the
+/// paper's thickness spans dozens of pixels.
+fn letter_fold_side_close_up(scene: &Scene) -> Camera {
+    let mut camera = view("top", scene);
+    camera.rotation = glam::DQuat::from_rotation_x(std::f64::consts::FRAC_PI_2);
+    camera.target = DVec3::new(0.5, 0.3333, 0.001);
+    camera.zoom = 120.0;
+    camera
+}
+
+#[test]
+fn stacked_layers_show_apart_by_the_thickness_with_the_bend_between() {
+    let doc = document(LETTER_FOLD);
+    let scene = scene(&doc);
+    let camera = letter_fold_side_close_up(&scene);
+    let image = render(&scene, &Overlays::default(), &camera);
+    let at_height = |z: f64| {
+        let px = camera.project(DVec3::new(0.5, 0.3333, z), SIZE).expect("in front of the camera");
+        pixel_at(&image, px)
+    };
+    // The bottom third wraps round the crease from layer 0 (z = 0) up to layer 2 (z = 2t): the strip shows the
+    // back (the valley fold's outside), between the layers' dark creases; above and below is the table.
+    let t = doc.thickness();
+    assert_color(at_height(t), BACK, "the bend halfway up the stack");
+    assert_color(at_height(-2.0 * t), TABLE_COLOR, "the table below the stack");
+    assert_color(at_height(4.0 * t), TABLE_COLOR, "the table above the stack");
+    check_golden("letter_fold_side_close_up", &image);
+}
 
 fn golden_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("golden").join("render")

@@ -48,9 +48,11 @@ pub(crate) struct PointInstance {
     pub rim: [f32; 4],
 }
 
-/// Every face as a triangle fan (faces are convex).
+/// Every face as a triangle fan (faces are convex), then the bends round folds between layers (not lifted:
+/// their corners already lie on the layers they join).
 pub(crate) fn paper_vertices(scene: &Scene) -> Vec<PaperVertex> {
-    scene.faces.iter().flat_map(|f| fan(&f.corners, f.normal, f.layer, f.up_sign)).collect()
+    let faces = scene.faces.iter().flat_map(|f| fan(&f.corners, f.normal, f.layer, f.up_sign));
+    faces.chain(scene.bends.iter().flat_map(|b| fan(&b.corners, b.normal, 0, 1.0))).collect()
 }
 
 /// The triangles of one face, for its highlight; empty when the scene has no such face.

@@ -10,7 +10,7 @@
 //!
 //! let script = Script::parse(r#"{ "format": "kamiori-script", "version": 1, "paper": {}, "steps": [] }"#)?;
 //! let doc = Document::from_script(&script)?;
-//! let scene = Scene::from_model(doc.model(), doc.paper());
+//! let scene = Scene::from_model(doc.model(), doc.paper(), doc.thickness());
 //! let camera = Camera::top(scene.sheet_min, scene.sheet_max);
 //! let image = Offscreen::new()?.render(&scene, &Overlays::default(), &camera, [512, 512])?;
 //! save_png(&image, "sheet.png")?;
@@ -37,7 +37,7 @@ pub use camera::{Camera, FIELD_OF_VIEW_DEG, FRAME_MARGIN, ORBIT_RAD_PER_PX, Proj
 pub use offscreen::Offscreen;
 pub use overlays::{Circle, Overlays};
 pub use renderer::{MSAA_SAMPLES, Renderer, TABLE_COLOR};
-pub use scene::{LineKind, Scene, SceneEdge, SceneFace};
+pub use scene::{LineKind, Scene, SceneBend, SceneEdge, SceneFace};
 /// The wgpu this renderer is built with, for callers that need its types.
 pub use wgpu;
 
