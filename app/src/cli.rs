@@ -21,9 +21,9 @@ pub struct Cli {
 
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Open a fold script or a FOLD file in the app.
+    /// Open a fold script, a FOLD file or a crease pattern (.cp, .opx) in the app.
     Open { file: PathBuf },
-    /// Replay a fold script headless and write FOLD.
+    /// Replay a fold script headless and write FOLD (a crease pattern opens as a pre-creased sheet).
     Fold {
         script: PathBuf,
         #[arg(short, long, value_name = "OUT.fold")]
@@ -38,7 +38,7 @@ pub enum Command {
 /// Arguments of `kamiori cp`.
 #[derive(Debug, clap::Args)]
 pub struct CpArgs {
-    /// A fold script, a Kamiori FOLD file, or any FOLD crease pattern.
+    /// A fold script, a Kamiori FOLD file, any FOLD crease pattern, or an ORIPA / Oriedita .cp or .opx.
     pub input: PathBuf,
     #[arg(short, long, value_name = "OUT.png|OUT.svg")]
     pub output: PathBuf,
@@ -59,7 +59,7 @@ pub struct CpArgs {
 /// Arguments of `kamiori render`.
 #[derive(Debug, clap::Args)]
 pub struct RenderArgs {
-    /// A fold script or a Kamiori FOLD file.
+    /// A fold script, a Kamiori FOLD file, or a crease pattern (.cp, .opx, FOLD) as a flat pre-creased sheet.
     pub input: PathBuf,
     #[arg(short, long, value_name = "OUT.png")]
     pub output: PathBuf,
@@ -95,10 +95,21 @@ impl Failure {
     }
 }
 
-/// Reads a fold script or a Kamiori FOLD file into a document.
+/// Reads a fold script, a Kamiori FOLD file or a crease pattern (.cp, .opx, foreign FOLD) into a document; what
+/// a crease-pattern import left out is said on stderr as `note:` lines.
 pub fn load_document(path: &Path) -> Result<Document, Failure> {
     let text = std::fs::read_to_string(path).map_err(|e| Failure::BadInput(format!("{}: {e}", path.display())))?;
-    fold_file::read_document(&text).map_err(|e| Failure::BadInput(format!("{}: {e}", path.display())))
+    document_from_text(path, &text)
+}
+
+/// [`load_document`] for text already read.
+pub fn document_from_text(path: &Path, text: &str) -> Result<Document, Failure> {
+    let (doc, notes) =
+        fold_file::read_document_with_notes(text).map_err(|e| Failure::BadInput(format!("{}: {e}", path.display())))?;
+    for note in notes {
+        eprintln!("note: {}: {note}", path.display());
+    }
+    Ok(doc)
 }
 
 /// `kamiori fold SCRIPT -o OUT.fold`.

@@ -3,10 +3,11 @@
 use std::path::Path;
 
 use kamiori_core::crease_pattern::CreasePattern;
-use kamiori_core::{Document, FoldFormatError, fold_file};
+use kamiori_core::import::{self, sniff};
+use kamiori_core::{Document, fold_file};
 use kamiori_render::cp::{CpOptions, CpRenderError, CpStyle, render_png, render_svg};
 
-use crate::cli::{CpArgs, Failure};
+use crate::cli::{CpArgs, Failure, document_from_text};
 
 /// The picture formats `kamiori cp` writes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -46,23 +47,25 @@ fn render_failure(input: &Path, e: CpRenderError) -> Failure {
     }
 }
 
-/// The crease pattern of a fold script, a Kamiori FOLD file (at `step`, from 1, when given) or any FOLD file.
+/// The crease pattern of a fold script, a Kamiori FOLD file (at `step`, from 1, when given), an ORIPA / Oriedita
+/// .cp or .opx (opened as a sheet, so its creases show their planned M / V), or any other FOLD file (drawn as it
+/// stands, folded forms unfolded).
 fn load_crease_pattern(path: &Path, step: Option<usize>) -> Result<CreasePattern, Failure> {
     let bad = |what: String| Failure::BadInput(format!("{}: {what}", path.display()));
     let text = std::fs::read_to_string(path).map_err(|e| bad(e.to_string()))?;
-    match fold_file::read_document(&text) {
-        Ok(doc) => pattern_at_step(&doc, step).map_err(bad),
-        Err(FoldFormatError::NotOurs) => {
+    if sniff(&text) == import::Format::Json {
+        let value: serde_json::Value = serde_json::from_str(&text).map_err(|e| bad(format!("not JSON: {e}")))?;
+        if !fold_file::is_kamiori_json(&value) {
             if let Some(n) = step {
                 return Err(bad(format!(
                     "--step {n} needs a Kamiori fold script or FOLD file; this FOLD file records no steps"
                 )));
             }
-            let value: serde_json::Value = serde_json::from_str(&text).map_err(|e| bad(format!("not JSON: {e}")))?;
-            CreasePattern::from_fold_json(&value).map_err(|e| bad(e.to_string()))
+            return CreasePattern::from_fold_json(&value).map_err(|e| bad(e.to_string()));
         }
-        Err(e) => Err(bad(e.to_string())),
     }
+    let doc = document_from_text(path, &text)?;
+    pattern_at_step(&doc, step).map_err(bad)
 }
 
 /// The document's crease pattern at the end of step `step` (from 1), or its final one.

@@ -22,7 +22,7 @@ pub struct Inbox {
 }
 
 /// The kinds of file the picker offers.
-const ACCEPT: &str = ".json,.fold,.kamiori,application/json";
+const ACCEPT: &str = ".json,.fold,.kamiori,.cp,.opx,application/json";
 
 fn js_error(e: JsValue) -> String {
     e.as_string().or_else(|| js_sys::JSON::stringify(&e).ok().and_then(|s| s.as_string())).unwrap_or_default()

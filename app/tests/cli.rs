@@ -19,6 +19,27 @@ fn write(name: &str, text: &str) -> PathBuf {
     path
 }
 
+fn bird_base() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/fixtures/corpus-mit/oe-birdbase.cp")
+}
+
+/// Pixels of a PNG that are mostly red (mountains) and mostly blue (valleys).
+fn red_and_blue(path: &Path) -> (usize, usize) {
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).expect("png written")));
+    let mut reader = decoder.read_info().expect("png header");
+    let mut buf = vec![0; reader.output_buffer_size().expect("size")];
+    let info = reader.next_frame(&mut buf).expect("png frame");
+    let channels = info.color_type.samples();
+    let pixels = buf[..info.buffer_size()].chunks(channels);
+    let (mut red, mut blue) = (0, 0);
+    for p in pixels {
+        let (r, g, b) = (p[0], p[1], p[2]);
+        red += usize::from(r > 200 && g < 80 && b < 80);
+        blue += usize::from(b > 200 && r < 80 && g < 80);
+    }
+    (red, blue)
+}
+
 fn sample() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/scripts/fold-in-half.json")
 }
@@ -76,6 +97,50 @@ fn bad_scripts_exit_2_with_one_line_naming_file_step_and_op() {
             None => scratch(name),
         };
         let out = kamiori(&["fold", path.to_str().expect("utf8"), "-o", scratch("x.fold").to_str().expect("utf8")]);
+        assert_bad_input(&out, &path, expected);
+    }
+}
+
+#[test]
+fn cp_draws_an_oriedita_crease_pattern_with_its_mountains_and_valleys() {
+    let out_path = scratch("birdbase.png");
+    let out =
+        kamiori(&["cp", bird_base().to_str().expect("utf8"), "-o", out_path.to_str().expect("utf8"), "--size", "256"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let (red, blue) = red_and_blue(&out_path);
+    assert!(red > 500 && blue > 200, "mountains red and valleys blue: {red} red, {blue} blue pixels");
+    let svg_path = scratch("birdbase.svg");
+    let out = kamiori(&["cp", bird_base().to_str().expect("utf8"), "-o", svg_path.to_str().expect("utf8")]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let svg = std::fs::read_to_string(&svg_path).expect("svg written");
+    assert_eq!(svg.matches("#ff0000").count(), 12, "12 mountain pieces");
+    assert_eq!(svg.matches("#0000ff").count(), 6, "6 valley pieces");
+}
+
+#[test]
+fn fold_opens_a_crease_pattern_as_a_pre_creased_sheet() {
+    let out_path = scratch("birdbase.fold");
+    let out = kamiori(&["fold", bird_base().to_str().expect("utf8"), "-o", out_path.to_str().expect("utf8")]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out_path).expect("written")).expect("json");
+    let letters: String =
+        json["edges_assignment"].as_array().expect("list").iter().filter_map(|a| a.as_str()).collect();
+    assert_eq!((letters.matches('B').count(), letters.matches('M').count(), letters.matches('V').count()), (8, 12, 6));
+    assert_eq!(json["kamiori:script"]["paper"]["shape"], "polygon");
+    assert_eq!(json["kamiori:script"]["paper"]["creases"].as_array().map(Vec::len), Some(18));
+}
+
+#[test]
+fn a_garbage_crease_pattern_exits_2_with_one_line() {
+    for (name, text, expected) in [
+        ("garbage.cp", "this is not a crease pattern\n", "not a fold script, a FOLD file or a crease pattern"),
+        ("broken.cp", "1 0 0 1 0\n2 0 0 1 oops\n", "line 2"),
+        ("open.cp", "1 0 0 1 0\n1 1 0 1 1\n", "does not close a sheet"),
+        ("broken.opx", "<?xml version=\"1.0\"?><java class=\"java.beans.XMLDecoder\"><object", "not closed"),
+    ] {
+        let path = write(name, text);
+        let out = kamiori(&["cp", path.to_str().expect("utf8"), "-o", scratch("x.png").to_str().expect("utf8")]);
         assert_bad_input(&out, &path, expected);
     }
 }

@@ -9,7 +9,7 @@ mod unfold;
 use glam::DVec2;
 use thiserror::Error;
 
-use crate::fold_file::edge_folds;
+use crate::fold_file::pattern_folds;
 use crate::mesh::Mesh;
 
 pub use unfold::UnfoldError;
@@ -119,10 +119,10 @@ pub enum CreasePatternError {
 
 impl CreasePattern {
     /// The crease pattern of a Kamiori mesh in its current state: every edge at its sheet points, assigned from
-    /// the mesh's world positions and face stack order as [`edge_folds`] does (an unfolded crease is `F`).
+    /// the mesh's world positions and face stack order as [`pattern_folds`] does (an unfolded crease is `F`, or
+    /// its planned M / V / U when the sheet came with it).
     pub fn from_mesh(mesh: &Mesh) -> Self {
-        let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
-        let folds = edge_folds(mesh, &mesh.world_positions(), &stacks, None);
+        let folds = pattern_folds(mesh);
         let lines = mesh
             .edges()
             .zip(folds)

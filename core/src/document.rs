@@ -2,7 +2,6 @@
 //! the fold script).
 
 use crate::error::{OpError, PaperError, ScriptError};
-use crate::mesh::Mesh;
 use crate::model::{Model, OpContext, OpReport};
 use crate::op::Op;
 use crate::paper::PaperSpec;
@@ -38,10 +37,9 @@ pub struct Document {
 }
 
 impl Document {
-    /// A flat sheet with no history.
+    /// A flat sheet (carrying the spec's `creases`, if any) with no history.
     pub fn new(paper: PaperSpec) -> Result<Self, PaperError> {
-        let outline = paper.outline()?;
-        let model = Model::new(Mesh::from_outline(&outline));
+        let model = Model::new(paper.mesh()?);
         Ok(Self {
             script: Script::new(paper),
             params: SolverParams::default(),

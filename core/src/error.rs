@@ -17,6 +17,14 @@ pub enum PaperError {
     NoArea,
     #[error("the paper polygon is not simple: its sides {0} and {1} touch")]
     SelfIntersecting(usize, usize),
+    #[error("paper creases[{0}]: its points must be finite numbers")]
+    CreaseNotFinite(usize),
+    #[error(
+        "paper creases[{0}]: it closes a loop inside a face that only one line joins to the rest (a face with a hole)"
+    )]
+    CreaseFaceWithHole(usize),
+    #[error("paper creases: the sheet has no face")]
+    NoFace,
 }
 
 /// Why a crease stroke was refused.
@@ -133,10 +141,53 @@ pub enum ScriptError {
 pub enum FoldFormatError {
     #[error("not JSON: {0}")]
     Json(String),
-    #[error(
-        "not a FOLD file Kamiori wrote (it has no `kamiori:script`); only crease-pattern drawing reads foreign FOLD"
-    )]
-    NotOurs,
     #[error("its `kamiori:script`: {0}")]
     Script(#[from] ScriptError),
+    #[error(transparent)]
+    Import(#[from] ImportError),
+}
+
+/// Where in a crease-pattern file a line came from: its text line (.cp, .opx), or its FOLD edge.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Origin {
+    /// A line of the file's text, from 1.
+    Line(usize),
+    /// `edges_vertices[i]` of a FOLD file, from 0.
+    Edge(usize),
+}
+
+impl std::fmt::Display for Origin {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Origin::Line(n) => write!(f, "line {n}"),
+            Origin::Edge(i) => write!(f, "`edges_vertices[{i}]`"),
+        }
+    }
+}
+
+/// Why a crease pattern (.cp, .opx, a FOLD crease pattern without `kamiori:script`) could not become a sheet.
+#[derive(Debug, Error, PartialEq)]
+pub enum ImportError {
+    #[error("not a fold script, a FOLD file or a crease pattern (.cp, .opx): {0}")]
+    Unrecognised(String),
+    #[error("{at}: {what}")]
+    BadLine { at: Origin, what: String },
+    #[error("{0}")]
+    Opx(String),
+    #[error("a FOLD file without `kamiori:script` opens as a crease pattern, and this one cannot be read as one: {0}")]
+    Fold(crate::crease_pattern::CreasePatternError),
+    #[error("it has no crease-pattern lines (only auxiliary ones, or none)")]
+    NoLines,
+    #[error("every line has zero length")]
+    AllZeroLength,
+    #[error("its lines span no area (they all lie on one line)")]
+    NoArea,
+    #[error("{at}: the border does not close a sheet: this border line ends in the open")]
+    OpenBorder { at: Origin },
+    #[error("the border lines do not close a sheet")]
+    BorderNotClosed,
+    #[error("{at}: this line closes a loop inside a face that only one line joins to the rest (a face with a hole)")]
+    FaceWithHole { at: Origin },
+    #[error("its outline is not a sheet: {0}")]
+    Outline(PaperError),
 }

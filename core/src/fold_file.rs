@@ -1,11 +1,14 @@
-//! FOLD 1.2 output (DESIGN.md section 5) and the reader for Kamiori's own FOLD files.
+//! FOLD 1.2 output (DESIGN.md section 5), and opening a document from any file we read: fold scripts, Kamiori's own
+//! FOLD files, and crease patterns of other tools (through [`crate::import`]).
 
 use glam::DVec3;
 use serde_json::{Value, json};
 
+use crate::crease_pattern::Assignment;
 use crate::document::Document;
 use crate::error::{FoldFormatError, ScriptError};
 use crate::geom::{FaceMap, in_convex};
+use crate::import::{self, Format};
 use crate::mesh::{EdgeKind, Mesh};
 use crate::script::{SCRIPT_FORMAT, Script};
 use crate::tolerance::{FLAT_ANGLE_EPS_DEG, WELD_EPS};
@@ -65,6 +68,24 @@ pub fn edge_folds(mesh: &Mesh, positions: &[DVec3], stacks: &[i64], step: Option
         .collect()
 }
 
+/// The folds of the crease pattern of `mesh` as it is now: [`edge_folds`], except that a crease the sheet came
+/// with that is still flat shows its planned assignment (M or V at ±180°, or U; F stays F).
+pub fn pattern_folds(mesh: &Mesh) -> Vec<EdgeFold> {
+    let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
+    let mut folds = edge_folds(mesh, &mesh.world_positions(), &stacks, None);
+    for ((_, edge), fold) in mesh.edges().zip(&mut folds) {
+        if let (Some(planned), 'F') = (edge.planned, fold.assignment) {
+            let angle_deg = match planned {
+                Assignment::Mountain => -180.0,
+                Assignment::Valley => 180.0,
+                _ => 0.0,
+            };
+            *fold = EdgeFold { assignment: planned.letter(), angle_deg };
+        }
+    }
+    folds
+}
+
 /// Where every vertex of `final_mesh` was in `earlier`: its own position if it existed then, else the point of
 /// the earlier face that held its sheet point (faces are rigid, so this is exact).
 pub fn positions_in(final_mesh: &Mesh, earlier: &Mesh) -> Vec<DVec3> {
@@ -100,8 +121,7 @@ pub fn stacks_in(final_mesh: &Mesh, earlier: &Mesh) -> Vec<i64> {
 /// The document as FOLD 1.2 JSON: the final crease pattern as key frame, one folded frame per step.
 pub fn to_fold(doc: &Document) -> Value {
     let mesh = &doc.model().mesh;
-    let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
-    let final_folds = edge_folds(mesh, &mesh.world_positions(), &stacks, None);
+    let final_folds = pattern_folds(mesh);
     let frames: Vec<Value> = doc
         .steps()
         .iter()
@@ -141,16 +161,35 @@ pub fn to_fold(doc: &Document) -> Value {
     })
 }
 
-/// Reads a fold script or a FOLD file Kamiori wrote (by replaying the script it carries) into a document.
+/// Opens a document from a file's text, telling the format by content ([`import::sniff`]): JSON is a fold script,
+/// a FOLD file Kamiori wrote (its script is replayed) or any other FOLD crease pattern; XML is ORIPA's `.opx`;
+/// anything else is tried as a `.cp`. Crease patterns open as a flat sheet that carries their creases.
 pub fn read_document(text: &str) -> Result<Document, FoldFormatError> {
-    let value: Value = serde_json::from_str(text).map_err(|e| FoldFormatError::Json(e.to_string()))?;
-    let script = if value.get("format").and_then(Value::as_str) == Some(SCRIPT_FORMAT) {
-        Script::from_value(&value)?
-    } else {
-        let embedded = value.get(SCRIPT_KEY).ok_or(FoldFormatError::NotOurs)?;
-        Script::from_value(embedded)?
+    read_document_with_notes(text).map(|(doc, _)| doc)
+}
+
+/// [`read_document`], with the notes of a crease-pattern import (what was left out, how the outline was found).
+pub fn read_document_with_notes(text: &str) -> Result<(Document, Vec<String>), FoldFormatError> {
+    let imported = match import::sniff(text) {
+        Format::Json => {
+            let value: Value = serde_json::from_str(text).map_err(|e| FoldFormatError::Json(e.to_string()))?;
+            if value.get("format").and_then(Value::as_str) == Some(SCRIPT_FORMAT) {
+                return Ok((Document::from_script(&Script::from_value(&value)?)?, Vec::new()));
+            }
+            if let Some(embedded) = value.get(SCRIPT_KEY) {
+                return Ok((Document::from_script(&Script::from_value(embedded)?)?, Vec::new()));
+            }
+            import::import_fold(&value)?
+        }
+        Format::Opx => import::import_opx(text)?,
+        Format::Cp => import::import_cp(text)?,
     };
-    Document::from_script(&script).map_err(FoldFormatError::Script)
+    Ok((Document::new(imported.paper)?, imported.notes))
+}
+
+/// Whether a parsed JSON value is a fold script or a FOLD file Kamiori wrote (rather than a foreign FOLD file).
+pub fn is_kamiori_json(value: &Value) -> bool {
+    value.get("format").and_then(Value::as_str) == Some(SCRIPT_FORMAT) || value.get(SCRIPT_KEY).is_some()
 }
 
 impl From<crate::error::PaperError> for FoldFormatError {

@@ -30,7 +30,8 @@
 //! the fold script) -> [`model::Model::apply`] (one function per op) -> [`crease::cut`] / [`fold::plan_fold`] and
 //! [`fold::rotate`] / [`solver::settle`] (the `default` and `furuta2006` solvers) -> [`layers`] (stack order,
 //! thickness offsets, `faceOrders`) and [`contact`] (fold sweeps, the BVH projection) -> [`fold_file`] (FOLD out,
-//! our FOLD in) and [`crease_pattern`] (2D lines from a mesh or any FOLD). [`mesh::Mesh`] holds the geometry,
+//! our FOLD in, and opening any file) with [`import`] (.cp, .opx and foreign FOLD crease patterns as pre-creased
+//! sheets) and [`crease_pattern`] (2D lines from a mesh or any FOLD). [`mesh::Mesh`] holds the geometry,
 //! [`pick`] answers "what is under this point", [`tolerance`] names every tolerance.
 
 pub mod contact;
@@ -42,6 +43,7 @@ pub mod fold;
 pub mod fold_file;
 pub mod geom;
 pub mod ids;
+pub mod import;
 pub mod layers;
 pub mod mesh;
 pub mod model;
@@ -55,11 +57,13 @@ mod validate;
 
 pub use crease::{CutReport, Layers};
 pub use document::Document;
-pub use error::{CreaseError, FoldError, FoldFormatError, MeshError, OpError, PaperError, ScriptError, SolverError};
+pub use error::{
+    CreaseError, FoldError, FoldFormatError, ImportError, MeshError, OpError, PaperError, ScriptError, SolverError,
+};
 pub use ids::{EdgeId, FaceId, VertexId};
 pub use mesh::{Edge, EdgeKind, Face, Mesh, Vertex};
 pub use model::{Model, OpReport, Pin};
 pub use op::{Op, TurnAxis};
-pub use paper::{Color, PaperShape, PaperSize, PaperSpec};
+pub use paper::{Color, PaperShape, PaperSize, PaperSpec, PlannedCrease, PlannedFold};
 pub use script::{Script, ScriptStep};
 pub use solver::{SolverMode, SolverParams};

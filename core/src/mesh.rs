@@ -4,8 +4,10 @@ use std::collections::HashMap;
 
 use glam::{DVec2, DVec3};
 
+use crate::crease_pattern::Assignment;
 use crate::geom::{FaceMap, signed_area};
 use crate::ids::{EdgeId, FaceId, VertexId};
+use crate::import::planar::{PlanarSheet, SheetEdgeKind};
 use crate::paper::convex_pieces;
 
 /// A material point of the paper.
@@ -33,8 +35,12 @@ pub enum EdgeKind {
 pub struct Edge {
     pub ends: [VertexId; 2],
     pub kind: EdgeKind,
-    /// The step (0-based) whose crease made this edge; `None` for border and facet edges.
+    /// The step (0-based) whose crease made this edge; `None` for border and facet edges, and for the creases
+    /// the sheet came with (`paper.creases`), which exist before step 1.
     pub born_step: Option<usize>,
+    /// For a crease the sheet came with: what the crease pattern means it to become (M, V, F or U). Crease
+    /// patterns show it while the crease is still flat. `None` for every other edge.
+    pub planned: Option<Assignment>,
 }
 
 /// A convex face, its vertices counter-clockwise in sheet space (its normal is the front side).
@@ -90,6 +96,35 @@ impl Mesh {
                 }
             }
             mesh.faces.push(Face { vertices: ids, stack: 0 });
+        }
+        mesh
+    }
+
+    /// The flat sheet of a planarised crease pattern (see [`crate::PaperSpec::mesh`]): its border, its creases
+    /// (kind `Crease`, no `born_step`, with their planned assignment), facet edges and convex faces as given.
+    pub(crate) fn from_planar(outline: &[DVec2], sheet: &PlanarSheet) -> Self {
+        let (min, max) = outline.iter().fold((DVec2::MAX, DVec2::MIN), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+        let mut mesh = Self {
+            vertices: sheet.points.iter().map(|&p| Vertex { sheet: p, world: p.extend(0.0) }).collect(),
+            edges: Vec::new(),
+            faces: Vec::new(),
+            edge_by_ends: HashMap::new(),
+            outline: outline.to_vec(),
+            size: (max - min).max_element(),
+        };
+        for e in &sheet.edges {
+            let [a, b] = e.ends.map(VertexId::from_index);
+            let id = match e.kind {
+                SheetEdgeKind::Border => mesh.add_edge(a, b, EdgeKind::Border, None),
+                SheetEdgeKind::Facet => mesh.add_edge(a, b, EdgeKind::Facet, None),
+                SheetEdgeKind::Crease(_) => mesh.add_edge(a, b, EdgeKind::Crease, None),
+            };
+            if let SheetEdgeKind::Crease(planned) = e.kind {
+                mesh.edges[id.index()].planned = Some(planned);
+            }
+        }
+        for face in &sheet.faces {
+            mesh.faces.push(Face { vertices: face.iter().map(|&v| VertexId::from_index(v)).collect(), stack: 0 });
         }
         mesh
     }
@@ -209,22 +244,23 @@ impl Mesh {
     /// Adds an edge and returns its id.
     pub(crate) fn add_edge(&mut self, a: VertexId, b: VertexId, kind: EdgeKind, born_step: Option<usize>) -> EdgeId {
         let id = EdgeId::from_index(self.edges.len());
-        self.edges.push(Edge { ends: [a, b], kind, born_step });
+        self.edges.push(Edge { ends: [a, b], kind, born_step, planned: None });
         self.edge_by_ends.insert(ordered(a, b), id);
         id
     }
 
     /// Puts a new vertex on `edge` at parameter `t` from `ends[0]`, splitting the edge in two (both halves keep its
-    /// kind and step) and inserting the vertex into every face that uses the edge, so no T-junction appears.
+    /// kind, step and plan) and inserting the vertex into every face that uses the edge, so no T-junction appears.
     pub(crate) fn split_edge(&mut self, edge: EdgeId, t: f64) -> VertexId {
-        let Edge { ends: [a, b], kind, born_step } = self.edges[edge.index()];
+        let Edge { ends: [a, b], kind, born_step, planned } = self.edges[edge.index()];
         let (va, vb) = (self.vertices[a.index()], self.vertices[b.index()]);
         let m = VertexId::from_index(self.vertices.len());
         self.vertices.push(Vertex { sheet: va.sheet.lerp(vb.sheet, t), world: va.world.lerp(vb.world, t) });
         self.edge_by_ends.remove(&ordered(a, b));
         self.edges[edge.index()].ends = [a, m];
         self.edge_by_ends.insert(ordered(a, m), edge);
-        self.add_edge(m, b, kind, born_step);
+        let half = self.add_edge(m, b, kind, born_step);
+        self.edges[half.index()].planned = planned;
         for face in &mut self.faces {
             let n = face.vertices.len();
             if let Some(k) = (0..n).find(|&k| {

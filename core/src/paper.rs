@@ -3,8 +3,11 @@
 use glam::DVec2;
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
+use crate::crease_pattern::Assignment;
 use crate::error::PaperError;
 use crate::geom::{cross2, signed_area};
+use crate::import::planar::{self, ArrangeError, IMPORT_WELD_EPS, Segment};
+use crate::mesh::Mesh;
 
 /// The `paper` object of a fold script.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -25,6 +28,58 @@ pub struct PaperSpec {
     /// Colour of the back.
     #[serde(default = "Color::default_back")]
     pub back: Color,
+    /// Creases the sheet comes with (an imported crease pattern), in sheet space, each with its planned
+    /// assignment. Lines that cross are split where they meet; pieces outside the sheet or dangling are dropped.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub creases: Option<Vec<PlannedCrease>>,
+}
+
+/// One entry of `paper.creases`: `{ "from": [u, v], "to": [u, v], "assignment": "M" | "V" | "F" | "U" }`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlannedCrease {
+    pub from: [f64; 2],
+    pub to: [f64; 2],
+    pub assignment: PlannedFold,
+}
+
+/// What a crease of the sheet is meant to become.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum PlannedFold {
+    #[serde(rename = "M")]
+    Mountain,
+    #[serde(rename = "V")]
+    Valley,
+    /// A crease that exists and stays flat.
+    #[serde(rename = "F")]
+    Flat,
+    /// A crease whose direction the pattern does not say.
+    #[serde(rename = "U")]
+    Unassigned,
+}
+
+impl From<PlannedFold> for Assignment {
+    fn from(p: PlannedFold) -> Self {
+        match p {
+            PlannedFold::Mountain => Assignment::Mountain,
+            PlannedFold::Valley => Assignment::Valley,
+            PlannedFold::Flat => Assignment::Flat,
+            PlannedFold::Unassigned => Assignment::Unassigned,
+        }
+    }
+}
+
+impl TryFrom<Assignment> for PlannedFold {
+    type Error = Assignment;
+    fn try_from(a: Assignment) -> Result<Self, Assignment> {
+        match a {
+            Assignment::Mountain => Ok(PlannedFold::Mountain),
+            Assignment::Valley => Ok(PlannedFold::Valley),
+            Assignment::Flat => Ok(PlannedFold::Flat),
+            Assignment::Unassigned => Ok(PlannedFold::Unassigned),
+            other => Err(other),
+        }
+    }
 }
 
 impl Default for PaperSpec {
@@ -35,6 +90,7 @@ impl Default for PaperSpec {
             points: None,
             front: Color::default_front(),
             back: Color::default_back(),
+            creases: None,
         }
     }
 }
@@ -128,6 +184,44 @@ impl PaperSpec {
                 let points = self.points.as_ref().ok_or(PaperError::MissingPoints)?;
                 simple_polygon(points)
             }
+        }
+    }
+}
+
+impl PaperSpec {
+    /// The flat sheet this spec describes: its outline, with `creases` planarised on it (see
+    /// [`crate::import::planar::build_sheet`]) when it has any.
+    pub fn mesh(&self) -> Result<Mesh, PaperError> {
+        let outline = self.outline()?;
+        let Some(creases) = &self.creases else {
+            return Ok(Mesh::from_outline(&outline));
+        };
+        let mut segments = Vec::with_capacity(creases.len());
+        for (i, c) in creases.iter().enumerate() {
+            let (a, b) = (DVec2::from(c.from), DVec2::from(c.to));
+            if !a.is_finite() || !b.is_finite() {
+                return Err(PaperError::CreaseNotFinite(i));
+            }
+            segments.push(Segment { a, b, assignment: c.assignment.into(), source: i });
+        }
+        let (min, max) = outline.iter().fold((DVec2::MAX, DVec2::MIN), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+        let weld = IMPORT_WELD_EPS * (max - min).max_element();
+        // The border keeps the polygon's straight corners (where an imported border line ended) as vertices.
+        let mut ring: Vec<DVec2> = match (&self.points, self.shape) {
+            (Some(points), PaperShape::Polygon) => points.iter().map(|&p| DVec2::from(p)).collect(),
+            _ => outline.clone(),
+        };
+        ring.dedup_by(|a, b| a.distance(*b) <= weld);
+        if ring.len() > 1 && ring[0].distance(ring[ring.len() - 1]) <= weld {
+            ring.pop();
+        }
+        if signed_area(&ring) < 0.0 {
+            ring.reverse();
+        }
+        match planar::build_sheet(&ring, &segments, weld) {
+            Ok(sheet) => Ok(Mesh::from_planar(&outline, &sheet)),
+            Err(ArrangeError::FaceWithHole { source }) => Err(PaperError::CreaseFaceWithHole(source)),
+            Err(ArrangeError::OpenBorder { .. }) => Err(PaperError::NoFace),
         }
     }
 }

@@ -52,7 +52,7 @@ pub enum FileAction {
 impl FileAction {
     fn title(self) -> &'static str {
         match self {
-            FileAction::Open => "Open a fold script or FOLD file",
+            FileAction::Open => "Open a fold script, FOLD or crease pattern (.cp, .opx)",
             FileAction::SaveScript => "Save the fold script (.json)",
             FileAction::SaveFold => "Save as FOLD (.fold)",
             FileAction::ExportCp => "Export the crease pattern (.png or .svg)",
@@ -212,7 +212,8 @@ fn new_sheet_window(ctx: &egui::Context, st: &mut UiState, out: &mut Vec<UiComma
             } else {
                 (PaperShape::Square, None)
             };
-            let paper = PaperSpec { shape, size, points: None, front: Color(st.new_front), back: Color(st.new_back) };
+            let paper =
+                PaperSpec { shape, size, front: Color(st.new_front), back: Color(st.new_back), ..PaperSpec::default() };
             out.push(UiCommand::NewSheet(paper));
             done = true;
         }

@@ -1,0 +1,242 @@
+//! Crease patterns from other tools (ORIPA / Oriedita `.cp` and `.opx`, any FOLD crease pattern) as a flat sheet
+//! that already carries their creases, each remembering its planned mountain or valley.
+//!
+//! The file's lines become a [`PaperSpec`] (`shape: polygon` with the outline, and `creases`), so the fold script
+//! of an imported pattern replays it (DESIGN.md section 3). On the way:
+//! - **Orientation.** ORIPA, Oriedita and Rabbit Ear draw a .cp / .opx with y pointing down the screen (Java2D and
+//!   SVG axes); Kamiori's v points up, so y is mirrored and the sheet looks as it does there. FOLD coordinates are
+//!   kept as they are, as Kamiori's own FOLD files and `kamiori cp` keep them.
+//! - **Normalising.** The outline's bounding box is moved to start at (0, 0) and scaled so its longer side is 1.
+//! - **Outline.** The outer boundary of the border lines (type 1, FOLD `B` / `C`); without any, the convex hull
+//!   of all lines (the notes say so). Border lines inside the sheet (cuts) are left out: a sheet has no cuts.
+//! - **Planarising** ([`planar`]): split at crossings and T-junctions, weld at [`planar::IMPORT_WELD_EPS`], drop
+//!   duplicates, pieces outside the outline, dangling ends and loose loops, each counted in the notes.
+
+mod cp;
+mod opx;
+pub mod planar;
+
+use glam::DVec2;
+use serde_json::Value;
+
+use crate::crease_pattern::{Assignment, CreasePattern};
+use crate::error::{ImportError, Origin, PaperError};
+use crate::paper::{PaperShape, PaperSpec, PlannedCrease};
+use planar::{ArrangeError, Dropped, IMPORT_WELD_EPS, Segment, SheetEdgeKind};
+
+/// The kinds of text a document opens from, told apart by content.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    /// JSON: a fold script, a Kamiori FOLD file, or a foreign FOLD crease pattern.
+    Json,
+    /// XML: ORIPA's `.opx`.
+    Opx,
+    /// Anything else is tried as lines of `type x1 y1 x2 y2` (`.cp`).
+    Cp,
+}
+
+/// Tells the format by the first character that is not white space (or a byte-order mark): `{` or `[` is JSON,
+/// `<` is XML, anything else is read as `.cp`.
+pub fn sniff(text: &str) -> Format {
+    match text.trim_start_matches(['\u{feff}', ' ', '\t', '\r', '\n']).chars().next() {
+        Some('{' | '[') => Format::Json,
+        Some('<') => Format::Opx,
+        _ => Format::Cp,
+    }
+}
+
+/// One line of a crease-pattern file, in the file's own coordinates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RawLine {
+    pub a: DVec2,
+    pub b: DVec2,
+    pub assignment: Assignment,
+    pub at: Origin,
+}
+
+/// The lines a parser read, and what it left out.
+#[derive(Clone, Debug, Default, PartialEq)]
+struct Parsed {
+    lines: Vec<RawLine>,
+    notes: Vec<String>,
+}
+
+/// A crease pattern turned into paper: the spec that builds the pre-creased sheet, and notes on what was left out.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Imported {
+    pub paper: PaperSpec,
+    pub notes: Vec<String>,
+}
+
+/// Reads a `.cp` file.
+pub fn import_cp(text: &str) -> Result<Imported, ImportError> {
+    finish(cp::parse(text)?, YAxis::Down)
+}
+
+/// Reads an ORIPA `.opx` file.
+pub fn import_opx(text: &str) -> Result<Imported, ImportError> {
+    finish(opx::parse(text)?, YAxis::Down)
+}
+
+/// Reads any FOLD object that [`CreasePattern::from_fold_json`] draws (a folded form is unfolded first).
+pub fn import_fold(value: &Value) -> Result<Imported, ImportError> {
+    let pattern = CreasePattern::from_fold_json(value).map_err(ImportError::Fold)?;
+    let mut parsed = Parsed::default();
+    let mut joins = 0;
+    for (i, line) in pattern.lines.iter().enumerate() {
+        let assignment = match line.assignment {
+            Assignment::Join => {
+                joins += 1;
+                continue;
+            }
+            Assignment::Cut => Assignment::Border,
+            a => a,
+        };
+        parsed.lines.push(RawLine { a: line.a, b: line.b, assignment, at: Origin::Edge(i) });
+    }
+    if joins > 0 {
+        parsed.notes.push(format!("{joins} join edge(s) (J) were left out"));
+    }
+    finish(parsed, YAxis::Up)
+}
+
+/// Which way the file's y axis points on its own tool's screen.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum YAxis {
+    Up,
+    Down,
+}
+
+/// Normalises the lines, finds the outline and planarises the creases on it.
+fn finish(parsed: Parsed, y: YAxis) -> Result<Imported, ImportError> {
+    let Parsed { lines, mut notes } = parsed;
+    if lines.is_empty() {
+        return Err(ImportError::NoLines);
+    }
+    let is_border = |l: &RawLine| l.assignment == Assignment::Border;
+    let framing: Vec<&RawLine> = if lines.iter().any(is_border) {
+        lines.iter().filter(|l| is_border(l)).collect()
+    } else {
+        lines.iter().collect()
+    };
+    let (lo, hi) =
+        framing.iter().fold((DVec2::MAX, DVec2::MIN), |(lo, hi), l| (lo.min(l.a.min(l.b)), hi.max(l.a.max(l.b))));
+    let size = (hi - lo).max_element();
+    if !(size > 0.0) || !size.is_finite() {
+        return Err(if lines.iter().all(|l| l.a == l.b) { ImportError::AllZeroLength } else { ImportError::NoArea });
+    }
+    let to_sheet = |p: DVec2| match y {
+        YAxis::Up => (p - lo) / size,
+        YAxis::Down => DVec2::new(p.x - lo.x, hi.y - p.y) / size,
+    };
+    let weld = IMPORT_WELD_EPS;
+    let lines: Vec<RawLine> = lines.iter().map(|l| RawLine { a: to_sheet(l.a), b: to_sheet(l.b), ..*l }).collect();
+    let long: Vec<usize> = (0..lines.len()).filter(|&i| lines[i].a.distance(lines[i].b) > weld).collect();
+    if long.is_empty() {
+        return Err(ImportError::AllZeroLength);
+    }
+    let segment = |i: usize| Segment { a: lines[i].a, b: lines[i].b, assignment: lines[i].assignment, source: i };
+    let borders: Vec<Segment> = long.iter().copied().filter(|&i| is_border(&lines[i])).map(segment).collect();
+    let outline = if borders.is_empty() {
+        notes.push("the file has no border lines: the sheet is the convex hull of its lines".into());
+        convex_hull(long.iter().flat_map(|&i| [lines[i].a, lines[i].b]).collect())
+    } else {
+        planar::border_outline(&borders, weld).map_err(|e| arrange_error(e, &lines))?
+    };
+    let spec = PaperSpec {
+        shape: PaperShape::Polygon,
+        points: Some(outline.iter().map(|p| p.to_array()).collect()),
+        ..PaperSpec::default()
+    };
+    // Validated (simple, with area); the border keeps `ring`'s straight corners, where border lines ended.
+    let ring = outline;
+    let outline = spec.outline().map_err(|e| match e {
+        PaperError::NoArea => ImportError::NoArea,
+        e => ImportError::Outline(e),
+    })?;
+    let cuts = borders.iter().filter(|s| !on_outline(&outline, s, weld)).count();
+    if cuts > 0 {
+        notes.push(format!("{cuts} border or cut line(s) off the sheet's outline were left out (a sheet has no cuts)"));
+    }
+    let creases: Vec<Segment> = long.iter().copied().filter(|&i| !is_border(&lines[i])).map(segment).collect();
+    let sheet = planar::build_sheet(&ring, &creases, weld).map_err(|e| arrange_error(e, &lines))?;
+    let dropped = Dropped { zero_length: lines.len() - long.len(), ..sheet.dropped };
+    notes.extend(dropped_notes(&dropped));
+    let planned = sheet
+        .edges
+        .iter()
+        .filter_map(|e| match e.kind {
+            SheetEdgeKind::Crease(a) => {
+                let [p, q] = e.ends.map(|v| sheet.points[v].to_array());
+                Some(PlannedCrease { from: p, to: q, assignment: a.try_into().ok()? })
+            }
+            _ => None,
+        })
+        .collect();
+    let paper = PaperSpec { creases: Some(planned), ..spec };
+    Ok(Imported { paper, notes })
+}
+
+fn arrange_error(e: ArrangeError, lines: &[RawLine]) -> ImportError {
+    let at = |source: usize| lines.get(source).map(|l| l.at);
+    match e {
+        ArrangeError::FaceWithHole { source } => match at(source) {
+            Some(at) => ImportError::FaceWithHole { at },
+            None => ImportError::BorderNotClosed,
+        },
+        ArrangeError::OpenBorder { source } => match source.and_then(at) {
+            Some(at) => ImportError::OpenBorder { at },
+            None => ImportError::BorderNotClosed,
+        },
+    }
+}
+
+/// Whether a border segment lies along the outline (both ends and its middle within `eps` of it).
+fn on_outline(outline: &[DVec2], s: &Segment, eps: f64) -> bool {
+    let n = outline.len();
+    let near = |p: DVec2| (0..n).any(|i| crate::geom::segment_distance(p, outline[i], outline[(i + 1) % n]) <= eps);
+    near(s.a) && near(s.b) && near((s.a + s.b) / 2.0)
+}
+
+fn dropped_notes(d: &Dropped) -> Vec<String> {
+    let mut notes = Vec::new();
+    let mut say = |count: usize, what: &str| {
+        if count > 0 {
+            notes.push(format!("{count} {what}"));
+        }
+    };
+    say(d.zero_length, "line(s) of zero length were left out");
+    say(d.duplicates, "piece(s) lying on another line were merged into it");
+    say(d.outside, "crease piece(s) outside the sheet were left out");
+    say(d.dangling, "dangling crease piece(s) ending inside a face were left out");
+    say(d.islands, "crease piece(s) in loops joined to nothing were left out");
+    notes
+}
+
+/// The convex hull of points, counter-clockwise (Andrew's monotone chain).
+fn convex_hull(mut points: Vec<DVec2>) -> Vec<DVec2> {
+    points.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+    points.dedup();
+    if points.len() < 3 {
+        return points;
+    }
+    let mut hull: Vec<DVec2> = Vec::new();
+    for pass in 0..2 {
+        let start = hull.len();
+        let iter: Box<dyn Iterator<Item = &DVec2>> =
+            if pass == 0 { Box::new(points.iter()) } else { Box::new(points.iter().rev()) };
+        for &p in iter {
+            while hull.len() >= start + 2
+                && crate::geom::cross2(hull[hull.len() - 1] - hull[hull.len() - 2], p - hull[hull.len() - 1]) <= 0.0
+            {
+                hull.pop();
+            }
+            hull.push(p);
+        }
+        hull.pop();
+    }
+    hull
+}
+
+#[cfg(test)]
+mod tests;

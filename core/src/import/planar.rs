@@ -1,0 +1,655 @@
+//! The planar arrangement of crease-pattern segments: split at crossings and T-junctions, weld vertices, drop
+//! duplicates, prune dangling ends, then faces by half-edge traversal, split into convex pieces for the mesh.
+
+use std::collections::HashMap;
+
+use glam::DVec2;
+
+use crate::crease_pattern::Assignment;
+use crate::geom::{cross2, segment_distance, signed_area};
+use crate::paper::convex_pieces;
+
+/// Points closer than this (times the sheet size) are one vertex, and a point this close to a segment splits it.
+/// Files from ORIPA and Oriedita carry rounding noise near 1e-16 of their size; real features are far above 1e-6.
+pub const IMPORT_WELD_EPS: f64 = 1e-8;
+
+/// A face corner whose turn is below this (times the sheet size squared) is straight: it is left out when a
+/// non-convex face is split into convex pieces, and put back on the piece's side afterwards.
+pub const STRAIGHT_TURN_EPS: f64 = 1e-12;
+
+/// A segment of the input, with the index of what it came from (a file's line, a FOLD edge, a `creases` entry).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Segment {
+    pub a: DVec2,
+    pub b: DVec2,
+    pub assignment: Assignment,
+    pub source: usize,
+}
+
+/// An edge of the arrangement between two of its points.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GraphEdge {
+    pub ends: [usize; 2],
+    pub assignment: Assignment,
+    pub source: usize,
+}
+
+/// Points and edges that meet only at their ends (no crossing, no T-junction, no duplicate).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Graph {
+    pub points: Vec<DVec2>,
+    pub edges: Vec<GraphEdge>,
+}
+
+/// What the arrangement left out, for the notes of an import.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Dropped {
+    /// Segments shorter than the weld distance.
+    pub zero_length: usize,
+    /// Pieces that lay on another piece (the border, or a stronger assignment, wins).
+    pub duplicates: usize,
+    /// Pieces outside the sheet's outline.
+    pub outside: usize,
+    /// Pieces that ended inside a face (trees hanging off the rest, or lying loose).
+    pub dangling: usize,
+    /// Closed loops of creases that touch neither the border nor any crease joined to it.
+    pub islands: usize,
+}
+
+/// Why segments make no sheet. `source` names the input segment at fault.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ArrangeError {
+    /// A closed loop inside a face joined to the rest by one line: the face would have a hole.
+    FaceWithHole { source: usize },
+    /// The border lines close no region.
+    OpenBorder { source: Option<usize> },
+}
+
+/// The sheet as the mesh needs it: points, border / crease / facet edges, convex counter-clockwise faces.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PlanarSheet {
+    pub points: Vec<DVec2>,
+    /// Ends, and the crease's planned assignment (`None` for border and facet edges), and whether it is a facet.
+    pub edges: Vec<SheetEdge>,
+    pub faces: Vec<Vec<usize>>,
+    pub dropped: Dropped,
+}
+
+/// One edge of a [`PlanarSheet`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SheetEdge {
+    pub ends: [usize; 2],
+    pub kind: SheetEdgeKind,
+}
+
+/// What a [`SheetEdge`] is.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SheetEdgeKind {
+    Border,
+    /// A crease with its planned assignment (M, V, F or U).
+    Crease(Assignment),
+    /// A split of a non-convex face; never folds.
+    Facet,
+}
+
+/// The sheet bounded by `outline` (counter-clockwise, sheet units) with `creases` on it: creases are split where
+/// they cross, pieces outside the outline, dangling or loose are dropped (and counted), faces are found and split
+/// into convex pieces.
+pub fn build_sheet(outline: &[DVec2], creases: &[Segment], weld: f64) -> Result<PlanarSheet, ArrangeError> {
+    let n = outline.len();
+    let mut segments: Vec<Segment> = (0..n)
+        .map(|i| Segment { a: outline[i], b: outline[(i + 1) % n], assignment: Assignment::Border, source: usize::MAX })
+        .collect();
+    segments.extend_from_slice(creases);
+    let (mut graph, mut dropped) = arrange(&segments, weld);
+    dropped.outside = graph.retain_edges(|g, e| inside_or_on(outline, g.midpoint(e), weld));
+    dropped.dangling = graph.prune_dangling().0;
+    dropped.islands = graph.drop_islands();
+    let cycles = graph.face_cycles();
+    let mut sheet = PlanarSheet { dropped, ..PlanarSheet::default() };
+    let mut faces = Vec::new();
+    for cycle in cycles.into_iter().filter(|c| signed_area(&graph.corners(&c.vertices)) > 0.0) {
+        if let Some(e) = cycle.repeated_edge() {
+            return Err(ArrangeError::FaceWithHole { source: graph.edges[e].source });
+        }
+        faces.push(cycle.vertices);
+    }
+    if faces.is_empty() {
+        return Err(ArrangeError::OpenBorder { source: None });
+    }
+    sheet.points = graph.points.clone();
+    sheet.edges = graph
+        .edges
+        .iter()
+        .map(|e| SheetEdge {
+            ends: e.ends,
+            kind: match e.assignment {
+                Assignment::Border => SheetEdgeKind::Border,
+                a => SheetEdgeKind::Crease(a),
+            },
+        })
+        .collect();
+    for face in faces {
+        let pieces = convex_split(&sheet.points, &face, weld);
+        for piece in &pieces {
+            for k in 0..piece.len() {
+                let (a, b) = (piece[k], piece[(k + 1) % piece.len()]);
+                if !is_side(&face, a, b) && !sheet.edges.iter().any(|e| same_ends(e.ends, a, b)) {
+                    sheet.edges.push(SheetEdge { ends: [a, b], kind: SheetEdgeKind::Facet });
+                }
+            }
+        }
+        sheet.faces.extend(pieces);
+    }
+    sheet.compact();
+    Ok(sheet)
+}
+
+/// The outer boundary of the region that border segments enclose, counter-clockwise, or why there is none.
+pub fn border_outline(borders: &[Segment], weld: f64) -> Result<Vec<DVec2>, ArrangeError> {
+    let (mut graph, _) = arrange(borders, weld);
+    let (_, first_dangling) = graph.prune_dangling();
+    let cycles = graph.face_cycles();
+    let outer = cycles
+        .iter()
+        .map(|c| (c, signed_area(&graph.corners(&c.vertices))))
+        .filter(|(_, area)| *area < 0.0)
+        .min_by(|x, y| x.1.total_cmp(&y.1));
+    let Some((cycle, _)) = outer else {
+        return Err(ArrangeError::OpenBorder { source: first_dangling.or(borders.first().map(|s| s.source)) });
+    };
+    let mut ring = graph.corners(&cycle.vertices);
+    ring.reverse();
+    Ok(ring)
+}
+
+/// Splits every segment where others cross or touch it, welds points closer than `weld`, and keeps one edge of
+/// each set of coincident pieces (border first, then M/V, U, F). Zero-length pieces and duplicates are counted.
+pub fn arrange(segments: &[Segment], weld: f64) -> (Graph, Dropped) {
+    let mut dropped = Dropped::default();
+    let segs: Vec<Segment> = segments
+        .iter()
+        .copied()
+        .filter(|s| {
+            let keep = s.a.distance(s.b) > weld;
+            dropped.zero_length += usize::from(!keep);
+            keep
+        })
+        .collect();
+    let grid = SegmentGrid::new(&segs, weld);
+    let mut welder = Welder::new(weld);
+    let mut pieces: Vec<GraphEdge> = Vec::new();
+    let mut stamp = vec![usize::MAX; segs.len()];
+    for (i, s) in segs.iter().enumerate() {
+        let d = s.b - s.a;
+        let len2 = d.length_squared();
+        let mut cuts: Vec<(f64, DVec2)> = vec![(0.0, s.a), (1.0, s.b)];
+        for j in grid.near(i, &segs, &mut stamp) {
+            let o = segs[j];
+            for p in [o.a, o.b] {
+                if segment_distance(p, s.a, s.b) <= weld {
+                    cuts.push(((p - s.a).dot(d) / len2, p));
+                }
+            }
+            if let Some(x) = proper_crossing(s, &o, weld) {
+                cuts.push(x);
+            }
+        }
+        cuts.sort_by(|x, y| x.0.total_cmp(&y.0));
+        let ids: Vec<usize> = cuts.iter().map(|&(_, p)| welder.id(p)).collect();
+        for w in ids.windows(2) {
+            if w[0] != w[1] {
+                pieces.push(GraphEdge { ends: [w[0], w[1]], assignment: s.assignment, source: s.source });
+            }
+        }
+    }
+    let mut graph = Graph { points: welder.points, edges: Vec::new() };
+    graph.split_at_touching_points(&mut pieces, weld);
+    let mut by_ends: HashMap<(usize, usize), usize> = HashMap::new();
+    for piece in pieces {
+        let key = (piece.ends[0].min(piece.ends[1]), piece.ends[0].max(piece.ends[1]));
+        match by_ends.get(&key) {
+            Some(&k) => {
+                dropped.duplicates += 1;
+                if rank(piece.assignment) < rank(graph.edges[k].assignment) {
+                    graph.edges[k] = piece;
+                }
+            }
+            None => {
+                by_ends.insert(key, graph.edges.len());
+                graph.edges.push(piece);
+            }
+        }
+    }
+    (graph, dropped)
+}
+
+/// Which of two coincident pieces stays: the lower rank.
+fn rank(a: Assignment) -> u8 {
+    match a {
+        Assignment::Border | Assignment::Cut => 0,
+        Assignment::Mountain | Assignment::Valley => 1,
+        Assignment::Unassigned => 2,
+        Assignment::Flat | Assignment::Join => 3,
+    }
+}
+
+/// Where two segments cross at a point inside both: each one's ends lie farther than `weld` from the other's line,
+/// on opposite sides (an end nearer than that is a T-junction or a shared end, found by the end-on-segment test;
+/// this also keeps two nearly collinear lines that share an end from "crossing" at a rounding-noise point).
+/// Returns the crossing's parameter on `s` and the point.
+fn proper_crossing(s: &Segment, o: &Segment, weld: f64) -> Option<(f64, DVec2)> {
+    let (d, e) = (s.b - s.a, o.b - o.a);
+    let (ld, le) = (d.length(), e.length());
+    let (oa, ob) = (cross2(d, o.a - s.a) / ld, cross2(d, o.b - s.a) / ld);
+    let (sa, sb) = (cross2(e, s.a - o.a) / le, cross2(e, s.b - o.a) / le);
+    let apart = |x: f64, y: f64| x.abs() > weld && y.abs() > weld && (x > 0.0) != (y > 0.0);
+    if !apart(oa, ob) || !apart(sa, sb) {
+        return None;
+    }
+    let t = sa / (sa - sb);
+    Some((t, s.a + d * t))
+}
+
+fn same_ends(ends: [usize; 2], a: usize, b: usize) -> bool {
+    (ends[0] == a && ends[1] == b) || (ends[0] == b && ends[1] == a)
+}
+
+fn is_side(face: &[usize], a: usize, b: usize) -> bool {
+    let n = face.len();
+    (0..n).any(|k| same_ends([face[k], face[(k + 1) % n]], a, b))
+}
+
+/// Whether `p` is inside the polygon or within `eps` of its boundary.
+fn inside_or_on(poly: &[DVec2], p: DVec2, eps: f64) -> bool {
+    let n = poly.len();
+    if (0..n).any(|i| segment_distance(p, poly[i], poly[(i + 1) % n]) <= eps) {
+        return true;
+    }
+    let mut inside = false;
+    for i in 0..n {
+        let (a, b) = (poly[i], poly[(i + 1) % n]);
+        if (a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x) {
+            inside = !inside;
+        }
+    }
+    inside
+}
+
+/// Splits a face (a simple polygon, counter-clockwise) into convex pieces with [`convex_pieces`]. Straight corners
+/// (where a crease meets the other side of an edge) are left out of the split and put back on the pieces' sides.
+fn convex_split(points: &[DVec2], face: &[usize], weld: f64) -> Vec<Vec<usize>> {
+    let n = face.len();
+    let size2 = {
+        let (lo, hi) =
+            face.iter().fold((DVec2::MAX, DVec2::MIN), |(lo, hi), &v| (lo.min(points[v]), hi.max(points[v])));
+        (hi - lo).max_element().max(weld).powi(2)
+    };
+    let turn = |k: usize| {
+        let (a, b, c) = (points[face[(k + n - 1) % n]], points[face[k]], points[face[(k + 1) % n]]);
+        cross2(b - a, c - b)
+    };
+    if (0..n).all(|k| turn(k) >= -STRAIGHT_TURN_EPS * size2) {
+        return vec![face.to_vec()];
+    }
+    let corners: Vec<usize> = (0..n).filter(|&k| turn(k).abs() > STRAIGHT_TURN_EPS * size2).collect();
+    let ring: Vec<DVec2> = corners.iter().map(|&k| points[face[k]]).collect();
+    let m = corners.len();
+    convex_pieces(&ring)
+        .into_iter()
+        .map(|piece| {
+            let mut out = Vec::new();
+            for k in 0..piece.len() {
+                let (i, j) = (piece[k], piece[(k + 1) % piece.len()]);
+                out.push(face[corners[i]]);
+                if (i + 1) % m == j {
+                    // A side of the face: its straight corners go back in, in order.
+                    let mut c = (corners[i] + 1) % n;
+                    while c != corners[j] {
+                        out.push(face[c]);
+                        c = (c + 1) % n;
+                    }
+                }
+            }
+            out
+        })
+        .collect()
+}
+
+/// A closed walk of half-edges: the vertices in order and the edge each step took.
+#[derive(Clone, Debug)]
+pub struct Cycle {
+    pub vertices: Vec<usize>,
+    pub edges: Vec<usize>,
+}
+
+impl Cycle {
+    /// An edge walked twice (once each way): the cycle goes around a hole's bridge.
+    fn repeated_edge(&self) -> Option<usize> {
+        let mut seen = std::collections::HashSet::new();
+        self.edges.iter().copied().find(|&e| !seen.insert(e))
+    }
+}
+
+impl Graph {
+    fn midpoint(&self, e: &GraphEdge) -> DVec2 {
+        (self.points[e.ends[0]] + self.points[e.ends[1]]) / 2.0
+    }
+
+    fn corners(&self, vertices: &[usize]) -> Vec<DVec2> {
+        vertices.iter().map(|&v| self.points[v]).collect()
+    }
+
+    /// Keeps the edges for which `keep` holds; returns how many went.
+    fn retain_edges(&mut self, keep: impl Fn(&Graph, &GraphEdge) -> bool) -> usize {
+        let before = self.edges.len();
+        let kept: Vec<GraphEdge> = self.edges.iter().copied().filter(|e| keep(self, e)).collect();
+        self.edges = kept;
+        before - self.edges.len()
+    }
+
+    /// Removes edges with an end no other edge uses, until there are none; returns how many went and the source
+    /// of the first.
+    fn prune_dangling(&mut self) -> (usize, Option<usize>) {
+        let mut degree = vec![0usize; self.points.len()];
+        for e in &self.edges {
+            degree[e.ends[0]] += 1;
+            degree[e.ends[1]] += 1;
+        }
+        let mut alive = vec![true; self.edges.len()];
+        let mut incident: Vec<Vec<usize>> = vec![Vec::new(); self.points.len()];
+        for (i, e) in self.edges.iter().enumerate() {
+            incident[e.ends[0]].push(i);
+            incident[e.ends[1]].push(i);
+        }
+        let mut queue: Vec<usize> = (0..self.points.len()).filter(|&v| degree[v] == 1).collect();
+        let (mut count, mut first) = (0, None);
+        while let Some(v) = queue.pop() {
+            let Some(&e) = incident[v].iter().find(|&&e| alive[e]) else { continue };
+            alive[e] = false;
+            count += 1;
+            first = first.or(Some(self.edges[e].source));
+            for end in self.edges[e].ends {
+                degree[end] -= 1;
+                if degree[end] == 1 {
+                    queue.push(end);
+                }
+            }
+        }
+        let mut k = 0;
+        self.edges.retain(|_| {
+            k += 1;
+            alive[k - 1]
+        });
+        (count, first)
+    }
+
+    /// Removes connected parts that have no border edge; returns how many edges went.
+    fn drop_islands(&mut self) -> usize {
+        let mut parent: Vec<usize> = (0..self.points.len()).collect();
+        fn find(parent: &mut [usize], mut v: usize) -> usize {
+            while parent[v] != v {
+                parent[v] = parent[parent[v]];
+                v = parent[v];
+            }
+            v
+        }
+        for e in &self.edges {
+            let (a, b) = (find(&mut parent, e.ends[0]), find(&mut parent, e.ends[1]));
+            parent[a] = b;
+        }
+        let mut bordered = vec![false; self.points.len()];
+        for e in &self.edges {
+            if e.assignment == Assignment::Border {
+                let r = find(&mut parent, e.ends[0]);
+                bordered[r] = true;
+            }
+        }
+        let roots: Vec<usize> = self.edges.iter().map(|e| find(&mut parent, e.ends[0])).collect();
+        let before = self.edges.len();
+        let mut k = 0;
+        self.edges.retain(|_| {
+            k += 1;
+            bordered[roots[k - 1]]
+        });
+        before - self.edges.len()
+    }
+
+    /// Every face boundary: at each vertex the walk turns to the next edge clockwise from the one it came along, so
+    /// bounded faces come out counter-clockwise and each part's outer boundary clockwise.
+    pub fn face_cycles(&self) -> Vec<Cycle> {
+        let mut out_edges: Vec<Vec<(f64, usize)>> = vec![Vec::new(); self.points.len()];
+        for (i, e) in self.edges.iter().enumerate() {
+            let [a, b] = e.ends;
+            let d = self.points[b] - self.points[a];
+            out_edges[a].push((d.y.atan2(d.x), 2 * i));
+            out_edges[b].push(((-d.y).atan2(-d.x), 2 * i + 1));
+        }
+        let mut position = vec![(0usize, 0usize); 2 * self.edges.len()];
+        for (v, list) in out_edges.iter_mut().enumerate() {
+            list.sort_by(|x, y| x.0.total_cmp(&y.0));
+            for (k, &(_, h)) in list.iter().enumerate() {
+                position[h] = (v, k);
+            }
+        }
+        let head = |h: usize| {
+            let e = self.edges[h / 2].ends;
+            if h % 2 == 0 { e[1] } else { e[0] }
+        };
+        let mut used = vec![false; 2 * self.edges.len()];
+        let mut cycles = Vec::new();
+        for start in 0..used.len() {
+            if used[start] {
+                continue;
+            }
+            let mut cycle = Cycle { vertices: Vec::new(), edges: Vec::new() };
+            let mut h = start;
+            while !used[h] {
+                used[h] = true;
+                let tail = self.edges[h / 2].ends[h % 2];
+                cycle.vertices.push(tail);
+                cycle.edges.push(h / 2);
+                let twin = h ^ 1;
+                let (v, k) = position[twin];
+                debug_assert_eq!(v, head(h));
+                let list = &out_edges[v];
+                h = list[(k + list.len() - 1) % list.len()].1;
+            }
+            cycles.push(cycle);
+        }
+        cycles
+    }
+
+    /// Splits pieces at welded points that lie on them but are not their ends (a crossing that welded onto a
+    /// point of a third segment), so no T-junction is left.
+    fn split_at_touching_points(&self, pieces: &mut Vec<GraphEdge>, weld: f64) {
+        let boxes: Vec<Segment> = pieces
+            .iter()
+            .map(|p| Segment {
+                a: self.points[p.ends[0]],
+                b: self.points[p.ends[1]],
+                assignment: p.assignment,
+                source: p.source,
+            })
+            .collect();
+        let grid = PointGrid::new(&self.points, weld.max(f64::MIN_POSITIVE) * 64.0);
+        let mut out = Vec::with_capacity(pieces.len());
+        for (piece, seg) in pieces.iter().zip(&boxes) {
+            let d = seg.b - seg.a;
+            let mut on: Vec<(f64, usize)> = grid
+                .in_box(seg.a.min(seg.b) - DVec2::splat(weld), seg.a.max(seg.b) + DVec2::splat(weld))
+                .filter(|&v| !piece.ends.contains(&v) && segment_distance(self.points[v], seg.a, seg.b) <= weld)
+                .map(|v| ((self.points[v] - seg.a).dot(d) / d.length_squared(), v))
+                .filter(|&(t, _)| t > 0.0 && t < 1.0)
+                .collect();
+            if on.is_empty() {
+                out.push(*piece);
+                continue;
+            }
+            on.sort_by(|x, y| x.0.total_cmp(&y.0));
+            let mut chain = vec![piece.ends[0]];
+            chain.extend(on.iter().map(|&(_, v)| v));
+            chain.push(piece.ends[1]);
+            for w in chain.windows(2) {
+                out.push(GraphEdge { ends: [w[0], w[1]], ..*piece });
+            }
+        }
+        *pieces = out;
+    }
+}
+
+impl PlanarSheet {
+    /// Drops points no edge uses and renumbers the rest in order.
+    fn compact(&mut self) {
+        let mut new_index = vec![usize::MAX; self.points.len()];
+        let mut points = Vec::new();
+        for e in &self.edges {
+            for &v in &e.ends {
+                if new_index[v] == usize::MAX {
+                    new_index[v] = points.len();
+                    points.push(self.points[v]);
+                }
+            }
+        }
+        for e in &mut self.edges {
+            e.ends = e.ends.map(|v| new_index[v]);
+        }
+        for f in &mut self.faces {
+            f.iter_mut().for_each(|v| *v = new_index[*v]);
+        }
+        self.points = points;
+    }
+}
+
+/// Welds points into vertex ids: a point within the weld distance of an earlier one takes its id.
+struct Welder {
+    points: Vec<DVec2>,
+    cells: HashMap<(i64, i64), Vec<usize>>,
+    weld: f64,
+    cell: f64,
+}
+
+impl Welder {
+    fn new(weld: f64) -> Self {
+        let weld = weld.max(f64::MIN_POSITIVE);
+        Self { points: Vec::new(), cells: HashMap::new(), weld, cell: weld * 4.0 }
+    }
+
+    fn key(&self, p: DVec2) -> (i64, i64) {
+        ((p.x / self.cell).floor() as i64, (p.y / self.cell).floor() as i64)
+    }
+
+    fn id(&mut self, p: DVec2) -> usize {
+        let (cx, cy) = self.key(p);
+        for dx in -1..=1 {
+            for dy in -1..=1 {
+                if let Some(list) = self.cells.get(&(cx + dx, cy + dy))
+                    && let Some(&v) = list.iter().find(|&&v| self.points[v].distance(p) <= self.weld)
+                {
+                    return v;
+                }
+            }
+        }
+        let id = self.points.len();
+        self.points.push(p);
+        self.cells.entry((cx, cy)).or_default().push(id);
+        id
+    }
+}
+
+/// A uniform grid over the segments' box: each cell lists the segments whose box (grown by the weld) meets it.
+struct SegmentGrid {
+    origin: DVec2,
+    cell: f64,
+    side: usize,
+    cells: Vec<Vec<usize>>,
+    spans: Vec<[usize; 4]>,
+}
+
+impl SegmentGrid {
+    fn new(segs: &[Segment], weld: f64) -> Self {
+        let (lo, hi) =
+            segs.iter().fold((DVec2::MAX, DVec2::MIN), |(lo, hi), s| (lo.min(s.a.min(s.b)), hi.max(s.a.max(s.b))));
+        let side = ((segs.len() as f64).sqrt().ceil() as usize).clamp(1, 128);
+        let extent = if segs.is_empty() { 1.0 } else { (hi - lo).max_element().max(weld) + 2.0 * weld };
+        let origin = if segs.is_empty() { DVec2::ZERO } else { lo - DVec2::splat(weld) };
+        let cell = extent / side as f64;
+        let mut grid = Self { origin, cell, side, cells: vec![Vec::new(); side * side], spans: Vec::new() };
+        for (i, s) in segs.iter().enumerate() {
+            let span = grid.span(s.a.min(s.b) - DVec2::splat(weld), s.a.max(s.b) + DVec2::splat(weld));
+            for x in span[0]..=span[2] {
+                for y in span[1]..=span[3] {
+                    grid.cells[y * side + x].push(i);
+                }
+            }
+            grid.spans.push(span);
+        }
+        grid
+    }
+
+    fn span(&self, lo: DVec2, hi: DVec2) -> [usize; 4] {
+        let at = |v: f64| (((v / self.cell).floor().max(0.0)) as usize).min(self.side - 1);
+        let (a, b) = (lo - self.origin, hi - self.origin);
+        [at(a.x), at(a.y), at(b.x), at(b.y)]
+    }
+
+    /// The other segments that share a cell with segment `i` (each once; `stamp` is scratch space).
+    fn near(&self, i: usize, segs: &[Segment], stamp: &mut [usize]) -> Vec<usize> {
+        let span = self.spans[i];
+        let mut out = Vec::new();
+        for x in span[0]..=span[2] {
+            for y in span[1]..=span[3] {
+                for &j in &self.cells[y * self.side + x] {
+                    if j != i && stamp[j] != i {
+                        stamp[j] = i;
+                        out.push(j);
+                    }
+                }
+            }
+        }
+        debug_assert!(out.iter().all(|&j| j < segs.len()));
+        out.sort_unstable();
+        out
+    }
+}
+
+/// Points bucketed in square cells, for box queries.
+struct PointGrid {
+    cell: f64,
+    cells: HashMap<(i64, i64), Vec<usize>>,
+}
+
+impl PointGrid {
+    fn new(points: &[DVec2], cell: f64) -> Self {
+        let extent = points.iter().fold(0.0f64, |m, p| m.max(p.abs().max_element()));
+        // Cells no smaller than 1/4096 of the extent keep long segments' queries short.
+        let cell = cell.max(extent / 4096.0).max(f64::MIN_POSITIVE);
+        let mut cells: HashMap<(i64, i64), Vec<usize>> = HashMap::new();
+        for (i, p) in points.iter().enumerate() {
+            cells.entry(((p.x / cell).floor() as i64, (p.y / cell).floor() as i64)).or_default().push(i);
+        }
+        Self { cell, cells }
+    }
+
+    fn in_box(&self, lo: DVec2, hi: DVec2) -> impl Iterator<Item = usize> + '_ {
+        let (x0, y0) = ((lo.x / self.cell).floor() as i64, (lo.y / self.cell).floor() as i64);
+        let (x1, y1) = ((hi.x / self.cell).floor() as i64, (hi.y / self.cell).floor() as i64);
+        let cells_in_box = (x1 - x0 + 1).saturating_mul(y1 - y0 + 1);
+        let by_cells = cells_in_box <= self.cells.len() as i64;
+        let direct: Vec<usize> = if by_cells {
+            (x0..=x1)
+                .flat_map(|x| (y0..=y1).map(move |y| (x, y)))
+                .filter_map(|k| self.cells.get(&k))
+                .flatten()
+                .copied()
+                .collect()
+        } else {
+            self.cells
+                .iter()
+                .filter(|((x, y), _)| (x0..=x1).contains(x) && (y0..=y1).contains(y))
+                .flat_map(|(_, v)| v.iter().copied())
+                .collect()
+        };
+        direct.into_iter()
+    }
+}

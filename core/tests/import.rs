@@ -1,0 +1,269 @@
+//! Crease patterns of other tools open as pre-creased sheets: every .cp / .opx of the corpus (../shared/corpus/cp,
+//! or the MIT copies in tests/fixtures/corpus-mit), and foreign FOLD crease patterns. Counts are checked against
+//! the corpus MANIFEST.md (planarised V/E/F and assignments); the sheets validate, fold, and reopen from their
+//! saved script unchanged.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use glam::DVec2;
+use kamiori_core::crease_pattern::{Assignment, CreasePattern};
+use kamiori_core::fold_file::{read_document, read_document_with_notes};
+use kamiori_core::{Document, EdgeKind, Layers, Op};
+
+/// The shared corpus beside this checkout, else the MIT files copied into the project's fixtures.
+fn corpus() -> (PathBuf, bool) {
+    let shared = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/corpus");
+    if shared.join("cp").is_dir() {
+        (shared, true)
+    } else {
+        (Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/fixtures/corpus-mit"), false)
+    }
+}
+
+/// Where a corpus file named in MANIFEST.md (`cp/x.cp`, `fold/x.fold`) lies: the fixtures keep them flat.
+fn corpus_path(entry: &str) -> PathBuf {
+    let (dir, shared) = corpus();
+    if shared { dir.join(entry) } else { dir.join(Path::new(entry).file_name().expect("file name")) }
+}
+
+/// One MANIFEST.md row: the file and its counts.
+#[derive(Debug)]
+struct Row {
+    file: String,
+    vef: [usize; 3],
+    assignments: BTreeMap<char, usize>,
+}
+
+fn manifest() -> Vec<Row> {
+    let (dir, _) = corpus();
+    let text = std::fs::read_to_string(dir.join("MANIFEST.md")).expect("MANIFEST.md");
+    text.lines()
+        .filter(|l| l.starts_with("| cp/") || l.starts_with("| fold/"))
+        .map(|l| {
+            let cols: Vec<&str> = l.split('|').map(str::trim).collect();
+            let vef: Vec<usize> = cols[7].split('/').map(|n| n.parse().expect("count")).collect();
+            let assignments = cols[8]
+                .split_whitespace()
+                .map(|w| (w.chars().next().expect("letter"), w[1..].parse().expect("count")))
+                .collect();
+            Row { file: cols[1].to_string(), vef: [vef[0], vef[1], vef[2]], assignments }
+        })
+        .collect()
+}
+
+fn cp_rows() -> Vec<Row> {
+    let rows: Vec<Row> = manifest().into_iter().filter(|r| r.file.starts_with("cp/")).collect();
+    rows.into_iter().filter(|r| corpus_path(&r.file).exists()).collect()
+}
+
+fn open(entry: &str) -> Document {
+    let text = std::fs::read_to_string(corpus_path(entry)).expect("reads");
+    read_document(&text).unwrap_or_else(|e| panic!("{entry}: {e}"))
+}
+
+/// Vertices, edges and faces of the planarised pattern: facet edges (convex splits) are not the pattern's, and
+/// each adds one face.
+fn pattern_counts(doc: &Document) -> [usize; 3] {
+    let mesh = &doc.model().mesh;
+    let facets = mesh.edges().filter(|(_, e)| e.kind == EdgeKind::Facet).count();
+    [mesh.vertex_count(), mesh.edge_count() - facets, mesh.face_count() - facets]
+}
+
+fn assignment_counts(doc: &Document) -> BTreeMap<char, usize> {
+    let mut counts = BTreeMap::new();
+    let mesh = &doc.model().mesh;
+    for (line, (_, edge)) in CreasePattern::from_mesh(mesh).lines.iter().zip(mesh.edges()) {
+        if edge.kind != EdgeKind::Facet {
+            *counts.entry(line.assignment.letter()).or_default() += 1;
+        }
+    }
+    counts
+}
+
+/// Interior vertices checked for Maekawa's |M - V| = 2 (planned assignments), or the first that fails.
+fn maekawa(doc: &Document) -> Result<usize, String> {
+    let mesh = &doc.model().mesh;
+    let mut checked = 0;
+    for (id, _) in mesh.vertices() {
+        let around: Vec<_> = mesh.edges().filter(|(_, e)| e.ends.contains(&id)).map(|(_, e)| *e).collect();
+        if around.iter().any(|e| e.kind == EdgeKind::Border) {
+            continue;
+        }
+        let count = |a| around.iter().filter(|e| e.planned == Some(a)).count() as i64;
+        let (m, v) = (count(Assignment::Mountain), count(Assignment::Valley));
+        if (m - v).abs() != 2 {
+            return Err(format!("vertex {} at {}: {m} M, {v} V", id.0, mesh.vertex(id).sheet));
+        }
+        checked += 1;
+    }
+    Ok(checked)
+}
+
+#[test]
+fn the_corpus_crease_patterns_are_there() {
+    let (_, shared) = corpus();
+    let expected = if shared { 7 } else { 2 };
+    assert_eq!(cp_rows().len(), expected, "MANIFEST.md's cp/ rows with their files (shared corpus: {shared})");
+}
+
+#[test]
+fn every_corpus_crease_pattern_opens_with_the_manifest_counts() {
+    for row in cp_rows() {
+        let text = std::fs::read_to_string(corpus_path(&row.file)).expect("reads");
+        let (doc, notes) = read_document_with_notes(&text).unwrap_or_else(|e| panic!("{}: {e}", row.file));
+        assert_eq!(pattern_counts(&doc), row.vef, "{}: V/E/F (notes: {notes:?})", row.file);
+        assert_eq!(assignment_counts(&doc), row.assignments, "{}", row.file);
+        let mesh = &doc.model().mesh;
+        mesh.validate().unwrap_or_else(|e| panic!("{}: {e}", row.file));
+        let area: f64 = mesh.face_ids().map(|f| mesh.face_area(f)).sum();
+        assert!((area - 1.0).abs() < 1e-9, "{}: a square sheet of side 1 has area 1, faces add up to {area}", row.file);
+        let b = CreasePattern::from_mesh(mesh).bounds().expect("bounds");
+        assert!(b.min.length() < 1e-12 && (b.size() - 1.0).abs() < 1e-12, "{}: normalised, {b:?}", row.file);
+    }
+}
+
+#[test]
+fn maekawa_holds_at_the_interior_vertices_of_the_flat_foldable_bases() {
+    let bases = [
+        "cp/oe-birdbase.cp",
+        "cp/re-bird-base.cp",
+        "cp/re-bird-base.opx",
+        "cp/re-square-fish.cp",
+        "cp/oripa-crane_base_mitani.opx",
+    ];
+    for entry in bases {
+        if !corpus_path(entry).exists() {
+            eprintln!("skipped: {entry} is only in ../shared/corpus");
+            continue;
+        }
+        let checked = maekawa(&open(entry)).unwrap_or_else(|e| panic!("{entry}: {e}"));
+        assert!(checked >= 1, "{entry}: no interior vertex");
+    }
+}
+
+#[test]
+fn the_bird_base_cp_and_opx_open_as_the_same_sheet() {
+    if !corpus_path("cp/re-bird-base.opx").exists() {
+        eprintln!("skipped: the Rabbit Ear bird base is only in ../shared/corpus");
+        return;
+    }
+    let lines = |doc: &Document| {
+        let mut l: Vec<_> = CreasePattern::from_mesh(&doc.model().mesh)
+            .lines
+            .iter()
+            .map(|l| {
+                let (a, b) = if (l.a.x, l.a.y) < (l.b.x, l.b.y) { (l.a, l.b) } else { (l.b, l.a) };
+                let r = |p: DVec2| [(p.x * 1e9).round() as i64, (p.y * 1e9).round() as i64];
+                (r(a), r(b), l.assignment)
+            })
+            .collect();
+        l.sort();
+        l
+    };
+    assert_eq!(lines(&open("cp/re-bird-base.cp")), lines(&open("cp/re-bird-base.opx")));
+}
+
+#[test]
+fn imported_sheets_reopen_from_their_saved_script_identically() {
+    for row in cp_rows() {
+        let doc = open(&row.file);
+        let text = doc.script().to_json();
+        let again = read_document(&text).unwrap_or_else(|e| panic!("{}: reopening: {e}", row.file));
+        let (m, n) = (&doc.model().mesh, &again.model().mesh);
+        assert_eq!(pattern_counts(&again), pattern_counts(&doc), "{}", row.file);
+        for ((_, a), (_, b)) in m.vertices().zip(n.vertices()) {
+            assert!(a.sheet.distance(b.sheet) < 1e-12, "{}: {} vs {}", row.file, a.sheet, b.sheet);
+        }
+        let edges =
+            |mesh: &kamiori_core::Mesh| mesh.edges().map(|(_, e)| (e.ends, e.kind, e.planned)).collect::<Vec<_>>();
+        assert_eq!(edges(m), edges(n), "{}", row.file);
+        let faces = |mesh: &kamiori_core::Mesh| mesh.faces().map(|(_, f)| f.vertices.clone()).collect::<Vec<_>>();
+        assert_eq!(faces(m), faces(n), "{}", row.file);
+        // The script itself agrees to the last bits (serde_json's number parsing may differ in the last ulp).
+        let creases = |d: &Document| d.paper().creases.clone().expect("creases");
+        for (a, b) in creases(&doc).iter().zip(creases(&again)) {
+            let gap = DVec2::from(a.from).distance(DVec2::from(b.from)) + DVec2::from(a.to).distance(DVec2::from(b.to));
+            assert!(gap < 1e-15 && a.assignment == b.assignment, "{}: {a:?} vs {b:?}", row.file);
+        }
+    }
+}
+
+#[test]
+fn the_imported_bird_base_folds_along_its_valley_diagonal() {
+    let mut doc = open("cp/oe-birdbase.cp");
+    // The file's valley diagonal runs from its (200, -200) to (-200, 200), y down: sheet (1, 1) to (0, 0).
+    let diagonal = CreasePattern::from_mesh(&doc.model().mesh)
+        .lines
+        .iter()
+        .filter(|l| l.assignment == Assignment::Valley && (l.a.x - l.a.y).abs() < 1e-9 && (l.b.x - l.b.y).abs() < 1e-9)
+        .count();
+    assert_eq!(diagonal, 2, "the valley diagonal, in two pieces at the centre");
+    let fold = Op::Fold {
+        at: [0.1, 0.6],
+        angle: 180.0,
+        axis: Some([[0.0, 0.0], [1.0, 1.0]]),
+        layers: Layers::Top,
+        unfold: false,
+    };
+    doc.begin_step("Valley fold on the diagonal");
+    doc.apply(fold).unwrap_or_else(|e| panic!("folds: {e}"));
+    let mesh = &doc.model().mesh;
+    mesh.validate().expect("valid");
+    let corner = mesh.vertices().find(|(_, v)| v.sheet.distance(DVec2::new(0.0, 1.0)) < 1e-9).expect("corner").1;
+    assert!((corner.world - glam::DVec3::new(1.0, 0.0, 0.0)).length() < 1e-6, "corner at {}", corner.world);
+    let cp = CreasePattern::from_mesh(mesh);
+    // Folded: the diagonal is a valley by its faces; the still-flat creases keep their planned M / V.
+    assert_eq!(cp.count(Assignment::Valley), 6);
+    assert_eq!(cp.count(Assignment::Mountain), 12);
+    assert!(mesh.rigidity_error() < 1e-9);
+    // The script of the folded sheet replays to the same state.
+    let again = read_document(&doc.script().to_json()).expect("replays");
+    assert!(again.model().mesh.world_positions().iter().zip(mesh.world_positions()).all(|(a, b)| a.distance(b) < 1e-9));
+}
+
+#[test]
+fn foreign_fold_crease_patterns_open_through_the_importer() {
+    for row in manifest()
+        .into_iter()
+        .filter(|r| ["fold/fold-diagonal-cp.fold", "fold/re-crane-cp.fold"].contains(&r.file.as_str()))
+    {
+        if !corpus_path(&row.file).exists() {
+            eprintln!("skipped: {} is only in ../shared/corpus", row.file);
+            continue;
+        }
+        let doc = open(&row.file);
+        assert_eq!(pattern_counts(&doc), row.vef, "{}", row.file);
+        assert_eq!(assignment_counts(&doc), row.assignments, "{}", row.file);
+        doc.model().mesh.validate().unwrap_or_else(|e| panic!("{}: {e}", row.file));
+    }
+}
+
+#[test]
+fn key_frame_of_an_imported_sheet_shows_the_planned_folds() {
+    let doc = open("cp/oe-square.cp");
+    let fold = kamiori_core::fold_file::to_fold(&doc);
+    let letters: String =
+        fold["edges_assignment"].as_array().expect("list").iter().filter_map(|a| a.as_str()).collect();
+    assert_eq!(letters.matches('M').count(), 1);
+    assert_eq!(letters.matches('V').count(), 1);
+    let angles: Vec<f64> =
+        fold["edges_foldAngle"].as_array().expect("list").iter().filter_map(|a| a.as_f64()).collect();
+    assert!(angles.contains(&-180.0) && angles.contains(&180.0), "{angles:?}");
+}
+
+#[test]
+fn garbage_and_broken_patterns_are_refused_with_one_line() {
+    let cases = [
+        ("hello\n", "not a fold script, a FOLD file or a crease pattern"),
+        ("1 0 0 1 0\n2 0 0 x 1\n", "line 2"),
+        ("1 0 0 1 0\n1 1 0 1 1\n", "does not close a sheet"),
+        ("<svg></svg>", "not an ORIPA .opx file"),
+        (r#"{ "file_spec": 1.1, "vertices_coords": [[0,0]] }"#, "edges_vertices"),
+    ];
+    for (text, expected) in cases {
+        let err = read_document(text).err().unwrap_or_else(|| panic!("{text:?} should be refused")).to_string();
+        assert!(err.contains(expected), "{text:?}: `{err}` should say `{expected}`");
+        assert_eq!(err.lines().count(), 1, "{err}");
+    }
+}
