@@ -1,16 +1,19 @@
-//! Contact cost per solver step: the projection ([`Contact::project`]: refit the faces, test the vertices that moved
-//! against the faces near them) on stacks of 2 to 16 layers of 289 faces, and on a 16-layer stack of growing meshes.
+//! Contact cost per solver step: the projection ([`Contact::project`]: refit the faces, test the vertices against
+//! the faces near them and the edges against those faces' edges) on stacks of 2 to 16 layers of 289 faces, and on a
+//! 16-layer stack of growing meshes.
 //!
 //! Each is measured four ways: `moving`, every vertex moved in the step (a small in-plane shift, back and forth, so
-//! nothing is pushed and the near pairs are not rebuilt: the cost of a step in the middle of a settle); `dragging`,
-//! as `moving` plus the edge pass that runs while a point is dragged ([`Contact::project_edges`]); `rebuilding`,
-//! every vertex moved by a skin ([`kamiori_core::contact::CONTACT_SKIN`]) so that every step finds the near pairs
-//! again (the worst case, as in a settle that moves far each step); and `settled`, nothing moved (the cost once a
-//! stack has come to rest).
+//! nothing is pushed and the near pairs are not rebuilt: the cost of a step in the middle of a settle or a drag);
+//! `vertices`, the same with the vertex pass alone ([`Contact::project_vertices`]); `rebuilding`, every vertex moved
+//! by a skin ([`kamiori_core::contact::CONTACT_SKIN`]) so that every step finds the near pairs again (the worst case,
+//! as in a settle that moves far each step); and `settled`, nothing moved (the cost once a stack has come to rest).
+//! Two more cases move only part of the stack: `top_sliding`, the vertices of the top layer alone slide in the plane
+//! (the still vertices under its faces are tested against them), and `half_sliding`, every other vertex slides.
 
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use glam::DVec3;
 use kamiori_core::contact::Contact;
 use kamiori_core::{Document, Layers, Mesh, Op, PaperSpec};
 
@@ -47,61 +50,96 @@ fn label(mesh: &Mesh) -> String {
     format!("{}layers_{}faces", layers.unwrap_or(0) + 1, mesh.face_count())
 }
 
+/// The paper's thickness (sheet units), the default.
+const THICKNESS: f64 = 1e-3;
+
 /// The in-plane shift (sheet units) of the `moving` case: far below the near pairs' skin, far above rounding.
 const SHIFT: f64 = 1e-6;
 
+/// A case: from the start positions and a sign (alternating each step), where every vertex goes.
+type Motion<'a> = Box<dyn Fn(&[DVec3], f64, &mut [DVec3]) + 'a>;
+
 fn bench_mesh(c: &mut Criterion, group: &str, name: String, mesh: &Mesh) {
-    let Some(mut contact) = Contact::new(mesh, 1e-3) else { return };
+    let Some(mut contact) = Contact::new(mesh, THICKNESS) else { return };
     let start = mesh.world_positions();
     let fixed = vec![false; start.len()];
     let mut positions = start.clone();
     positions.iter_mut().for_each(|p| p.x += SHIFT);
     // A first step that moves builds the near pairs.
     contact.project(&mut positions, &start, &fixed);
-    contact.project_edges(&mut positions, &start, &fixed);
-    let (pairs, edge_pairs) = (contact.near_pair_count(), contact.near_edge_pair_count());
-    eprintln!("{group}/{name}: {} vertices, {pairs} near pairs, {edge_pairs} near edge pairs", start.len());
+    let (pairs, edge_pairs, segments) =
+        (contact.near_pair_count(), contact.near_edge_pair_count(), contact.near_segment_count());
+    eprintln!(
+        "{group}/{name}: {} vertices, {pairs} near pairs, {edge_pairs} near edge pairs, {segments} near segments",
+        start.len()
+    );
+    let top = top_layer(mesh);
+    let jump = kamiori_core::contact::CONTACT_SKIN * mesh.size();
+    let cases: Vec<(&str, bool, Motion)> = vec![
+        // Every vertex moves by SHIFT in the stack's plane (z = 0), alternately forth and back.
+        ("moving", true, Box::new(|s, sign, to| to.iter_mut().zip(s).for_each(|(p, s)| p.x = s.x + sign * SHIFT))),
+        ("vertices", false, Box::new(|s, sign, to| to.iter_mut().zip(s).for_each(|(p, s)| p.x = s.x + sign * SHIFT))),
+        // Every vertex moves by a skin each step: every step finds the near pairs again (the worst case).
+        (
+            "rebuilding",
+            true,
+            Box::new(move |s, sign, to| to.iter_mut().zip(s).for_each(|(p, s)| p.x = s.x + sign * jump)),
+        ),
+        // The top layer slides over the rest, which stays still.
+        ("top_sliding", true, Box::new(|s, sign, to| top.iter().for_each(|&v| to[v].x = s[v].x + sign * SHIFT))),
+        (
+            "half_sliding",
+            true,
+            Box::new(|s, sign, to| to.iter_mut().zip(s).step_by(2).for_each(|(p, s)| p.x = s.x + sign * SHIFT)),
+        ),
+    ];
     let mut group = c.benchmark_group(group);
     group.throughput(Throughput::Elements(mesh.face_count() as u64));
-    group.bench_function(BenchmarkId::new("moving", &name), |b| {
-        let (mut from, mut to) = (start.clone(), start.clone());
-        let mut sign = 1.0;
-        b.iter(|| {
-            // Every vertex moves by SHIFT in the stack's plane (z = 0), alternately forth and back.
-            std::mem::swap(&mut from, &mut to);
-            sign = -sign;
-            to.iter_mut().zip(&start).for_each(|(p, s)| p.x = s.x + sign * SHIFT);
-            black_box(contact.project(&mut to, &from, &fixed))
-        })
-    });
-    group.bench_function(BenchmarkId::new("dragging", &name), |b| {
-        // As `moving`, with the edge pass a drag adds.
-        let (mut from, mut to) = (start.clone(), start.clone());
-        let mut sign = 1.0;
-        b.iter(|| {
-            std::mem::swap(&mut from, &mut to);
-            sign = -sign;
-            to.iter_mut().zip(&start).for_each(|(p, s)| p.x = s.x + sign * SHIFT);
-            black_box(contact.project(&mut to, &from, &fixed) + contact.project_edges(&mut to, &from, &fixed))
-        })
-    });
-    group.bench_function(BenchmarkId::new("rebuilding", &name), |b| {
-        // Every vertex moves by a skin each step: every step finds the near pairs again (the worst case).
-        let (mut from, mut to) = (start.clone(), start.clone());
-        let mut sign = 1.0;
-        let jump = kamiori_core::contact::CONTACT_SKIN * mesh.size();
-        b.iter(|| {
-            std::mem::swap(&mut from, &mut to);
-            sign = -sign;
-            to.iter_mut().zip(&start).for_each(|(p, s)| p.x = s.x + sign * jump);
-            black_box(contact.project(&mut to, &from, &fixed))
-        })
-    });
+    for (case, edges, motion) in &cases {
+        group.bench_function(BenchmarkId::new(*case, &name), |b| {
+            let (mut from, mut to) = (start.clone(), start.clone());
+            motion(&start, -1.0, &mut to);
+            let mut sign = -1.0;
+            b.iter(|| {
+                std::mem::swap(&mut from, &mut to);
+                sign = -sign;
+                to.copy_from_slice(&from);
+                motion(&start, sign, &mut to);
+                let pushed = if *edges {
+                    contact.project(&mut to, &from, &fixed)
+                } else {
+                    contact.project_vertices(&mut to, &from, &fixed)
+                };
+                black_box(pushed)
+            })
+        });
+    }
     group.bench_function(BenchmarkId::new("settled", &name), |b| {
         let mut positions = start.clone();
         b.iter(|| black_box(contact.project(&mut positions, &start, &fixed)))
     });
     group.finish();
+}
+
+/// The vertices of the faces on top of the stack (the highest layer), off every lower face.
+fn top_layer(mesh: &Mesh) -> Vec<usize> {
+    let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
+    let layers = kamiori_core::layers::stacking(mesh, &mesh.world_positions(), &stacks).layer;
+    let top = layers.iter().copied().max().unwrap_or(0);
+    let mut verts: Vec<usize> = mesh
+        .face_ids()
+        .filter(|f| layers[f.index()] == top)
+        .flat_map(|f| mesh.face(f).vertices.iter().map(|v| v.index()).collect::<Vec<_>>())
+        .collect();
+    let lower: Vec<usize> = mesh
+        .face_ids()
+        .filter(|f| layers[f.index()] < top)
+        .flat_map(|f| mesh.face(f).vertices.iter().map(|v| v.index()).collect::<Vec<_>>())
+        .collect();
+    verts.retain(|v| !lower.contains(v));
+    verts.sort_unstable();
+    verts.dedup();
+    verts
 }
 
 fn contact_steps(c: &mut Criterion) {

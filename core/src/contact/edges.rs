@@ -1,218 +1,167 @@
-//! Edges through faces during a drag: the vertex projection keeps vertices out of faces, but an edge can cut
-//! across a face while both its ends stay beside it (a flap's edge swung across the corner of a layer). This pass,
-//! run after [`Contact::project`] in each step of a drag, finds an edge that cuts through a face now and did not at
-//! the start of the step, and pushes its ends along the face's normal until it is clear.
+//! Edges through edges: the vertex projection keeps vertices out of faces, but an edge can pass through another
+//! while every vertex stays beside the faces it passes (a flap's edge swung across the corner of a layer: it crosses
+//! the layer's edges first). This pass, run after the vertex pass in each step ([`Contact::project`]), tests every
+//! pair of edges of faces that are not each other's (an edge against the edges of the faces listed near it) and puts
+//! back a pair that came within the thickness or crossed.
 //!
-//! As for vertices, the start of the step is read against the face as it lies now, so only edges with an end that
-//! moved are tested; a face that moves onto a still edge is left to that face's own edges and vertices.
-//! The faces near each edge are listed as for vertices ([`super::near`]); the pass costs about twice the vertex
-//! projection (edges have longer boxes than points), which is why it runs only while dragging.
+//! ## The test
+//! Two segments a-b and c-d lie on the sides `s = n · (c - a)` of each other, `n` their unit common normal
+//! ([`super::segments`]). At the start of the step `s0` (read along the same `n`) gives the side to keep, and the
+//! thickness is kept too by a pair that began at least that far apart; two edges in one stack's plane keep the side
+//! the layer order gives. A pair breaks it when `s` falls short, and only counts where the lines come closest inside
+//! both segments (where they crossed, if they did; not within a thickness of an end, which is a vertex's business).
+//!
+//! ## Who moves
+//! The edge that moved (an end moved) is pushed along `±n`, the other left alone; when both moved each goes half
+//! way. An edge's share goes to its free ends weighted by where along it the two come closest (as position-based
+//! dynamics distributes a point constraint), so a held end stays and the other swings.
 
 use glam::DVec3;
 
-use super::bvh::Aabb;
+use super::groups::{Clear, classify};
 use super::project::Contact;
+use super::segments::{closest_params, common_normal};
+
+/// The common normal must lean at least this much (cosine) on a face's normal for a layer order on that face to
+/// say on which side of the normal each edge lies.
+const ORDER_LEAN: f64 = 0.5;
 
 impl Contact {
-    /// One edge pass over `positions` (`start`: the positions when the step began; `fixed` vertices do not move):
-    /// pushes the free ends of every moved edge that came to cut through a face it shares no corner with back to
-    /// one side of it. Returns how many ends were pushed.
-    pub fn project_edges(&mut self, positions: &mut [DVec3], start: &[DVec3], fixed: &[bool]) -> usize {
-        let moved = |v: u32| positions[v as usize] != start[v as usize];
-        if !self.edges.iter().any(|&[a, b]| moved(a) || moved(b)) {
-            return 0;
-        }
-        self.refit(positions);
-        if !self.edge_near.covers(positions, start) {
-            self.rebuild_edge_near(positions, start);
-        }
+    /// One edge pass (after the vertex pass of the same step): returns how many edge pairs were put back.
+    pub(super) fn edge_pass(&mut self, positions: &mut [DVec3], start: &[DVec3], fixed: &[bool]) -> usize {
         let mut pushed = 0;
         for k in 0..self.edges.len() {
-            let [a, b] = self.edges[k].map(|v| v as usize);
-            let still = positions[a] == start[a] && positions[b] == start[b];
-            if !(still || fixed[a] && fixed[b]) {
-                pushed += self.project_edge(k, [a, b], positions, start, fixed);
+            let ends = self.edges[k].map(|v| v as usize);
+            let moved = ends.iter().any(|&v| positions[v] != start[v]);
+            for s in 0..self.edge_near.segments(k).len() {
+                let segment = self.edge_near.segments(k)[s];
+                let g = segment.group as usize;
+                if !moved && !self.groups.moved[g] {
+                    continue;
+                }
+                let (coplanar, thickness) = (self.coplanar, self.thickness);
+                let [ca, cb] =
+                    ends.map(|v| self.groups.clear_vertex(v, g, positions[v], start[v], coplanar, thickness));
+                if ca == cb && ca != Clear::No {
+                    continue; // both ends in the group's plane, or both clear on one side: so is the whole edge
+                }
+                for entry in segment.entries() {
+                    let f = self.edge_near.face(entry);
+                    if (moved || self.face_moved[f]) && !self.edge_clear_of(f, ends, positions, start) {
+                        pushed += self.edge_face_edges(ends, f, positions, start, fixed);
+                    }
+                }
             }
         }
         pushed
     }
 
-    fn rebuild_edge_near(&mut self, positions: &[DVec3], start: &[DVec3]) {
-        self.bvh.refit(&self.boxes);
-        let mut near = std::mem::take(&mut self.edge_near);
-        let paths = self
-            .edges
-            .iter()
-            .map(|e| Aabb::around(e.iter().flat_map(|&v| [positions[v as usize], start[v as usize]]), 0.0));
-        let own = |k: usize, f: usize| self.edges[k].iter().any(|&v| self.is_corner(v as usize, f));
-        near.rebuild(positions, paths, &self.bvh, &self.boxes, own, |_, _| 0.0);
-        self.edge_near = near;
+    /// Whether edge `ends` lies in face `f`'s plane then and now, or clear of it on one side: then it cannot meet the
+    /// face's edges (which lie in that plane) out of it.
+    fn edge_clear_of(&self, f: usize, ends: [usize; 2], positions: &[DVec3], start: &[DVec3]) -> bool {
+        let [a, b] = ends.map(|v| {
+            let (d, d0) = (self.planes[f].distance(positions[v]), self.start_planes[f].distance(start[v]));
+            classify((d, 0.0), (d0, 0.0), self.coplanar, self.thickness)
+        });
+        a == b && a != Clear::No
     }
 
-    /// Tests edge `k` (its `ends`) against the faces near it; returns how many of its ends were pushed.
-    fn project_edge(
+    /// Tests edge `ends` against each edge of face `f`; returns how many pairs were put back.
+    fn edge_face_edges(
         &mut self,
-        k: usize,
         ends: [usize; 2],
-        positions: &mut [DVec3],
-        start: &[DVec3],
-        fixed: &[bool],
-    ) -> usize {
-        let run = self.edge_near.run(k);
-        let (mut pushed, mut next) = (0, run.start);
-        while let Some(entry) = self.first_straddled(next..run.end, ends.map(|v| positions[v])) {
-            next = entry + 1;
-            let f = self.edge_near.face(entry);
-            if !self.cuts(f, ends.map(|v| positions[v]), positions) || self.cuts(f, ends.map(|v| start[v]), positions) {
-                continue; // clear now, or through already when the step began (not this step's doing)
-            }
-            pushed += self.push_edge_out(f, ends, positions, start, fixed);
-        }
-        pushed
-    }
-
-    /// The first of `entries` whose face's plane has the segment `ends` more than the stack tolerance on either
-    /// side: the hot loop of the pass (two plane distances per pair).
-    fn first_straddled(&self, entries: std::ops::Range<usize>, ends: [DVec3; 2]) -> Option<usize> {
-        let coplanar = self.coplanar;
-        let k = self.edge_near.faces(entries.clone()).iter().position(|&f| {
-            let plane = &self.planes[f as usize];
-            let (d, e) = (plane.distance(ends[0]), plane.distance(ends[1]));
-            (d > coplanar && e < -coplanar) || (d < -coplanar && e > coplanar)
-        })?;
-        Some(entries.start + k)
-    }
-
-    /// Whether the segment `ends` cuts through face `f`: its ends lie more than the stack tolerance on either side
-    /// of the face's plane, and the point where it meets the plane lies inside the face.
-    fn cuts(&self, f: usize, ends: [DVec3; 2], positions: &[DVec3]) -> bool {
-        let plane = self.planes[f];
-        let [d, e] = ends.map(|p| plane.distance(p));
-        if plane.normal == DVec3::ZERO
-            || d.abs() <= self.coplanar
-            || e.abs() <= self.coplanar
-            || d.signum() == e.signum()
-        {
-            return false;
-        }
-        let meet = ends[0].lerp(ends[1], d / (d - e));
-        self.strictly_inside(f, meet, plane.normal, positions)
-    }
-
-    /// Whether `p` (in the plane of face `f`, normal `n`) lies inside the face, off its outline.
-    fn strictly_inside(&self, f: usize, p: DVec3, n: DVec3, positions: &[DVec3]) -> bool {
-        let verts = self.face(f);
-        let k = verts.len();
-        (0..k).all(|i| {
-            let (a, b) = (positions[verts[i] as usize], positions[verts[(i + 1) % k] as usize]);
-            (b - a).cross(p - a).dot(n) > 0.0
-        })
-    }
-
-    /// Pushes the free ends of an edge that cuts face `f` to one side of its plane: the side both ends were on
-    /// when the step began, else the side of the end now farther from the plane. An end that began on that side
-    /// keeps its clearance then (at most the thickness); one that began elsewhere is left a thickness clear.
-    fn push_edge_out(
-        &mut self,
         f: usize,
-        ends: [usize; 2],
         positions: &mut [DVec3],
         start: &[DVec3],
         fixed: &[bool],
     ) -> usize {
-        let plane = self.planes[f];
-        let [d0, e0] = ends.map(|v| plane.distance(start[v]));
-        let [d, e] = ends.map(|v| plane.distance(positions[v]));
-        let side = if d0.abs() > self.coplanar && e0.abs() > self.coplanar && d0.signum() == e0.signum() {
-            d0.signum()
-        } else if d.abs() >= e.abs() {
-            d.signum()
-        } else {
-            e.signum()
-        };
         let mut pushed = 0;
-        for v in ends.into_iter().filter(|&v| !fixed[v]) {
-            let (now, began) = (side * plane.distance(positions[v]), side * plane.distance(start[v]));
-            let clearance = if began > self.coplanar { self.thickness.min(began) } else { self.thickness };
-            if now < clearance - self.coplanar {
-                positions[v] += plane.normal * (side * (clearance - now));
-                self.moved_corner(v, positions[v]);
-                pushed += 1;
-            }
+        let k = self.face(f).len();
+        for i in 0..k {
+            let other = [self.face(f)[i] as usize, self.face(f)[(i + 1) % k] as usize];
+            pushed += self.edge_edge(ends, other, f, positions, start, fixed);
         }
         pushed
     }
-}
 
-#[cfg(test)]
-mod tests {
-    use glam::DVec3;
-
-    use crate::contact::Contact;
-    use crate::{Document, Layers, Mesh, Op, PaperSpec};
-
-    /// A sheet creased at y = 0.5 and 0.75 with the top strip folded down onto the middle one: the lower half
-    /// (y < 0.5) shares no corner with the folded strip, whose free edge lies along the lower half's top edge.
-    fn strip_beside_the_lower_half() -> Mesh {
-        let mut doc = Document::new(PaperSpec::default()).expect("square");
-        for y in [0.5, 0.75] {
-            doc.apply(Op::Crease { from: [-0.1, y], to: [1.1, y], layers: Layers::All }).expect("crease");
+    /// Edge `e` against edge `g` of face `f`: puts the pair back on its side if it came within its clearance or
+    /// crossed, where their lines come closest inside both. Returns 1 if it did.
+    fn edge_edge(
+        &mut self,
+        e: [usize; 2],
+        g: [usize; 2],
+        f: usize,
+        positions: &mut [DVec3],
+        start: &[DVec3],
+        fixed: &[bool],
+    ) -> usize {
+        let ([a, b], [c, d]) = (e.map(|v| positions[v]), g.map(|v| positions[v]));
+        let Some(n) = common_normal(a, b, c, d) else { return 0 };
+        let (s, s0) = (n.dot(c - a), n.dot(start[g[0]] - start[e[0]]));
+        let Some((side, clearance)) = self.edge_side(s0, n, f, e, start) else { return 0 };
+        let depth = clearance - side * s;
+        if depth <= self.coplanar {
+            return 0;
         }
-        let axis = Some([[0.0, 0.75], [1.0, 0.75]]);
-        doc.apply(Op::Fold { at: [0.5, 0.9], angle: 180.0, axis, layers: Layers::Top, unfold: false }).expect("fold");
-        doc.model().mesh.clone()
-    }
-
-    /// Moves the strip's free corners (sheet y = 1) to `left` and `right` (world).
-    fn move_free_corners(mesh: &Mesh, positions: &mut [DVec3], left: DVec3, right: DVec3) {
-        for (v, vertex) in mesh.vertices() {
-            if (vertex.sheet.y - 1.0).abs() < 1e-9 {
-                positions[v.index()] = if vertex.sheet.x < 0.5 { left } else { right };
-            }
+        // Where they crossed, if they did; else where they are now.
+        let tau = if s * s0 < 0.0 { s0 / (s0 - s) } else { 1.0 };
+        let at = |v: usize| start[v].lerp(positions[v], tau);
+        let margin = |p: DVec3, q: DVec3| self.thickness / (q - p).length();
+        let Some((t, r)) = closest_params(at(e[0]), at(e[1]), at(g[0]), at(g[1])) else { return 0 };
+        let (mt, mr) = (margin(a, b), margin(c, d));
+        if !(mt..=1.0 - mt).contains(&t) || !(mr..=1.0 - mr).contains(&r) {
+            return 0;
         }
-    }
-
-    /// Whether the strip's free edge (its corners beyond the sheet's sides) meets the plane z = 0 inside the lower
-    /// half, [0, 1] × [0, 0.5].
-    fn free_edge_cuts_the_lower_half(positions: &[DVec3]) -> bool {
-        let (Some(l), Some(r)) = (positions.iter().find(|p| p.x < -0.1), positions.iter().find(|p| p.x > 1.1)) else {
-            return false;
+        let moved = |x: [usize; 2]| x.iter().any(|&v| positions[v] != start[v]) && x.iter().any(|&v| !fixed[v]);
+        let (e_share, g_share) = match (moved(e), moved(g)) {
+            (true, true) => (0.5, 0.5),
+            (true, false) => (1.0, 0.0),
+            (false, true) => (0.0, 1.0),
+            (false, false) => return 0,
         };
-        if l.z.signum() == r.z.signum() {
-            return false;
+        let push = n * (side * depth);
+        self.push_segment(e, t, -push * e_share, positions, fixed);
+        self.push_segment(g, r, push * g_share, positions, fixed);
+        1
+    }
+
+    /// The side (±1 along `n`) edge `g` must keep from edge `e` and the clearance, from their gap `s0` at the start
+    /// of the step: a pair that began a thickness apart or more keeps the thickness; one that began nearer keeps only
+    /// its side (near a fold's hinge a flap's edges lie within a thickness of the layers' edges under it, and may come
+    /// nearer as it closes); a pair that began in one stack's plane (`e` in face `f`'s plane) keeps the side the
+    /// layer order gives. `None` when there is none to keep.
+    fn edge_side(&self, s0: f64, n: DVec3, f: usize, e: [usize; 2], start: &[DVec3]) -> Option<(f64, f64)> {
+        if s0.abs() >= self.thickness {
+            return Some((s0.signum(), self.thickness));
         }
-        let meet = l.lerp(*r, l.z / (l.z - r.z));
-        (0.0..=1.0).contains(&meet.x) && (0.0..=0.5).contains(&meet.y)
+        if s0.abs() > self.coplanar {
+            return Some((s0.signum(), 0.0));
+        }
+        let in_plane = e.iter().all(|&v| self.start_planes[f].distance(start[v]).abs() <= self.coplanar);
+        let lean = n.dot(self.start_planes[f].normal);
+        if !in_plane || lean.abs() < ORDER_LEAN {
+            return None;
+        }
+        let [a, b] = e.map(|v| self.sides.get(v, f));
+        let stacked = if a != 0.0 { a } else { b };
+        // `e` lies on side `stacked` of the face's plane, so `g` (in that plane) lies the other way from `e`.
+        (stacked != 0.0).then(|| (-stacked * lean.signum(), 0.0))
     }
 
-    #[test]
-    fn an_edge_swung_across_a_face_with_both_ends_beside_it_is_pushed_clear() {
-        // The strip's free edge swings down across the lower half with its ends beyond the sheet's sides: no
-        // vertex comes over the lower half, so only the edge pass sees it.
-        let mesh = strip_beside_the_lower_half();
-        let mut contact = Contact::new(&mesh, 0.001).expect("stacked");
-        let start = mesh.world_positions();
-        let mut positions = start.clone();
-        move_free_corners(&mesh, &mut positions, DVec3::new(-0.2, 0.4, 0.08), DVec3::new(1.2, 0.4, -0.03));
-        let fixed = vec![false; positions.len()];
-        assert_eq!(contact.project(&mut positions, &start, &fixed), 0, "no vertex passed through a face");
-        assert!(free_edge_cuts_the_lower_half(&positions), "the free edge cuts the lower half");
-        assert_eq!(contact.project_edges(&mut positions, &start, &fixed), 1, "the lower end is lifted");
-        assert!(!free_edge_cuts_the_lower_half(&positions));
-        let right = positions.iter().find(|p| p.x > 1.1).expect("right corner");
-        assert!((right.z - 0.001).abs() < 1e-12, "a thickness above the lower half's plane: {right}");
-    }
-
-    #[test]
-    fn an_edge_that_stays_beside_a_face_is_left_alone() {
-        let mesh = strip_beside_the_lower_half();
-        let mut contact = Contact::new(&mesh, 0.001).expect("stacked");
-        let start = mesh.world_positions();
-        let mut positions = start.clone();
-        // Both ends beyond the sheet's sides on either side of its plane, the edge passing beside it (y = -0.2).
-        move_free_corners(&mesh, &mut positions, DVec3::new(-0.2, -0.2, 0.08), DVec3::new(1.2, -0.2, -0.03));
-        let before = positions.clone();
-        assert_eq!(contact.project_edges(&mut positions, &start, &vec![false; start.len()]), 0);
-        assert_eq!(positions, before);
+    /// Moves the segment `ends` so that its point at `t` moves by `shift`: the free ends take it weighted by their
+    /// share of that point (position-based dynamics with equal masses).
+    fn push_segment(&mut self, ends: [usize; 2], t: f64, shift: DVec3, positions: &mut [DVec3], fixed: &[bool]) {
+        if shift == DVec3::ZERO {
+            return;
+        }
+        let weights = [1.0 - t, t];
+        let norm: f64 = (0..2).filter(|&i| !fixed[ends[i]]).map(|i| weights[i] * weights[i]).sum();
+        if norm <= 0.0 {
+            return;
+        }
+        for i in (0..2).filter(|&i| !fixed[ends[i]]) {
+            positions[ends[i]] += shift * (weights[i] / norm);
+            self.moved_vertex(ends[i], positions);
+        }
     }
 }

@@ -1,7 +1,7 @@
-//! Contact between faces that are not neighbours: a BVH over the faces' boxes, the projection that keeps the
-//! vertices of a moving paper on their side of the faces they meet (with the faces near each vertex kept between
-//! steps), the edge pass that keeps a dragged paper's edges from cutting across faces, and the check of a fold's
-//! sweep.
+//! Contact between faces that are not neighbours: a BVH over the faces' boxes, the projection that keeps each
+//! vertex on its side of the faces it meets and each edge on its side of the edges it meets (whichever of the two
+//! moved is put back), with the faces near each vertex and edge kept between steps and grouped by plane, and the
+//! check of a fold's sweep.
 //!
 //! Contact works on the mesh's exact (zero-thickness) positions. Layers of one stack lie in one plane there, each
 //! on the side of the others that the order says ([`crate::layers`]); their thickness apart is the derived offset.
@@ -9,8 +9,11 @@
 
 mod bvh;
 mod edges;
+mod groups;
 mod near;
 mod project;
+pub mod segments;
+mod sides;
 mod sweep;
 
 pub use bvh::{Aabb, Bvh};

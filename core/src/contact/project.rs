@@ -1,33 +1,40 @@
-//! The contact projection of the default solver: every step, a vertex that came within the paper's thickness of
-//! a face it lies over (or passed through it) is pushed back out along that face's normal, to the side it was on.
+//! The contact projection of both solvers: every step, a vertex that came within the paper's thickness of a face it
+//! lies over (or passed through it) is put back on the side it was on, and then the edge pass
+//! ([`super::edges`]) does the same for edges that came to cross.
+//!
+//! ## Who moves
+//! Sides are read *relative*: a vertex's distance at the start of the step is taken against the face as it lay at
+//! the start of the step, so a face that moves onto a vertex that stays still is caught as surely as a vertex that
+//! moves into a face. The side that moved is the one put back: a vertex that moved (and is free) is pushed along the
+//! face's normal; a vertex that stayed (or is held by a pin) pushes the face's free corners back instead.
 //!
 //! ## What a step costs
-//! A step refits the face boxes, normals and planes, then tests each vertex that moved against the faces listed
-//! near it ([`super::near`]: built with the BVH, rebuilt only once something has moved more than half
-//! [`CONTACT_SKIN`]). Two things keep that cheap without testing less than every pair whose boxes meet:
-//! - **a vertex that did not move in the step is never pushed**, whatever its faces did: its distance to a face's
-//!   plane is the same at the start of the step and now (both are read against the face as it lies now), so it
-//!   keeps its side and its clearance. Those vertices (the settled part of a stack) are skipped outright;
-//! - a listed pair is first judged by its two plane distances alone (a few multiplications on flat arrays); the
-//!   box and outline tests run only for the rare pair that came too close or crossed.
+//! A step refits the face boxes and planes (at the start of the step too, for the faces that moved), then tests each
+//! vertex against the faces listed near it ([`super::near`]: built with the BVH, rebuilt only once something has
+//! moved more than half [`CONTACT_SKIN`]). Three things keep that cheap without testing less than every pair whose
+//! boxes meet:
+//! - a vertex and a face that both stayed still keep their distance: such pairs are skipped (a settled stack costs
+//!   nothing at all);
+//! - the faces near a vertex come grouped by plane ([`super::groups`]): one plane distance clears a vertex of a whole
+//!   stack when it lies in the stack's plane (then and now) or clear of it by the thickness;
+//! - a pair left over is first judged by its two plane distances alone; the box and outline tests run only for the
+//!   rare pair that came too close or crossed.
 //!
 //! Testing only the layer just above and below a vertex (and relying on the order being transitive) is *not*
 //! done: it holds only where the neighbour layer covers the vertex and the rest of the layer, and a small layer
 //! between two large ones (a flap tucked on a corner) would let a vertex beside it pass through the far layer.
 
-use std::collections::HashMap;
-use std::hash::{BuildHasherDefault, Hasher};
-
 use glam::DVec3;
 
 use super::bvh::{Aabb, Bvh};
+use super::groups::{Clear, PlaneGroups};
 use super::near::NearPairs;
-use crate::layers::stacking;
+use super::sides::StackedSides;
 use crate::mesh::Mesh;
 use crate::tolerance::STACK_EPS;
 
 /// How far (times the sheet size, per axis) the vertices may move in all before the near pairs are found again.
-/// Larger lists more pairs per step; smaller rebuilds more often (a rebuild costs about one unlisted step).
+/// Larger lists more pairs per step; smaller rebuilds more often (a rebuild costs about a dozen unlisted steps).
 pub const CONTACT_SKIN: f64 = 0.01;
 
 /// The contact state of one mesh topology: faces, the BVH, the near pairs and the side every stacked vertex keeps.
@@ -35,23 +42,30 @@ pub const CONTACT_SKIN: f64 = 0.01;
 pub struct Contact {
     face_start: Vec<u32>,
     face_verts: Vec<u32>,
-    /// Every edge of a face once, as its two vertices (for [`Contact::project_edges`]).
+    /// Every edge of a face once, as its two vertices (for the edge pass).
     pub(super) edges: Vec<[u32; 2]>,
-    /// Per vertex, the faces it is the first corner of (whose plane offsets move with it): runs in `first_of`.
-    first_of_start: Vec<u32>,
-    first_of: Vec<u32>,
-    /// For a vertex of a layer and a face of its stack that it is not a corner of: the side (±1, along that face's
-    /// normal) the order puts it on.
-    stacked_side: SideMap,
+    /// Per vertex, the faces it is a corner of: runs in `vertex_faces`.
+    vertex_faces_start: Vec<u32>,
+    vertex_faces: Vec<u32>,
+    pub(super) sides: StackedSides,
     pub(super) thickness: f64,
     pub(super) coplanar: f64,
-    /// Per face: its box grown by the thickness, and its plane.
+    /// Per face: its box over the step (at its start and now) grown by the thickness; its plane now and at the start
+    /// of the step; whether a corner moved in the step.
     pub(super) boxes: Vec<Aabb>,
     pub(super) planes: Vec<Plane>,
-    /// Over the faces' boxes; refitted only when the near pairs (or the edges' faces) are found again.
+    pub(super) start_planes: Vec<Plane>,
+    pub(super) face_moved: Vec<bool>,
+    /// Per face: its box (not grown) now and at the start of the step.
+    bounds: Vec<Aabb>,
+    start_bounds: Vec<Aabb>,
+    /// The positions the last pass left (a solver's next step starts from them: their planes are kept).
+    last: Vec<DVec3>,
+    pub(super) groups: PlaneGroups,
+    /// Over the faces' boxes; refitted only when the near pairs are found again.
     pub(super) bvh: Bvh,
-    near: NearPairs,
-    /// The near pairs of the edges (entries by index into `edges`), built on the first drag step.
+    pub(super) near: NearPairs,
+    /// The near pairs of the edges (entries by index into `edges`), found with the vertices'.
     pub(super) edge_near: NearPairs,
 }
 
@@ -61,24 +75,31 @@ impl Contact {
     pub fn new(mesh: &Mesh, thickness: f64) -> Option<Self> {
         let positions = mesh.world_positions();
         let (face_start, face_verts) = face_runs(mesh);
-        let (first_of_start, first_of) = first_corner_runs(&face_start, &face_verts, positions.len());
+        let (vertex_faces_start, vertex_faces) = vertex_face_runs(&face_start, &face_verts, positions.len());
         let edges = face_edges(&face_start, &face_verts);
+        let skin = CONTACT_SKIN * mesh.size();
         let mut contact = Contact {
             face_start,
             face_verts,
             edges,
-            first_of_start,
-            first_of,
-            stacked_side: stacked_sides(mesh, &positions),
+            vertex_faces_start,
+            vertex_faces,
+            sides: StackedSides::new(mesh, &positions),
             thickness,
             coplanar: STACK_EPS * mesh.size(),
             boxes: Vec::new(),
             planes: Vec::new(),
+            start_planes: Vec::new(),
+            face_moved: Vec::new(),
+            bounds: Vec::new(),
+            start_bounds: Vec::new(),
+            last: positions.clone(),
+            groups: PlaneGroups::default(),
             bvh: Bvh::default(),
-            near: NearPairs::new(CONTACT_SKIN * mesh.size()),
-            edge_near: NearPairs::new(CONTACT_SKIN * mesh.size()),
+            near: NearPairs::new(skin),
+            edge_near: NearPairs::new(skin),
         };
-        contact.refit(&positions);
+        contact.refit(&positions, &positions);
         contact.bvh = Bvh::build(&contact.boxes);
         contact.has_near_pairs(&positions).then_some(contact)
     }
@@ -91,19 +112,42 @@ impl Contact {
         self.face(f).contains(&(v as u32))
     }
 
-    /// Face boxes (grown by the thickness) and planes from the current positions.
-    pub(super) fn refit(&mut self, positions: &[DVec3]) {
+    /// Face boxes (over the step, grown by the thickness), planes now and at `start`, and which faces moved. When
+    /// `start` is where the last pass left the vertices (as in a settle), the planes and boxes at the start are that
+    /// pass's, and only the faces that moved are measured.
+    pub(super) fn refit(&mut self, positions: &[DVec3], start: &[DVec3]) {
         let faces = self.face_start.len() - 1;
+        let known = self.bounds.len() == faces && self.last == start;
+        if known {
+            std::mem::swap(&mut self.planes, &mut self.start_planes);
+            std::mem::swap(&mut self.bounds, &mut self.start_bounds);
+        } else {
+            self.start_planes.clear();
+            self.start_bounds.clear();
+        }
         self.boxes.clear();
-        self.planes.clear();
+        self.face_moved.clear();
+        self.planes.resize(faces, Plane::default());
+        self.bounds.resize(faces, Aabb::EMPTY);
         let margin = DVec3::splat(self.thickness);
         for f in 0..faces {
             let verts = &self.face_verts[self.face_start[f] as usize..self.face_start[f + 1] as usize];
-            let (bounds, n) = box_and_normal(verts, positions);
-            self.boxes.push(Aabb { min: bounds.min - margin, max: bounds.max + margin });
-            let offset = verts.first().map_or(0.0, |&a| n.dot(positions[a as usize]));
-            self.planes.push(Plane { normal: n, offset });
+            let moved = verts.iter().any(|&v| positions[v as usize] != start[v as usize]);
+            if !known {
+                let (bounds, plane) = box_and_plane(verts, start);
+                self.start_bounds.push(bounds);
+                self.start_planes.push(plane);
+            }
+            (self.bounds[f], self.planes[f]) =
+                if moved { box_and_plane(verts, positions) } else { (self.start_bounds[f], self.start_planes[f]) };
+            let both = self.bounds[f].union(self.start_bounds[f]);
+            self.boxes.push(Aabb { min: both.min - margin, max: both.max + margin });
+            self.face_moved.push(moved);
         }
+        if self.groups.of.len() != faces {
+            self.groups.regroup(&self.planes, self.coplanar);
+        }
+        self.groups.refit(&self.start_planes, &self.planes, &self.face_moved);
     }
 
     /// Whether any vertex lies in the box of a face it is not a corner of.
@@ -120,99 +164,151 @@ impl Contact {
         self.near.len()
     }
 
-    /// How many (edge, face) pairs the edge pass's near list holds now (the most a drag step's edge pass tests).
+    /// How many (edge, face) pairs the edge pass's near list holds now (each face stands for its edges).
     pub fn near_edge_pair_count(&self) -> usize {
         self.edge_near.len()
     }
 
-    /// One contact pass: refits to `positions`, then pushes every free vertex that came within the thickness of a
-    /// face it lies over (or crossed it since `start`, the positions at the start of the step) back to the side it
-    /// was on. Returns how many vertices were pushed. Allocates nothing unless the near pairs are rebuilt.
+    /// How many plane groups the near lists of vertices and edges hold in all (what a step in a still stack tests).
+    pub fn near_segment_count(&self) -> usize {
+        self.near.segment_count() + self.edge_near.segment_count()
+    }
+
+    /// One contact pass after a solver step: refits to `positions` (`start`: the positions when the step began;
+    /// `fixed` vertices do not move), then puts back every vertex that came within the thickness of a face it lies
+    /// over or crossed it, and every edge that came to cross another (see the module docs for who moves). Returns how
+    /// many pairs were put back. Allocates nothing unless the near pairs are found again.
     pub fn project(&mut self, positions: &mut [DVec3], start: &[DVec3], fixed: &[bool]) -> usize {
-        // Unmoved, a vertex keeps its distance to every plane: nothing to push (see the module docs).
-        let moved = |v: usize| !fixed[v] && positions[v] != start[v];
-        if !(0..positions.len()).any(moved) {
+        if !self.prepare(positions, start) {
             return 0;
         }
-        self.refit(positions);
+        let pushed = self.vertex_pass(positions, start, fixed) + self.edge_pass(positions, start, fixed);
+        self.last.clear();
+        self.last.extend_from_slice(positions);
+        pushed
+    }
+
+    /// [`Contact::project`] without the edge pass (for tests and benchmarks that measure the passes apart).
+    pub fn project_vertices(&mut self, positions: &mut [DVec3], start: &[DVec3], fixed: &[bool]) -> usize {
+        if !self.prepare(positions, start) {
+            return 0;
+        }
+        let pushed = self.vertex_pass(positions, start, fixed);
+        self.last.clear();
+        self.last.extend_from_slice(positions);
+        pushed
+    }
+
+    /// Refits and, when something moved past the skin, finds the near pairs again; false when nothing moved.
+    fn prepare(&mut self, positions: &[DVec3], start: &[DVec3]) -> bool {
+        if positions == start {
+            return false; // nothing moved: every distance is as it was
+        }
+        self.refit(positions, start);
         if !self.near.covers(positions, start) {
             self.rebuild_near(positions, start);
         }
-        let mut pushed = 0;
-        for v in 0..positions.len() {
-            if fixed[v] || positions[v] == start[v] {
-                continue;
-            }
-            pushed += self.project_vertex(v, positions, start[v]);
-        }
-        pushed
+        true
     }
 
+    /// Finds the plane groups and the near pairs of vertices and edges again (one grouping serves both lists).
     fn rebuild_near(&mut self, positions: &[DVec3], start: &[DVec3]) {
         self.bvh.refit(&self.boxes);
-        let mut near = std::mem::take(&mut self.near);
-        let side = |v: usize, f: usize| self.stacked_side.get(&pair_key(v as u32, f as u32)).copied().unwrap_or(0.0);
+        self.groups.regroup(&self.planes, self.coplanar);
+        self.groups.refit(&self.start_planes, &self.planes, &self.face_moved);
+        let (mut near, mut edge_near) = (std::mem::take(&mut self.near), std::mem::take(&mut self.edge_near));
         let paths = positions.iter().zip(start).map(|(&p, &p0)| Aabb { min: p.min(p0), max: p.max(p0) });
-        near.rebuild(positions, paths, &self.bvh, &self.boxes, |v, f| self.is_corner(v, f), side);
-        self.near = near;
+        near.rebuild(positions, paths, &self.bvh, &self.boxes, &self.groups.of, |v, f| self.is_corner(v, f));
+        let edge_paths = self
+            .edges
+            .iter()
+            .map(|e| Aabb::around(e.iter().flat_map(|&v| [positions[v as usize], start[v as usize]]), 0.0));
+        let own = |k: usize, f: usize| self.edges[k].iter().any(|&v| self.is_corner(v as usize, f));
+        edge_near.rebuild(positions, edge_paths, &self.bvh, &self.boxes, &self.groups.of, own);
+        (self.near, self.edge_near) = (near, edge_near);
     }
 
-    /// Tests vertex `v` (at `p0` when the step began) against its near faces in turn, pushing it out of each it
-    /// came too close to; returns how many pushes it took.
-    fn project_vertex(&mut self, v: usize, positions: &mut [DVec3], p0: DVec3) -> usize {
-        let path = Aabb { min: positions[v].min(p0), max: positions[v].max(p0) };
-        let run = self.near.run(v);
+    fn vertex_pass(&mut self, positions: &mut [DVec3], start: &[DVec3], fixed: &[bool]) -> usize {
         let mut pushed = 0;
-        let mut next = run.start;
-        while let Some(entry) = self.first_close(next..run.end, positions[v], p0) {
-            next = entry + 1;
-            let f = self.near.face(entry);
-            let (p, n) = (positions[v], self.planes[f].normal);
-            let (d, d0) = (self.planes[f].distance(p), self.planes[f].distance(p0));
-            let Some((side, clearance)) = self.keep(d, d0, self.near.side(entry)) else { continue };
-            if side * d >= clearance - self.coplanar
-                || !path.meets(&self.boxes[f])
-                || !self.lies_over(f, p, n, positions)
-            {
-                continue;
+        for v in 0..positions.len() {
+            let moved = positions[v] != start[v];
+            for k in 0..self.near.segments(v).len() {
+                let segment = self.near.segments(v)[k];
+                let g = segment.group as usize;
+                // Both still: nothing changed between them. Clear of the whole group: no face of it can push.
+                if !moved && !self.groups.moved[g]
+                    || self.groups.clear_vertex(v, g, positions[v], start[v], self.coplanar, self.thickness)
+                        != Clear::No
+                {
+                    continue;
+                }
+                for entry in segment.entries() {
+                    let f = self.near.face(entry);
+                    if moved || self.face_moved[f] {
+                        pushed += self.vertex_face(v, f, positions, start, fixed);
+                    }
+                }
             }
-            positions[v] += n * (side * (clearance - side * d));
-            self.moved_corner(v, positions[v]);
-            pushed += 1;
         }
         pushed
     }
 
-    /// The first of `entries` whose face vertex at `p` (at `p0` when the step began) may have to be pushed from:
-    /// it left the plane it was in, or came nearer than its clearance to the side it was on. The hot loop of a step:
-    /// two plane distances per pair, nothing else.
-    fn first_close(&self, entries: std::ops::Range<usize>, p: DVec3, p0: DVec3) -> Option<usize> {
-        let (coplanar, thickness) = (self.coplanar, self.thickness);
-        let faces = self.near.faces(entries.clone());
-        let k = faces.iter().position(|&f| {
-            let plane = &self.planes[f as usize];
-            let (d, d0) = (plane.distance(p), plane.distance(p0));
-            if d0.abs() <= coplanar { d.abs() > coplanar } else { d0.signum() * d < thickness.min(d0.abs()) - coplanar }
-        })?;
-        Some(entries.start + k)
+    /// Tests vertex `v` against face `f` and puts it back on its side if it came too close or crossed: returns 1 if
+    /// it did.
+    fn vertex_face(&mut self, v: usize, f: usize, positions: &mut [DVec3], start: &[DVec3], fixed: &[bool]) -> usize {
+        let (p, p0) = (positions[v], start[v]);
+        let n = self.planes[f].normal;
+        let (d, d0) = (self.planes[f].distance(p), self.start_planes[f].distance(p0));
+        let Some((side, clearance)) = self.keep(d, d0, || self.sides.get(v, f)) else { return 0 };
+        let depth = clearance - side * d;
+        if depth <= self.coplanar
+            || !(Aabb { min: p.min(p0), max: p.max(p0) }).meets(&self.boxes[f])
+            || !self.lies_over(f, p, n, positions)
+        {
+            return 0;
+        }
+        if !fixed[v] && p != p0 {
+            positions[v] += n * (side * depth);
+            self.moved_vertex(v, positions);
+            return 1;
+        }
+        // The vertex stayed (or is held): the face came onto it and goes back.
+        let corners: Vec<usize> = self.face(f).iter().map(|&c| c as usize).filter(|&c| !fixed[c]).collect();
+        for &c in &corners {
+            positions[c] -= n * (side * depth);
+            self.moved_vertex(c, positions);
+        }
+        usize::from(!corners.is_empty())
     }
 
     /// The side (±1 along the face's normal) a vertex at plane distance `d` (`d0` when the step began) must keep,
-    /// and how far clear of the plane; `None` when it keeps none (still in the plane of its stack, or stacked
-    /// beside the face: `stacked_side` 0).
-    fn keep(&self, d: f64, d0: f64, stacked_side: f64) -> Option<(f64, f64)> {
+    /// and how far clear of the plane; `None` when it keeps none (still in the plane of its stack, or in it beside
+    /// the face: `stacked_side`, the side the layer order gives, read only then, is 0).
+    fn keep(&self, d: f64, d0: f64, stacked_side: impl Fn() -> f64) -> Option<(f64, f64)> {
         if d0.abs() > self.coplanar {
             return Some((d0.signum(), self.thickness.min(d0.abs())));
         }
-        (d.abs() > self.coplanar && stacked_side != 0.0).then_some((stacked_side, 0.0))
+        if d.abs() <= self.coplanar {
+            return None;
+        }
+        let side = stacked_side();
+        (side != 0.0).then_some((side, 0.0))
     }
 
-    /// After a push of vertex `v` to `p`: the planes of the faces it is the first corner of move with it.
-    pub(super) fn moved_corner(&mut self, v: usize, p: DVec3) {
-        let run = self.first_of_start[v] as usize..self.first_of_start[v + 1] as usize;
-        for &f in &self.first_of[run] {
-            let plane = &mut self.planes[f as usize];
-            plane.offset = plane.normal.dot(p);
+    /// After vertex `v` was put back: the planes and boxes of its faces follow it, and their groups' slack.
+    pub(super) fn moved_vertex(&mut self, v: usize, positions: &[DVec3]) {
+        self.groups.forget(v);
+        let run = self.vertex_faces_start[v] as usize..self.vertex_faces_start[v + 1] as usize;
+        for k in run {
+            let f = self.vertex_faces[k] as usize;
+            let verts = &self.face_verts[self.face_start[f] as usize..self.face_start[f + 1] as usize];
+            let (bounds, plane) = box_and_plane(verts, positions);
+            (self.bounds[f], self.planes[f]) = (bounds, plane);
+            let p = positions[v];
+            let grown = Aabb { min: p - DVec3::splat(self.thickness), max: p + DVec3::splat(self.thickness) };
+            self.boxes[f] = self.boxes[f].union(grown);
+            self.face_moved[f] = true;
+            self.groups.widen(f, plane);
         }
     }
 
@@ -229,7 +325,7 @@ impl Contact {
 }
 
 /// A face's plane: `normal · x = offset` (world space; the normal unit, or zero for a face without area).
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub(super) struct Plane {
     pub(super) normal: DVec3,
     /// The normal dotted with the face's first corner (sheet units).
@@ -243,8 +339,9 @@ impl Plane {
     }
 }
 
-/// The box and the unit normal (Newell, as [`crate::layers::polygon_normal`]; zero without area) of a face with corners `verts`.
-fn box_and_normal(verts: &[u32], positions: &[DVec3]) -> (Aabb, DVec3) {
+/// The box and the plane (normal by Newell, as [`crate::layers::polygon_normal`]; zero without area) of a face
+/// with corners `verts`.
+fn box_and_plane(verts: &[u32], positions: &[DVec3]) -> (Aabb, Plane) {
     let mut bounds = Aabb::EMPTY;
     let mut newell = DVec3::ZERO;
     let mut prev = verts.last().map_or(DVec3::ZERO, |&v| positions[v as usize]);
@@ -254,34 +351,9 @@ fn box_and_normal(verts: &[u32], positions: &[DVec3]) -> (Aabb, DVec3) {
         newell += prev.cross(p);
         prev = p;
     }
-    (bounds, newell.normalize_or_zero())
-}
-
-/// The stacked sides by [`pair_key`]: looked up once per near pair whenever the pairs are found again, so hashed
-/// with one multiplication rather than SipHash (the keys are our own indices, not input an attacker picks).
-type SideMap = HashMap<u64, f64, BuildHasherDefault<PairHasher>>;
-
-/// A (vertex, face) pair as one key.
-fn pair_key(v: u32, f: u32) -> u64 {
-    (u64::from(v) << 32) | u64::from(f)
-}
-
-/// Fibonacci hashing of a `u64` key: spreads the key's bits into the high bits the table reads.
-#[derive(Default)]
-struct PairHasher(u64);
-
-impl Hasher for PairHasher {
-    fn finish(&self) -> u64 {
-        self.0
-    }
-
-    fn write(&mut self, bytes: &[u8]) {
-        bytes.iter().for_each(|&b| self.write_u64(u64::from(b)));
-    }
-
-    fn write_u64(&mut self, key: u64) {
-        self.0 = (self.0 ^ key).wrapping_mul(0x9e37_79b9_7f4a_7c15).rotate_left(29);
-    }
+    let normal = newell.normalize_or_zero();
+    let offset = verts.first().map_or(0.0, |&a| normal.dot(positions[a as usize]));
+    (bounds, Plane { normal, offset })
 }
 
 /// Every edge of a face once, as its two vertices, the lower index first.
@@ -313,47 +385,22 @@ fn face_runs(mesh: &Mesh) -> (Vec<u32>, Vec<u32>) {
     (face_start, face_verts)
 }
 
-/// Per vertex, the faces whose first corner it is, as runs: `(run starts, one more than vertices; faces)`.
-fn first_corner_runs(face_start: &[u32], face_verts: &[u32], vertices: usize) -> (Vec<u32>, Vec<u32>) {
-    let faces = face_start.len().saturating_sub(1);
-    let first = |f: usize| (face_start[f] < face_start[f + 1]).then(|| face_verts[face_start[f] as usize] as usize);
+/// Per vertex, the faces it is a corner of, as runs: `(run starts, one more than vertices; faces)`.
+fn vertex_face_runs(face_start: &[u32], face_verts: &[u32], vertices: usize) -> (Vec<u32>, Vec<u32>) {
     let mut start = vec![0u32; vertices + 1];
-    (0..faces).filter_map(first).for_each(|v| start[v + 1] += 1);
+    face_verts.iter().for_each(|&v| start[v as usize + 1] += 1);
     for v in 0..vertices {
         start[v + 1] += start[v];
     }
     let mut fill = start.clone();
-    let mut of = vec![0u32; faces];
-    for f in 0..faces {
-        if let Some(v) = first(f) {
-            of[fill[v] as usize] = f as u32;
-            fill[v] += 1;
+    let mut faces = vec![0u32; face_verts.len()];
+    for f in 0..face_start.len().saturating_sub(1) {
+        for &v in &face_verts[face_start[f] as usize..face_start[f + 1] as usize] {
+            faces[fill[v as usize] as usize] = f as u32;
+            fill[v as usize] += 1;
         }
     }
-    of.truncate(start[vertices] as usize);
-    (start, of)
-}
-
-/// For every vertex of a layer and every face of its stack it is not a corner of, the side (±1, along that face's
-/// normal) the order puts it on.
-fn stacked_sides(mesh: &Mesh, positions: &[DVec3]) -> SideMap {
-    let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
-    let layers = stacking(mesh, positions, &stacks);
-    let mut sides = SideMap::default();
-    for &(lo, hi) in &layers.pairs {
-        let up = layers.up[lo.index()];
-        let side = |f: crate::FaceId, above: bool| {
-            let n = mesh.face_normal(f);
-            if (n.dot(up) > 0.0) == above { 1.0 } else { -1.0 }
-        };
-        for v in &mesh.face(hi).vertices {
-            sides.insert(pair_key(v.0, lo.0), side(lo, true));
-        }
-        for v in &mesh.face(lo).vertices {
-            sides.insert(pair_key(v.0, hi.0), side(hi, false));
-        }
-    }
-    sides
+    (start, faces)
 }
 
 #[cfg(test)]
@@ -361,42 +408,84 @@ mod tests {
     use super::*;
     use crate::{Document, Op, PaperSpec};
 
-    #[test]
-    fn a_folded_strip_has_contact_and_a_flat_sheet_has_none() {
+    fn folded_strip() -> Mesh {
         let mut doc = Document::new(PaperSpec::default()).expect("square");
         doc.apply(Op::Crease { from: [-0.1, 0.75], to: [1.1, 0.75], layers: crate::Layers::All }).expect("crease");
         assert!(Contact::new(&doc.model().mesh, 0.001).is_none());
         doc.apply(Op::Fold { at: [0.5, 0.9], angle: 180.0, axis: None, layers: crate::Layers::Top, unfold: false })
             .expect("fold");
-        let mut contact = Contact::new(&doc.model().mesh, 0.001).expect("stacked");
-        let start = doc.model().mesh.world_positions();
+        doc.model().mesh.clone()
+    }
+
+    fn vertex_at(positions: &[DVec3], p: DVec3) -> usize {
+        (0..positions.len()).find(|&v| (positions[v] - p).length() < 1e-9).expect("a vertex there")
+    }
+
+    #[test]
+    fn a_folded_strip_has_contact_and_a_flat_sheet_has_none() {
+        let mesh = folded_strip();
+        let mut contact = Contact::new(&mesh, 0.001).expect("stacked");
+        let start = mesh.world_positions();
         let mut moved = start.clone();
-        let corner =
-            (0..moved.len()).find(|&v| (moved[v] - DVec3::new(1.0, 0.5, 0.0)).length() < 1e-9).expect("corner");
+        let corner = vertex_at(&moved, DVec3::new(1.0, 0.5, 0.0));
         moved[corner].z = -0.1;
         let fixed = vec![false; moved.len()];
-        assert_eq!(contact.project(&mut moved, &start, &fixed), 1);
+        assert_eq!(contact.project_vertices(&mut moved, &start, &fixed), 1);
         assert!(moved[corner].z.abs() < 1e-12, "{}", moved[corner]);
     }
 
-    /// The projection as it was before the near pairs: every moved or unmoved free vertex queried against the BVH
-    /// with its path box, every hit tested. The reference the near pairs must agree with.
-    fn project_by_bvh(c: &mut Contact, positions: &mut [DVec3], start: &[DVec3], fixed: &[bool]) -> usize {
-        c.refit(positions);
+    #[test]
+    fn a_face_moved_onto_a_still_vertex_goes_back_and_the_vertex_stays() {
+        // The folded strip's free corners (on the sheet's plane, from above) stay; the sheet under them is lifted
+        // through them. Read against the sheet as it lies now, the corners would seem not to have moved at all.
+        let mesh = folded_strip();
+        let mut contact = Contact::new(&mesh, 0.001).expect("stacked");
+        let start = mesh.world_positions();
+        let flap: Vec<usize> =
+            mesh.vertices().filter(|(_, v)| v.sheet.y > 0.75 + 1e-9).map(|(v, _)| v.index()).collect();
+        let mut moved = start.clone();
+        for (v, p) in moved.iter_mut().enumerate() {
+            if !flap.contains(&v) && p.y < 0.75 - 1e-9 {
+                p.z += 0.01; // the sheet below y = 0.75 rises a hundredth
+            }
+        }
+        let fixed = vec![false; moved.len()];
+        assert!(contact.project_vertices(&mut moved, &start, &fixed) > 0, "the sheet came up through the strip");
+        for &v in &flap {
+            assert_eq!(moved[v], start[v], "the still flap is not what moves");
+        }
+        // The sheet's face under the corners: back under them (its plane through them or below).
+        let sheet = mesh.face_ids().find(|&f| mesh.face_sheet(f).iter().all(|p| p.y < 0.75 + 1e-9)).expect("sheet");
+        let verts: Vec<u32> = mesh.face(sheet).vertices.iter().map(|v| v.0).collect();
+        let (_, plane) = box_and_plane(&verts, &moved);
+        for p in [DVec3::new(0.0, 0.5, 0.0), DVec3::new(1.0, 0.5, 0.0)] {
+            assert!(plane.distance(p) * plane.normal.z >= -1e-12, "the sheet still lies over the corner {p}");
+        }
+        assert!(moved.iter().any(|p| p.z < -1e-6), "the sheet went back (down at its crease)");
+    }
+
+    /// The vertex pass done the long way: every free or still vertex queried against the BVH with its path box, the
+    /// faces found taken by plane group (as `group_of` numbers them) and tested in turn. The reference the near
+    /// pairs and their group skips must agree with.
+    fn project_by_bvh(
+        c: &mut Contact,
+        positions: &mut [DVec3],
+        start: &[DVec3],
+        fixed: &[bool],
+        group_of: &[u32],
+    ) -> usize {
+        c.refit(positions, start);
         c.bvh.refit(&c.boxes);
         let mut pushed = 0;
-        for v in (0..positions.len()).filter(|&v| !fixed[v]) {
+        for v in 0..positions.len() {
             let (p, p0) = (positions[v], start[v]);
             let mut hits = Vec::new();
             c.bvh.query(&Aabb { min: p.min(p0), max: p.max(p0) }, &c.boxes, |f| hits.push(f));
-            for f in hits.into_iter().filter(|&f| !c.is_corner(v, f)) {
-                let (n, a) = (c.planes[f].normal, positions[c.face(f)[0] as usize]);
-                let (p, side) = (positions[v], c.stacked_side.get(&pair_key(v as u32, f as u32)).copied());
-                let (d, d0) = (n.dot(p - a), n.dot(p0 - a));
-                let Some((side, clearance)) = c.keep(d, d0, side.unwrap_or(0.0)) else { continue };
-                if side * d < clearance - c.coplanar && c.lies_over(f, p, n, positions) {
-                    positions[v] += n * (side * (clearance - side * d));
-                    pushed += 1;
+            hits.retain(|&f| !c.is_corner(v, f));
+            hits.sort_by_key(|&f| group_of[f]);
+            for f in hits {
+                if p != p0 || c.face_moved[f] {
+                    pushed += c.vertex_face(v, f, positions, start, fixed);
                 }
             }
         }
@@ -431,25 +520,33 @@ mod tests {
             seed ^= seed << 17;
             (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
         };
-        let mut total = 0;
-        for step in 0..200 {
-            // Small steps most of the time, now and then one past the skin (the pairs are found again).
+        let (mut total, mut skipped) = (0, 0);
+        for step in 0..300 {
+            // Small steps most of the time, now and then one past the skin (the pairs are found again); every
+            // third step moves a few vertices only, out of the plane (some faces move onto still vertices), the
+            // others slide a layer's worth of vertices in the plane (whole groups are skipped).
             let scale = if step % 25 == 24 { 0.02 } else { 0.002 };
             let mut moved = start.clone();
             for (v, p) in moved.iter_mut().enumerate() {
-                if v % 3 != step % 3 {
+                if step % 3 == 0 && v % 5 == step % 5 {
                     *p += DVec3::new(random(), random(), random()) * scale;
+                } else if step % 3 != 0 && v % 2 == step % 2 {
+                    *p += DVec3::new(random(), random(), 0.0) * scale;
                 }
             }
             let mut reference = moved.clone();
-            let pushed = near.project(&mut moved, &start, &fixed);
-            assert_eq!(pushed, project_by_bvh(&mut every, &mut reference, &start, &fixed), "step {step}");
+            let pushed = near.project_vertices(&mut moved, &start, &fixed);
+            let group_of = near.groups.of.clone();
+            assert_eq!(pushed, project_by_bvh(&mut every, &mut reference, &start, &fixed, &group_of), "step {step}");
             for (p, q) in moved.iter().zip(&reference) {
                 assert!((*p - *q).length() < 1e-12, "step {step}: {p} against {q}");
             }
+            let faces = |v: usize| near.near.segments(v).iter().map(|s| s.entries().len()).sum::<usize>();
+            skipped += (0..moved.len()).filter(|&v| near.near.segments(v).len() < faces(v)).count();
             total += pushed;
             start = moved;
         }
         assert!(total > 100, "the random steps should push often: {total}");
+        assert!(skipped > 0, "segments should hold more than one face");
     }
 }

@@ -159,12 +159,8 @@ pub fn settle(
             Stepper::Furuta(solver) => solver.step(&mut positions, &mut vel, fixed, drag.as_ref()),
         };
         if let Some(c) = contact.as_mut() {
+            // Vertices against faces, then edges against edges (a flap's edge swung across a layer's corner).
             c.project(&mut positions, &step_start, fixed);
-            // A drag can swing an edge across a layer with both its ends beside it (the edge pass costs about twice
-            // the vertex one, so only drags pay it; folds are swept whole before they are made).
-            if drag.is_some() {
-                c.project_edges(&mut positions, &step_start, fixed);
-            }
         }
         report.steps += 1;
         if !report.last.max_move.is_finite()
