@@ -3,6 +3,7 @@
 //! frame reads what to draw (`display_model`, `overlays`). No OS, no clock: times come with the events.
 
 use glam::{DVec2, DVec3};
+use kamiori_core::model::OpContext;
 use kamiori_core::{Document, Layers, Model, Op, PaperSpec, SolverMode};
 use kamiori_render::gpu::{Circle, Overlays};
 
@@ -223,6 +224,12 @@ impl AppState {
                 layers: self.settings.layers,
                 held: &held,
                 unfold: self.settings.unfold,
+                ops: OpContext {
+                    mode: self.doc.solver(),
+                    params: self.doc.params(),
+                    step: self.doc.steps().len(),
+                    thickness: self.doc.thickness(),
+                },
             };
             match kind {
                 ToolKind::Crease => {

@@ -1,9 +1,11 @@
 //! The drag tool: grab the paper under the pointer and pull that point; pins (the document's and a second
 //! finger's) hold, creases give way, faces stay rigid. The pointer moves the grabbed point
-//! on the pointer's ray (see [`pulled_to`]); lifting makes `Op::Drag`, which goes only as far as the paper allows.
+//! on the pointer's ray (see [`pulled_to`]); while pulling, the preview shows the paper as the pull would leave it
+//! (the same `Op::Drag` run on a copy, fingers' pins included), and lifting commits that `Op::Drag`, which goes
+//! only as far as the paper allows.
 
 use glam::{DVec2, DVec3};
-use kamiori_core::Op;
+use kamiori_core::{Model, Op};
 
 use super::{CommitKind, Preview, ToolCommand, ToolContext, xy};
 use crate::input::gesture::TAP_SLOP_PX;
@@ -26,7 +28,7 @@ impl DragTool {
             (DragTool::Idle, ToolPhase::Begin) => grab(g, cx),
             (DragTool::Pulling { pointer, start_px, grab, .. }, ToolPhase::Move) if pointer == g.pointer => {
                 let target = pulled_to(grab, g.pos_px, cx).unwrap_or(grab);
-                let preview = pull_preview(grab, target);
+                let preview = pull_preview(grab, target, pulled_model(cx, grab, target));
                 (DragTool::Pulling { pointer, start_px, grab, target }, vec![preview])
             }
             (DragTool::Pulling { pointer, start_px, grab, target }, ToolPhase::End { .. }) if pointer == g.pointer => {
@@ -53,7 +55,7 @@ fn grab(g: &ToolGesture, cx: &ToolContext) -> (DragTool, Vec<ToolCommand>) {
         Some(hit) => {
             let state =
                 DragTool::Pulling { pointer: g.pointer, start_px: g.pos_px, grab: hit.world, target: hit.world };
-            (state, vec![pull_preview(hit.world, hit.world)])
+            (state, vec![pull_preview(hit.world, hit.world, None)])
         }
         None => (DragTool::Idle, vec![ToolCommand::Message("Touch the paper to pull it.".into())]),
     }
@@ -82,10 +84,22 @@ fn ray_sphere_or_nearest(origin: DVec3, dir: DVec3, centre: DVec3, radius: f64) 
     if miss2 <= r2 { closest - dir * (r2 - miss2).sqrt() } else { closest }
 }
 
-fn pull_preview(grab: DVec3, target: DVec3) -> ToolCommand {
+/// The paper as pulling `grab` to `target` would leave it: the fingers' pins, then the drag, on a copy of the
+/// model. `None` when the pull cannot be made (the preview then shows the paper unmoved; lifting says why).
+fn pulled_model(cx: &ToolContext, grab: DVec3, target: DVec3) -> Option<Model> {
+    let mut copy = cx.model.clone();
+    for pin in cx.held {
+        copy.apply(&Op::Pin { at: xy(pin.world) }, cx.ops).ok()?;
+    }
+    copy.apply(&Op::Drag { at: xy(grab), to: target.to_array() }, cx.ops).ok()?;
+    Some(copy)
+}
+
+fn pull_preview(grab: DVec3, target: DVec3, model: Option<Model>) -> ToolCommand {
     ToolCommand::Preview(Box::new(Preview {
         stroke: Some([grab, target]),
         snap_markers: vec![target],
+        model,
         ..Preview::default()
     }))
 }
@@ -101,8 +115,43 @@ mod tests {
 
     use super::*;
     use crate::input::PointerKind;
+    use crate::tools::HeldPin;
     use crate::view::{ScreenView, TopView};
+    use kamiori_core::model::OpContext;
     use kamiori_core::{Document, Layers, PaperSpec};
+
+    fn context<'a>(doc: &'a Document, view: &'a TopView, held: &'a [HeldPin]) -> ToolContext<'a> {
+        let ops = OpContext { mode: doc.solver(), params: doc.params(), step: 0, thickness: doc.thickness() };
+        ToolContext { model: doc.model(), view, layers: Layers::All, held, unfold: false, ops }
+    }
+
+    fn preview_model(out: &[ToolCommand]) -> Option<&Model> {
+        out.iter().find_map(|c| match c {
+            ToolCommand::Preview(p) => p.model.as_ref(),
+            _ => None,
+        })
+    }
+
+    #[test]
+    fn the_pull_previews_what_lifting_commits_with_the_fingers_pins() {
+        // A sheet creased in half, held by a finger on the bottom half; the top half is pulled up toward the viewer.
+        let mut doc = Document::new(PaperSpec::default()).expect("sheet");
+        doc.apply(Op::Crease { from: [0.0, 0.5], to: [1.0, 0.5], layers: Layers::All }).expect("crease");
+        let view = TopView { px_per_unit: 400.0, origin_px: DVec2::new(0.0, 400.0) };
+        let held = [HeldPin { world: DVec3::new(0.5, 0.2, 0.0) }];
+        let cx = context(&doc, &view, &held);
+        let (tool, _) = DragTool::Idle.handle(&gesture(ToolPhase::Begin, view.project(DVec3::new(0.5, 0.9, 0.0))), &cx);
+        let (tool, out) = tool.handle(&gesture(ToolPhase::Move, view.project(DVec3::new(0.5, 0.8, 0.0))), &cx);
+        let DragTool::Pulling { grab, target, .. } = tool else { panic!("still pulling") };
+        let live = preview_model(&out).expect("the pull shows the paper moving");
+        assert!(live.mesh.vertices().any(|(_, v)| v.world.z > 0.05), "the top half lifts while pulled");
+        assert!(live.mesh.vertices().filter(|(_, v)| v.sheet.y < 0.49).all(|(_, v)| v.world.z.abs() < 1e-9));
+        // Lifting commits the same pull: replayed on the document it gives the positions the preview showed.
+        let mut committed = doc.model().clone();
+        committed.apply(&Op::Pin { at: [0.5, 0.2] }, cx.ops).expect("pin");
+        committed.apply(&Op::Drag { at: xy(grab), to: target.to_array() }, cx.ops).expect("drag");
+        assert_eq!(committed.mesh.world_positions(), live.mesh.world_positions());
+    }
 
     fn gesture(phase: ToolPhase, pos_px: DVec2) -> ToolGesture {
         ToolGesture { phase, pointer: PointerId(1), kind: PointerKind::Finger, pos_px, pressure: 1.0, time_s: 0.0 }
@@ -112,7 +161,7 @@ mod tests {
     fn a_pull_across_the_screen_commits_one_drag_and_a_cancel_nothing() {
         let doc = Document::new(PaperSpec::default()).expect("sheet");
         let view = TopView { px_per_unit: 400.0, origin_px: DVec2::new(0.0, 400.0) };
-        let cx = ToolContext { model: doc.model(), view: &view, layers: Layers::All, held: &[], unfold: false };
+        let cx = context(&doc, &view, &[]);
         let start = view.project(DVec3::new(0.5, 0.5, 0.0));
         let (tool, _) = DragTool::Idle.handle(&gesture(ToolPhase::Begin, start), &cx);
         let to = view.project(DVec3::new(0.7, 0.6, 0.0));

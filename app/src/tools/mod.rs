@@ -9,6 +9,7 @@ pub mod pin_tool;
 pub mod snap;
 
 use glam::{DVec2, DVec3};
+use kamiori_core::model::OpContext;
 use kamiori_core::{FaceId, Layers, Model, Op};
 
 use crate::view::ScreenView;
@@ -56,6 +57,8 @@ pub struct ToolContext<'a> {
     pub held: &'a [HeldPin],
     /// Folds return flat after folding (a precrease: `unfold: true`).
     pub unfold: bool,
+    /// The document's solver settings, for previews that run an op on a copy (the pull).
+    pub ops: OpContext<'a>,
 }
 
 /// A circle drawn in 3D (the fold's rotation guide).
