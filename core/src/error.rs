@@ -20,11 +20,13 @@ pub enum PaperError {
     #[error("paper creases[{0}]: its points must be finite numbers")]
     CreaseNotFinite(usize),
     #[error(
-        "paper creases[{0}]: it closes a loop inside a face that only one line joins to the rest (a face with a hole)"
+        "paper creases[{0}]: it closes a loop inside a face that joins the rest at one point or by one line (a face with a hole)"
     )]
     CreaseFaceWithHole(usize),
     #[error("paper creases: the sheet has no face")]
     NoFace,
+    #[error("paper creases: lines meet so nearly at one point or along one line that a face has no area")]
+    CreasesDegenerate,
 }
 
 /// Why a crease stroke was refused.
@@ -186,8 +188,16 @@ pub enum ImportError {
     OpenBorder { at: Origin },
     #[error("the border lines do not close a sheet")]
     BorderNotClosed,
-    #[error("{at}: this line closes a loop inside a face that only one line joins to the rest (a face with a hole)")]
+    #[error(
+        "{at}: this line closes a loop inside a face that joins the rest at one point or by one line (a face with a hole)"
+    )]
     FaceWithHole { at: Origin },
     #[error("its outline is not a sheet: {0}")]
     Outline(PaperError),
+    #[error(
+        "{}lines meet so nearly at one point or along one line that a face has no area; \
+         move them apart or join them in the drawing tool",
+        near.map(|at| format!("{at}: ")).unwrap_or_default()
+    )]
+    Degenerate { near: Option<Origin> },
 }

@@ -222,6 +222,7 @@ impl PaperSpec {
             Ok(sheet) => Ok(Mesh::from_planar(&outline, &sheet)),
             Err(ArrangeError::FaceWithHole { source }) => Err(PaperError::CreaseFaceWithHole(source)),
             Err(ArrangeError::OpenBorder { .. }) => Err(PaperError::NoFace),
+            Err(ArrangeError::Degenerate { .. }) => Err(PaperError::CreasesDegenerate),
         }
     }
 }

@@ -122,7 +122,7 @@ fn finish(parsed: Parsed, y: YAxis) -> Result<Imported, ImportError> {
     let (lo, hi) =
         framing.iter().fold((DVec2::MAX, DVec2::MIN), |(lo, hi), l| (lo.min(l.a.min(l.b)), hi.max(l.a.max(l.b))));
     let size = (hi - lo).max_element();
-    if !(size > 0.0) || !size.is_finite() {
+    if !size.is_finite() || size <= 0.0 {
         return Err(if lines.iter().all(|l| l.a == l.b) { ImportError::AllZeroLength } else { ImportError::NoArea });
     }
     let to_sheet = |p: DVec2| match y {
@@ -143,6 +143,17 @@ fn finish(parsed: Parsed, y: YAxis) -> Result<Imported, ImportError> {
     } else {
         planar::border_outline(&borders, weld).map_err(|e| arrange_error(e, &lines))?
     };
+    // Border lines off the outline widened the first box: fit the outline itself to (0, 0)-(1, 1).
+    let (lo, hi) = outline.iter().fold((DVec2::MAX, DVec2::MIN), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+    let size = (hi - lo).max_element();
+    if !size.is_finite() || size <= 0.0 {
+        return Err(ImportError::NoArea);
+    }
+    let refit = |p: DVec2| (p - lo) / size;
+    let outline: Vec<DVec2> = outline.into_iter().map(refit).collect();
+    let lines: Vec<RawLine> = lines.iter().map(|l| RawLine { a: refit(l.a), b: refit(l.b), ..*l }).collect();
+    let segment = |i: usize| Segment { a: lines[i].a, b: lines[i].b, assignment: lines[i].assignment, source: i };
+    let borders: Vec<Segment> = borders.iter().map(|s| segment(s.source)).collect();
     let spec = PaperSpec {
         shape: PaperShape::Polygon,
         points: Some(outline.iter().map(|p| p.to_array()).collect()),
@@ -188,6 +199,7 @@ fn arrange_error(e: ArrangeError, lines: &[RawLine]) -> ImportError {
             Some(at) => ImportError::OpenBorder { at },
             None => ImportError::BorderNotClosed,
         },
+        ArrangeError::Degenerate { source } => ImportError::Degenerate { near: source.and_then(at) },
     }
 }
 

@@ -8,6 +8,7 @@ use glam::DVec2;
 use crate::crease_pattern::Assignment;
 use crate::geom::{cross2, segment_distance, signed_area};
 use crate::paper::convex_pieces;
+use crate::tolerance::CONVEX_EPS;
 
 /// Points closer than this (times the sheet size) are one vertex, and a point this close to a segment splits it.
 /// Files from ORIPA and Oriedita carry rounding noise near 1e-16 of their size; real features are far above 1e-6.
@@ -63,6 +64,8 @@ pub enum ArrangeError {
     FaceWithHole { source: usize },
     /// The border lines close no region.
     OpenBorder { source: Option<usize> },
+    /// Lines meet so nearly at one point, or so nearly along one line, that a face comes out without area.
+    Degenerate { source: Option<usize> },
 }
 
 /// The sheet as the mesh needs it: points, border / crease / facet edges, convex counter-clockwise faces.
@@ -112,7 +115,14 @@ pub fn build_sheet(outline: &[DVec2], creases: &[Segment], weld: f64) -> Result<
         if let Some(e) = cycle.repeated_edge() {
             return Err(ArrangeError::FaceWithHole { source: graph.edges[e].source });
         }
-        faces.push(cycle.vertices);
+        // A walk that passes a vertex twice is pinched there: counter-clockwise lobes are faces of their own,
+        // a clockwise one is a hole hanging from that vertex.
+        for lobe in cycle.lobes() {
+            if signed_area(&graph.corners(&lobe.vertices)) <= 0.0 {
+                return Err(ArrangeError::FaceWithHole { source: graph.edges[lobe.edges[0]].source });
+            }
+            faces.push(lobe.vertices);
+        }
     }
     if faces.is_empty() {
         return Err(ArrangeError::OpenBorder { source: None });
@@ -139,10 +149,26 @@ pub fn build_sheet(outline: &[DVec2], creases: &[Segment], weld: f64) -> Result<
                 }
             }
         }
+        if let Some(bad) = pieces.iter().find(|p| !is_convex_face(&sheet.points, p, weld / IMPORT_WELD_EPS)) {
+            let source = graph.edges.iter().find(|e| bad.contains(&e.ends[0]) && bad.contains(&e.ends[1]));
+            return Err(ArrangeError::Degenerate { source: source.map(|e| e.source) });
+        }
         sheet.faces.extend(pieces);
     }
     sheet.compact();
     Ok(sheet)
+}
+
+/// Whether a face is convex and counter-clockwise as [`crate::Mesh::validate`] wants it, on a sheet of `size`.
+fn is_convex_face(points: &[DVec2], face: &[usize], size: f64) -> bool {
+    let n = face.len();
+    let pts: Vec<DVec2> = face.iter().map(|&v| points[v]).collect();
+    n >= 3
+        && signed_area(&pts) > 0.0
+        && (0..n).all(|i| {
+            let (a, b, c) = (pts[i], pts[(i + 1) % n], pts[(i + 2) % n]);
+            cross2(b - a, c - b) >= -CONVEX_EPS * size * size
+        })
 }
 
 /// The outer boundary of the region that border segments enclose, counter-clockwise, or why there is none.
@@ -158,7 +184,14 @@ pub fn border_outline(borders: &[Segment], weld: f64) -> Result<Vec<DVec2>, Arra
     let Some((cycle, _)) = outer else {
         return Err(ArrangeError::OpenBorder { source: first_dangling.or(borders.first().map(|s| s.source)) });
     };
-    let mut ring = graph.corners(&cycle.vertices);
+    // Regions joined at a point or by a line: the largest is the sheet (the rest is off its outline).
+    let largest = cycle
+        .clone()
+        .lobes()
+        .into_iter()
+        .map(|lobe| graph.corners(&lobe.vertices))
+        .min_by(|a, b| signed_area(a).total_cmp(&signed_area(b)));
+    let mut ring = largest.unwrap_or_default();
     ring.reverse();
     Ok(ring)
 }
@@ -295,7 +328,19 @@ fn convex_split(points: &[DVec2], face: &[usize], weld: f64) -> Vec<Vec<usize>> 
     let corners: Vec<usize> = (0..n).filter(|&k| turn(k).abs() > STRAIGHT_TURN_EPS * size2).collect();
     let ring: Vec<DVec2> = corners.iter().map(|&k| points[face[k]]).collect();
     let m = corners.len();
-    convex_pieces(&ring)
+    let mut pieces = convex_pieces(&ring);
+    let convex = |piece: &Vec<usize>| {
+        let k = piece.len();
+        (0..k).all(|i| {
+            let (a, b, c) = (ring[piece[i]], ring[piece[(i + 1) % k]], ring[piece[(i + 2) % k]]);
+            cross2(b - a, c - b) >= -STRAIGHT_TURN_EPS * size2
+        })
+    };
+    if !pieces.iter().all(convex) {
+        // Ear clipping can stall on slivers (lines that nearly meet at one point); triangles always come out.
+        pieces = largest_ears(&ring);
+    }
+    pieces
         .into_iter()
         .map(|piece| {
             let mut out = Vec::new();
@@ -316,6 +361,35 @@ fn convex_split(points: &[DVec2], face: &[usize], weld: f64) -> Vec<Vec<usize>> 
         .collect()
 }
 
+/// Triangulates a counter-clockwise polygon by cutting off, each time, the most convex ear: a convex corner whose
+/// triangle holds no other corner (first counting corners on its sides, then only those strictly inside), or the
+/// most convex corner when rounding leaves none.
+fn largest_ears(poly: &[DVec2]) -> Vec<Vec<usize>> {
+    let mut ring: Vec<usize> = (0..poly.len()).collect();
+    let mut triangles = Vec::new();
+    while ring.len() > 3 {
+        let n = ring.len();
+        let corner = |i: usize| [ring[(i + n - 1) % n], ring[i], ring[(i + 1) % n]];
+        let turn = |i: usize| {
+            let [a, b, c] = corner(i);
+            cross2(poly[b] - poly[a], poly[c] - poly[b])
+        };
+        let empty = |i: usize, sides_count: bool| {
+            let t = corner(i);
+            let side = |k: usize, p: DVec2| cross2(poly[t[(k + 1) % 3]] - poly[t[k]], p - poly[t[k]]);
+            let inside = |p: DVec2| (0..3).all(|k| if sides_count { side(k, p) >= 0.0 } else { side(k, p) > 0.0 });
+            ring.iter().all(|&p| t.contains(&p) || !inside(poly[p]))
+        };
+        let by_turn = |x: &usize, y: &usize| turn(*x).total_cmp(&turn(*y));
+        let ear = |sides_count: bool| (0..n).filter(|&i| turn(i) > 0.0 && empty(i, sides_count)).max_by(by_turn);
+        let Some(i) = ear(true).or_else(|| ear(false)).or_else(|| (0..n).max_by(by_turn)) else { break };
+        triangles.push(corner(i).to_vec());
+        ring.remove(i);
+    }
+    triangles.push(ring);
+    triangles
+}
+
 /// A closed walk of half-edges: the vertices in order and the edge each step took.
 #[derive(Clone, Debug)]
 pub struct Cycle {
@@ -328,6 +402,21 @@ impl Cycle {
     fn repeated_edge(&self) -> Option<usize> {
         let mut seen = std::collections::HashSet::new();
         self.edges.iter().copied().find(|&e| !seen.insert(e))
+    }
+
+    /// The walk cut at every vertex it passes twice into simple loops (one, for a walk that passes none twice).
+    fn lobes(self) -> Vec<Cycle> {
+        let mut lobes = Vec::new();
+        let mut stack = Cycle { vertices: Vec::new(), edges: Vec::new() };
+        for (v, e) in self.vertices.into_iter().zip(self.edges) {
+            if let Some(k) = stack.vertices.iter().position(|&u| u == v) {
+                lobes.push(Cycle { vertices: stack.vertices.split_off(k), edges: stack.edges.split_off(k) });
+            }
+            stack.vertices.push(v);
+            stack.edges.push(e);
+        }
+        lobes.push(stack);
+        lobes
     }
 }
 
@@ -434,7 +523,7 @@ impl Graph {
         }
         let head = |h: usize| {
             let e = self.edges[h / 2].ends;
-            if h % 2 == 0 { e[1] } else { e[0] }
+            if h.is_multiple_of(2) { e[1] } else { e[0] }
         };
         let mut used = vec![false; 2 * self.edges.len()];
         let mut cycles = Vec::new();

@@ -161,3 +161,44 @@ fn sniffing_tells_formats_by_content() {
     assert_eq!(sniff("1 0 0 1 1"), Format::Cp);
     assert_eq!(sniff(""), Format::Cp);
 }
+
+mod never_panics {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// Lines of a .cp on a 4x4 lattice (so crossings, T-junctions and overlaps are common), plus some jitter.
+    fn lines() -> impl Strategy<Value = String> {
+        let coord = prop_oneof![(0i32..5).prop_map(|i| i as f64), (-0.5f64..4.5)];
+        let line = (0i32..6, coord.clone(), coord.clone(), coord.clone(), coord);
+        prop::collection::vec(line, 0..24)
+            .prop_map(|ls| ls.iter().map(|(t, a, b, c, d)| format!("{t} {a} {b} {c} {d}\n")).collect::<String>())
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig {
+            cases: std::env::var("PROPTEST_CASES").ok().and_then(|c| c.parse().ok()).unwrap_or(256),
+            rng_seed: proptest::test_runner::RngSeed::Fixed(0x6b61_6d69),
+            failure_persistence: None,
+            ..ProptestConfig::default()
+        })]
+        #[test]
+        fn any_text_opens_or_is_refused_in_one_line(text in "[0-9 .eE+-]{0,40}(\n[0-9a-z <>/=\"{}.-]{0,40}){0,6}") {
+            if let Err(e) = crate::fold_file::read_document(&text) {
+                prop_assert_eq!(e.to_string().lines().count(), 1);
+            }
+        }
+
+        #[test]
+        fn any_lines_import_to_a_valid_sheet_or_a_clear_error(extra in lines(), border in any::<bool>()) {
+            let text = if border { format!("1 0 0 4 0\n1 4 0 4 4\n1 4 4 0 4\n1 0 4 0 0\n{extra}") } else { extra };
+            if let Ok(imported) = import_cp(&text) {
+                let doc = Document::new(imported.paper.clone());
+                prop_assert!(doc.is_ok(), "{text}: {:?}", doc.err());
+                if let Ok(doc) = doc {
+                    let check = doc.model().mesh.validate();
+                    prop_assert!(check.is_ok(), "{text}: {:?}", check);
+                }
+            }
+        }
+    }
+}
