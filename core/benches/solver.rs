@@ -1,5 +1,6 @@
 //! Solver and creasing speed: one step of each solver mode on N×N crease grids and on a crane-sized model,
-//! and one crease cut through the crane-sized model.
+//! one crease cut through the crane-sized model, and a whole pinned pull (what the app's live pull preview runs
+//! on every pointer move).
 
 use std::hint::black_box;
 
@@ -7,6 +8,7 @@ use criterion::{BatchSize, BenchmarkId, Criterion, Throughput, criterion_group, 
 use glam::{DVec2, DVec3};
 use kamiori_core::crease::cut;
 use kamiori_core::solver::{FurutaParams, FurutaSolver, RigidParams, RigidSolver};
+use kamiori_core::model::OpContext;
 use kamiori_core::{Document, Layers, Mesh, Op, PaperSpec};
 
 /// A unit sheet creased into an n×n grid of square faces.
@@ -90,5 +92,21 @@ fn crease_cut(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, solver_steps, crease_cut);
+/// A whole `Op::Drag` on a creased grid held by a pin: the far corner lifted a fifth of the sheet.
+fn pinned_pull(c: &mut Criterion) {
+    let mut group = c.benchmark_group("pinned_pull");
+    for n in [4, 8, 16] {
+        let mut doc = grid(n);
+        doc.apply(Op::Pin { at: [0.2, 0.2] }).expect("pin");
+        let model = doc.model().clone();
+        let cx = OpContext { mode: doc.solver(), params: doc.params(), step: 1, thickness: doc.thickness() };
+        let pull = Op::Drag { at: [0.95, 0.95], to: [0.9, 0.9, 0.2] };
+        group.bench_function(BenchmarkId::from_parameter(format!("grid{}", n * n)), |b| {
+            b.iter_batched(|| model.clone(), |mut m| black_box(m.apply(&pull, cx)), BatchSize::SmallInput)
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, solver_steps, crease_cut, pinned_pull);
 criterion_main!(benches);

@@ -1,10 +1,13 @@
 //! The drag tool: grab the paper under the pointer and pull that point; pins (the document's and a second
 //! finger's) hold, creases give way, faces stay rigid. The pointer moves the grabbed point
-//! on the pointer's ray (see [`pulled_to`]); while pulling, the preview shows the paper as the pull would leave it
-//! (the same `Op::Drag` run on a copy, fingers' pins included), and lifting commits that `Op::Drag`, which goes
-//! only as far as the paper allows.
+//! on the pointer's ray (see [`pulled_to`]). While pulling, the paper follows live: a copy of the model (the
+//! fingers' pins added) is pulled toward the pointer by a few solver steps per move, warm from the last move, so
+//! the cost per move stays bounded however stiff the pull. Lifting commits `Op::Drag`, which runs the pull to the
+//! end on the document and goes only as far as the paper allows.
 
 use glam::{DVec2, DVec3};
+use kamiori_core::pick::pick_top;
+use kamiori_core::solver::{DragTarget, SolverParams, settle};
 use kamiori_core::{Model, Op};
 
 use super::{CommitKind, Preview, ToolCommand, ToolContext, xy};
@@ -12,13 +15,17 @@ use crate::input::gesture::TAP_SLOP_PX;
 use crate::input::{PointerId, ToolGesture, ToolPhase};
 use crate::view::{cast, ray_plane};
 
+/// Solver steps the live preview runs per pointer move.
+pub const LIVE_STEPS_PER_MOVE: usize = 60;
+
 /// The drag tool's state.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default)]
 pub enum DragTool {
     #[default]
     Idle,
-    /// Holding the material point that was under `start_px`, now pulled toward `target`.
-    Pulling { pointer: PointerId, start_px: DVec2, grab: DVec3, target: DVec3 },
+    /// Holding the material point that was under `start_px`, now pulled toward `target`; `live` is the paper as
+    /// the preview shows it (`None` until the first move, or when nothing can be pulled there).
+    Pulling { pointer: PointerId, start_px: DVec2, grab: DVec3, target: DVec3, live: Option<Box<Model>> },
 }
 
 impl DragTool {
@@ -26,12 +33,15 @@ impl DragTool {
     pub fn handle(self, g: &ToolGesture, cx: &ToolContext) -> (Self, Vec<ToolCommand>) {
         match (self, g.phase) {
             (DragTool::Idle, ToolPhase::Begin) => grab(g, cx),
-            (DragTool::Pulling { pointer, start_px, grab, .. }, ToolPhase::Move) if pointer == g.pointer => {
+            (DragTool::Pulling { pointer, start_px, grab, live, .. }, ToolPhase::Move) if pointer == g.pointer => {
                 let target = pulled_to(grab, g.pos_px, cx).unwrap_or(grab);
-                let preview = pull_preview(grab, target, pulled_model(cx, grab, target));
-                (DragTool::Pulling { pointer, start_px, grab, target }, vec![preview])
+                let live = follow(cx, live, grab, target);
+                let preview = pull_preview(grab, target, live.as_deref().cloned());
+                (DragTool::Pulling { pointer, start_px, grab, target, live }, vec![preview])
             }
-            (DragTool::Pulling { pointer, start_px, grab, target }, ToolPhase::End { .. }) if pointer == g.pointer => {
+            (DragTool::Pulling { pointer, start_px, grab, target, .. }, ToolPhase::End { .. })
+                if pointer == g.pointer =>
+            {
                 let clear = ToolCommand::Preview(Box::default());
                 if (g.pos_px - start_px).length() <= TAP_SLOP_PX {
                     return (DragTool::Idle, vec![clear]);
@@ -53,8 +63,13 @@ impl DragTool {
 fn grab(g: &ToolGesture, cx: &ToolContext) -> (DragTool, Vec<ToolCommand>) {
     match cast(&cx.model.mesh, cx.view, g.pos_px).filter(|h| h.face.is_some()) {
         Some(hit) => {
-            let state =
-                DragTool::Pulling { pointer: g.pointer, start_px: g.pos_px, grab: hit.world, target: hit.world };
+            let state = DragTool::Pulling {
+                pointer: g.pointer,
+                start_px: g.pos_px,
+                grab: hit.world,
+                target: hit.world,
+                live: None,
+            };
             (state, vec![pull_preview(hit.world, hit.world, None)])
         }
         None => (DragTool::Idle, vec![ToolCommand::Message("Touch the paper to pull it.".into())]),
@@ -84,15 +99,34 @@ fn ray_sphere_or_nearest(origin: DVec3, dir: DVec3, centre: DVec3, radius: f64) 
     if miss2 <= r2 { closest - dir * (r2 - miss2).sqrt() } else { closest }
 }
 
-/// The paper as pulling `grab` to `target` would leave it: the fingers' pins, then the drag, on a copy of the
-/// model. `None` when the pull cannot be made (the preview then shows the paper unmoved; lifting says why).
-fn pulled_model(cx: &ToolContext, grab: DVec3, target: DVec3) -> Option<Model> {
-    let mut copy = cx.model.clone();
-    for pin in cx.held {
-        copy.apply(&Op::Pin { at: xy(pin.world) }, cx.ops).ok()?;
+/// The live paper one move on: `live` (or, at the first move, the model with the fingers' pins added) with the
+/// material point under `grab` pulled toward `target` by [`LIVE_STEPS_PER_MOVE`] solver steps, contact on. Free
+/// paper moves exactly, as the op moves it. `None` when there is nothing to pull there or the solver fails (the
+/// preview then shows the document's paper; lifting says why).
+fn follow(cx: &ToolContext, live: Option<Box<Model>>, grab: DVec3, target: DVec3) -> Option<Box<Model>> {
+    let mut model = match live {
+        Some(model) => model,
+        None => {
+            let mut copy = Box::new(cx.model.clone());
+            for pin in cx.held {
+                copy.apply(&Op::Pin { at: xy(pin.world) }, cx.ops).ok()?;
+            }
+            copy
+        }
+    };
+    if model.pins.is_empty() {
+        let mut moved = Box::new(cx.model.clone());
+        moved.apply(&Op::Drag { at: xy(grab), to: target.to_array() }, cx.ops).ok()?;
+        return Some(moved);
     }
-    copy.apply(&Op::Drag { at: xy(grab), to: target.to_array() }, cx.ops).ok()?;
-    Some(copy)
+    // The material point the op will pull: the topmost under the grab, on the document's paper.
+    let hit = pick_top(&cx.model.mesh, grab.truncate())?;
+    let pull = DragTarget::new(&model.mesh, hit.face, hit.sheet, target)?;
+    let params = SolverParams { contact_thickness: Some(cx.ops.thickness), ..*cx.ops.params };
+    let held = model.held_vertices();
+    let Model { mesh, velocities, .. } = &mut *model;
+    settle(mesh, velocities, cx.ops.mode, &params, &held, Some(pull), LIVE_STEPS_PER_MOVE).ok()?;
+    Some(model)
 }
 
 fn pull_preview(grab: DVec3, target: DVec3, model: Option<Model>) -> ToolCommand {
@@ -133,24 +167,36 @@ mod tests {
     }
 
     #[test]
-    fn the_pull_previews_what_lifting_commits_with_the_fingers_pins() {
+    fn pinned_paper_follows_the_pull_live_and_the_commit_finishes_it() {
         // A sheet creased in half, held by a finger on the bottom half; the top half is pulled up toward the viewer.
         let mut doc = Document::new(PaperSpec::default()).expect("sheet");
         doc.apply(Op::Crease { from: [0.0, 0.5], to: [1.0, 0.5], layers: Layers::All }).expect("crease");
         let view = TopView { px_per_unit: 400.0, origin_px: DVec2::new(0.0, 400.0) };
         let held = [HeldPin { world: DVec3::new(0.5, 0.2, 0.0) }];
         let cx = context(&doc, &view, &held);
-        let (tool, _) = DragTool::Idle.handle(&gesture(ToolPhase::Begin, view.project(DVec3::new(0.5, 0.9, 0.0))), &cx);
-        let (tool, out) = tool.handle(&gesture(ToolPhase::Move, view.project(DVec3::new(0.5, 0.8, 0.0))), &cx);
-        let DragTool::Pulling { grab, target, .. } = tool else { panic!("still pulling") };
-        let live = preview_model(&out).expect("the pull shows the paper moving");
-        assert!(live.mesh.vertices().any(|(_, v)| v.world.z > 0.05), "the top half lifts while pulled");
-        assert!(live.mesh.vertices().filter(|(_, v)| v.sheet.y < 0.49).all(|(_, v)| v.world.z.abs() < 1e-9));
-        // Lifting commits the same pull: replayed on the document it gives the positions the preview showed.
+        let (mut tool, _) =
+            DragTool::Idle.handle(&gesture(ToolPhase::Begin, view.project(DVec3::new(0.5, 0.9, 0.0))), &cx);
+        let mut lifts = Vec::new();
+        for _ in 0..6 {
+            let out;
+            (tool, out) = tool.handle(&gesture(ToolPhase::Move, view.project(DVec3::new(0.5, 0.8, 0.0))), &cx);
+            let live = preview_model(&out).expect("the pull shows the paper moving");
+            assert!(live.mesh.vertices().filter(|(_, v)| v.sheet.y < 0.49).all(|(_, v)| v.world.z.abs() < 1e-9));
+            lifts.push(live.mesh.vertices().map(|(_, v)| v.world.z).fold(0.0, f64::max));
+        }
+        assert!(lifts[0] > 0.01, "the top half lifts at the first move: {lifts:?}");
+        assert!(lifts.windows(2).all(|w| w[1] >= w[0] - 1e-9), "and keeps rising toward the pointer: {lifts:?}");
+        let DragTool::Pulling { grab, target, .. } = tool.clone() else { panic!("still pulling") };
+        // Lifting commits the whole pull, which ends where the live paper was heading.
+        let (_, out) =
+            tool.handle(&gesture(ToolPhase::End { tap: false }, view.project(DVec3::new(0.5, 0.8, 0.0))), &cx);
+        assert!(out.iter().any(|c| matches!(c, ToolCommand::Commit { ops, .. }
+            if matches!(ops[..], [Op::Drag { at, to }] if at == xy(grab) && to == target.to_array()))));
         let mut committed = doc.model().clone();
         committed.apply(&Op::Pin { at: [0.5, 0.2] }, cx.ops).expect("pin");
         committed.apply(&Op::Drag { at: xy(grab), to: target.to_array() }, cx.ops).expect("drag");
-        assert_eq!(committed.mesh.world_positions(), live.mesh.world_positions());
+        let end_lift = committed.mesh.vertices().map(|(_, v)| v.world.z).fold(0.0, f64::max);
+        assert!((end_lift - lifts[5]).abs() < 0.05 * end_lift, "live {:?} vs committed {end_lift}", lifts[5]);
     }
 
     fn gesture(phase: ToolPhase, pos_px: DVec2) -> ToolGesture {
@@ -167,7 +213,7 @@ mod tests {
         let to = view.project(DVec3::new(0.7, 0.6, 0.0));
         let (tool, _) = tool.handle(&gesture(ToolPhase::Move, to), &cx);
         let (cancelled, out) = tool.clone().handle(&gesture(ToolPhase::Cancel, to), &cx);
-        assert_eq!(cancelled, DragTool::Idle);
+        assert!(matches!(cancelled, DragTool::Idle));
         assert!(!out.iter().any(|c| matches!(c, ToolCommand::Commit { .. })));
         let (_, out) = tool.handle(&gesture(ToolPhase::End { tap: false }, to), &cx);
         let ops: Vec<&Op> = out
