@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use glam::DVec2;
 use kamiori_core::crease_pattern::{Assignment, CreasePattern};
 use kamiori_core::fold_file::{read_document, read_document_with_notes};
-use kamiori_core::{Document, EdgeKind, Layers, Op};
+use kamiori_core::{Document, EdgeKind, FoldError, Layers, Op, OpError};
 
 /// The shared corpus beside this checkout, else the MIT files copied into the project's fixtures.
 fn corpus() -> (PathBuf, bool) {
@@ -220,6 +220,28 @@ fn the_imported_bird_base_folds_along_its_valley_diagonal() {
     // The script of the folded sheet replays to the same state.
     let again = read_document(&doc.script().to_json()).expect("replays");
     assert!(again.model().mesh.world_positions().iter().zip(mesh.world_positions()).all(|(a, b)| a.distance(b) < 1e-9));
+}
+
+#[test]
+fn the_automatic_axis_and_undo_work_on_an_imported_sheet() {
+    let mut doc = open("cp/oe-birdbase.cp");
+    let before = doc.model().mesh.world_positions();
+    // The top-left corner triangle: the rule's axis there is a crease that ends inside the paper, which cannot be
+    // a hinge alone; the fold is refused and nothing changes.
+    let partial = Op::Fold { at: [0.4, 0.97], angle: 90.0, axis: None, layers: Layers::Top, unfold: false };
+    let err = doc.apply(partial).expect_err("refused");
+    assert!(matches!(err, OpError::Fold(FoldError::FlapBound | FoldError::WouldTear)), "{err}");
+    assert_eq!(doc.model().mesh.world_positions(), before);
+    // The face between the valley diagonal, the mountain from (0, 0) and the mountain v = 0.5, touched near the
+    // latter: the line from its centre through the touch crosses the diagonal farthest away, so that is the axis.
+    let fold = Op::Fold { at: [0.3, 0.45], angle: 180.0, axis: None, layers: Layers::Top, unfold: false };
+    doc.apply(fold).unwrap_or_else(|e| panic!("folds with the automatic axis: {e}"));
+    let mesh = &doc.model().mesh;
+    mesh.validate().expect("valid");
+    let corner = mesh.vertices().find(|(_, v)| v.sheet.distance(DVec2::new(0.0, 1.0)) < 1e-9).expect("corner").1;
+    assert!((corner.world - glam::DVec3::new(1.0, 0.0, 0.0)).length() < 1e-6, "corner at {}", corner.world);
+    assert!(doc.undo());
+    assert_eq!(doc.model().mesh.world_positions(), before);
 }
 
 #[test]
