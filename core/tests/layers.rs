@@ -145,6 +145,24 @@ fn a_flap_swung_onto_a_standing_flap_stops_short_instead_of_passing_through() {
     doc.apply(Op::Fold { at: [0.5, 0.9], angle: 90.0, axis, layers: Layers::Top, unfold: false }).expect("clear");
 }
 
+#[test]
+fn a_flap_folded_over_a_small_standing_flap_is_refused_though_no_sample_of_the_turn_crosses_it() {
+    // A strip 0.004 wide along the bottom edge stands up: 0.004 tall, 0.496 from the top half's crease. Folded down
+    // over it, the top half reaches its top only in the last half degree of the turn, after the last sample the
+    // sweep takes: the strip's still corners pass through the moving half between samples.
+    let mut doc =
+        square_with(&[crease([-0.1, 0.5], [1.1, 0.5]), crease([-0.1, 0.004], [1.1, 0.004]), fold([0.5, 0.002], 90.0)]);
+    let before = doc.model().mesh.world_positions();
+    let axis = Some([[0.0, 0.5], [1.0, 0.5]]);
+    let err = doc
+        .apply(Op::Fold { at: [0.5, 0.9], angle: 180.0, axis, layers: Layers::Top, unfold: false })
+        .expect_err("through the standing strip");
+    assert!(err.to_string().contains("would pass through paper"), "{err}");
+    assert_eq!(doc.model().mesh.world_positions(), before, "a refused fold moves nothing");
+    // Folded only part of the way (its far edge stays above the strip's top), it is clear.
+    doc.apply(Op::Fold { at: [0.5, 0.9], angle: 170.0, axis, layers: Layers::Top, unfold: false }).expect("clear");
+}
+
 /// The sheet creased at y = 0.5 and at `strip` (under it), its top half turned up by 135° so that it leans over the
 /// bottom half like a roof: its plane meets the table at y = 0.5 at 45°.
 fn under_a_roof(strip: f64) -> Document {

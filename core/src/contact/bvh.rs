@@ -1,5 +1,10 @@
-//! A bounding-volume hierarchy over the faces' axis-aligned boxes (world space): built once per topology,
-//! refitted from the current positions every solver step.
+//! A bounding-volume hierarchy over the faces' axis-aligned boxes (world space), built again (or refitted) whenever
+//! the near pairs are found again.
+//!
+//! Faces whose boxes agree to a grid (the layers of a stack lie over one another: a 16-layer stack has sixteen
+//! faces in every cell) share one *cluster* and one box, the union of theirs: the tree is built over clusters, so a
+//! query walks a tree as small as one layer's and hands out a cell's faces together. A query visits every face of a
+//! cluster whose box meets it (a superset of the faces whose own boxes do, which callers test anyway).
 
 use glam::DVec3;
 
@@ -49,20 +54,56 @@ struct Node {
 #[derive(Clone, Debug, Default)]
 pub struct Bvh {
     nodes: Vec<Node>,
+    /// Clusters, in leaf order (a leaf is a run of them).
     order: Vec<u32>,
+    /// Per cluster: its box, and the start of its run in `faces`; one start more than there are clusters.
+    cluster_boxes: Vec<Aabb>,
+    cluster_start: Vec<u32>,
+    faces: Vec<u32>,
 }
 
 impl Bvh {
-    /// Builds over `boxes` (one per face) by median splits along the widest spread of their centres.
-    pub fn build(boxes: &[Aabb]) -> Self {
-        let mut bvh = Bvh {
-            nodes: Vec::with_capacity(2 * boxes.len() / LEAF_FACES + 1),
-            order: (0..boxes.len() as u32).collect(),
+    /// Builds over `boxes` (one per face) by median splits along the widest spread of their centres, with faces whose
+    /// boxes agree to `grid` (a length; 0 puts every face in a cluster of its own) clustered.
+    pub fn build(boxes: &[Aabb], grid: f64) -> Self {
+        let key = |f: u32| {
+            let b = boxes[f as usize];
+            let q = |x: f64| if grid > 0.0 { (x / grid).round() as i64 } else { i64::from(f) };
+            [q(b.min.x), q(b.min.y), q(b.min.z), q(b.max.x), q(b.max.y), q(b.max.z)]
         };
-        if !boxes.is_empty() {
-            bvh.split(boxes, 0, boxes.len());
+        let mut faces: Vec<u32> = (0..boxes.len() as u32).collect();
+        faces.sort_by_cached_key(|&f| (key(f), f));
+        let mut cluster_start = Vec::new();
+        for (k, &f) in faces.iter().enumerate() {
+            if k == 0 || key(faces[k - 1]) != key(f) {
+                cluster_start.push(k as u32);
+            }
+        }
+        cluster_start.push(faces.len() as u32);
+        let clusters = cluster_start.len() - 1;
+        let mut bvh = Bvh {
+            nodes: Vec::with_capacity(2 * clusters / LEAF_FACES + 1),
+            order: (0..clusters as u32).collect(),
+            cluster_boxes: Vec::with_capacity(clusters),
+            cluster_start,
+            faces,
+        };
+        bvh.fit_clusters(boxes);
+        if clusters > 0 {
+            let cluster_boxes = std::mem::take(&mut bvh.cluster_boxes);
+            bvh.split(&cluster_boxes, 0, clusters);
+            bvh.cluster_boxes = cluster_boxes;
         }
         bvh
+    }
+
+    /// Every cluster's box from its faces' `boxes`.
+    fn fit_clusters(&mut self, boxes: &[Aabb]) {
+        self.cluster_boxes.clear();
+        for run in self.cluster_start.windows(2) {
+            let faces = &self.faces[run[0] as usize..run[1] as usize];
+            self.cluster_boxes.push(faces.iter().fold(Aabb::EMPTY, |b, &f| b.union(boxes[f as usize])));
+        }
     }
 
     fn split(&mut self, boxes: &[Aabb], lo: usize, hi: usize) -> usize {
@@ -92,21 +133,22 @@ impl Bvh {
         id
     }
 
-    /// Refits every box to new face boxes (same faces, same tree).
+    /// Refits every box to new face boxes (same faces, same clusters, same tree).
     pub fn refit(&mut self, boxes: &[Aabb]) {
+        self.fit_clusters(boxes);
         for i in (0..self.nodes.len()).rev() {
             let n = self.nodes[i];
             self.nodes[i].bounds = if n.count > 0 {
                 let run = &self.order[n.first as usize..(n.first + n.count) as usize];
-                run.iter().fold(Aabb::EMPTY, |b, &f| b.union(boxes[f as usize]))
+                run.iter().fold(Aabb::EMPTY, |b, &c| b.union(self.cluster_boxes[c as usize]))
             } else {
                 self.nodes[i + 1].bounds.union(self.nodes[n.first as usize].bounds)
             };
         }
     }
 
-    /// Calls `visit` with every face whose box meets `query`.
-    pub fn query(&self, query: &Aabb, boxes: &[Aabb], mut visit: impl FnMut(usize)) {
+    /// Calls `visit` with every face of every cluster whose box meets `query`.
+    pub fn query(&self, query: &Aabb, mut visit: impl FnMut(usize)) {
         if self.nodes.is_empty() {
             return;
         }
@@ -120,13 +162,14 @@ impl Bvh {
                 continue;
             }
             if n.count > 0 {
-                for &f in &self.order[n.first as usize..(n.first + n.count) as usize] {
-                    if boxes[f as usize].meets(query) {
-                        visit(f as usize);
+                for &c in &self.order[n.first as usize..(n.first + n.count) as usize] {
+                    if self.cluster_boxes[c as usize].meets(query) {
+                        let run = self.cluster_start[c as usize] as usize..self.cluster_start[c as usize + 1] as usize;
+                        self.faces[run].iter().for_each(|&f| visit(f as usize));
                     }
                 }
             } else if top + 2 <= stack.len() {
-                // Median splits keep the depth near log2(faces / LEAF_FACES): 64 entries never run out.
+                // Median splits keep the depth near log2(clusters / LEAF_FACES): 64 entries never run out.
                 stack[top] = id + 1;
                 stack[top + 1] = n.first;
                 top += 2;
@@ -147,13 +190,18 @@ mod tests {
                 Aabb { min: p, max: p + DVec3::splat(0.5) }
             })
             .collect();
-        let mut bvh = Bvh::build(&boxes);
-        bvh.refit(&boxes);
         let q = Aabb { min: DVec3::new(10.2, -1.0, -1.0), max: DVec3::new(13.1, 10.0, 1.0) };
-        let mut found = Vec::new();
-        bvh.query(&q, &boxes, |f| found.push(f));
-        found.sort_unstable();
         let expected: Vec<usize> = (0..50).filter(|&i| boxes[i].meets(&q)).collect();
-        assert_eq!(found, expected);
+        // Stacked twice over (faces 50.. lie on 0..): clustered, a query hands out both copies of each box.
+        let stacked: Vec<Aabb> = boxes.iter().chain(&boxes).copied().collect();
+        for (boxes, grid) in [(&boxes, 0.0), (&stacked, 1e-9)] {
+            let mut bvh = Bvh::build(boxes, grid);
+            bvh.refit(boxes);
+            let mut found = Vec::new();
+            bvh.query(&q, |f| found.push(f % 50));
+            found.sort_unstable();
+            let twice: Vec<usize> = expected.iter().flat_map(|&f| vec![f; boxes.len() / 50]).collect();
+            assert_eq!(found, twice);
+        }
     }
 }

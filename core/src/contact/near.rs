@@ -89,8 +89,8 @@ impl NearPairs {
             self.item_start.push(self.segments.len() as u32);
             let query = Aabb { min: path.min - grow, max: path.max + grow };
             found.clear();
-            bvh.query(&query, boxes, |f| {
-                if !skip(item, f) {
+            bvh.query(&query, |f| {
+                if boxes[f].meets(&query) && !skip(item, f) {
                     found.push(f as u32);
                 }
             });

@@ -62,7 +62,7 @@ pub struct Contact {
     /// The positions the last pass left (a solver's next step starts from them: their planes are kept).
     last: Vec<DVec3>,
     pub(super) groups: PlaneGroups,
-    /// Over the faces' boxes; refitted only when the near pairs are found again.
+    /// Over the faces' boxes; built again only when the near pairs are found again.
     pub(super) bvh: Bvh,
     pub(super) near: NearPairs,
     /// The near pairs of the edges (entries by index into `edges`), found with the vertices'.
@@ -100,7 +100,7 @@ impl Contact {
             edge_near: NearPairs::new(skin),
         };
         contact.refit(&positions, &positions);
-        contact.bvh = Bvh::build(&contact.boxes);
+        contact.bvh = Bvh::build(&contact.boxes, contact.coplanar);
         contact.has_near_pairs(&positions).then_some(contact)
     }
 
@@ -154,7 +154,7 @@ impl Contact {
     fn has_near_pairs(&self, positions: &[DVec3]) -> bool {
         positions.iter().enumerate().any(|(v, &p)| {
             let mut near = false;
-            self.bvh.query(&Aabb { min: p, max: p }, &self.boxes, |f| near |= !self.is_corner(v, f));
+            self.bvh.query(&Aabb { min: p, max: p }, |f| near |= self.boxes[f].contains(p) && !self.is_corner(v, f));
             near
         })
     }
@@ -213,7 +213,8 @@ impl Contact {
 
     /// Finds the plane groups and the near pairs of vertices and edges again (one grouping serves both lists).
     fn rebuild_near(&mut self, positions: &[DVec3], start: &[DVec3]) {
-        self.bvh.refit(&self.boxes);
+        // Built again rather than refitted: the clusters follow the layers as they are now.
+        self.bvh = Bvh::build(&self.boxes, self.coplanar);
         self.groups.regroup(&self.planes, self.coplanar);
         self.groups.refit(&self.start_planes, &self.planes, &self.face_moved);
         let (mut near, mut edge_near) = (std::mem::take(&mut self.near), std::mem::take(&mut self.edge_near));
@@ -464,25 +465,26 @@ mod tests {
         assert!(moved.iter().any(|p| p.z < -1e-6), "the sheet went back (down at its crease)");
     }
 
-    /// The vertex pass done the long way: every free or still vertex queried against the BVH with its path box, the
-    /// faces found taken by plane group (as `group_of` numbers them) and tested in turn. The reference the near
-    /// pairs and their group skips must agree with.
+    /// The vertex pass done the long way: every vertex against every face whose box meets its path box, in turn. The reference the near pairs and their group skips must agree with; `listed` (the
+    /// near list the pass used) gives only the order to test them in, and must hold every face found.
     fn project_by_bvh(
         c: &mut Contact,
         positions: &mut [DVec3],
         start: &[DVec3],
         fixed: &[bool],
-        group_of: &[u32],
+        listed: &NearPairs,
     ) -> usize {
         c.refit(positions, start);
-        c.bvh.refit(&c.boxes);
         let mut pushed = 0;
         for v in 0..positions.len() {
             let (p, p0) = (positions[v], start[v]);
-            let mut hits = Vec::new();
-            c.bvh.query(&Aabb { min: p.min(p0), max: p.max(p0) }, &c.boxes, |f| hits.push(f));
-            hits.retain(|&f| !c.is_corner(v, f));
-            hits.sort_by_key(|&f| group_of[f]);
+            let path = Aabb { min: p.min(p0), max: p.max(p0) };
+            let mut hits: Vec<usize> =
+                (0..c.boxes.len()).filter(|&f| c.boxes[f].meets(&path) && !c.is_corner(v, f)).collect();
+            let order: Vec<usize> =
+                listed.segments(v).iter().flat_map(|s| s.entries()).map(|e| listed.face(e)).collect();
+            let rank = |f: usize| order.iter().position(|&g| g == f).unwrap_or_else(|| panic!("({v}, {f}) not listed"));
+            hits.sort_by_key(|&f| rank(f));
             for f in hits {
                 if p != p0 || c.face_moved[f] {
                     pushed += c.vertex_face(v, f, positions, start, fixed);
@@ -536,8 +538,8 @@ mod tests {
             }
             let mut reference = moved.clone();
             let pushed = near.project_vertices(&mut moved, &start, &fixed);
-            let group_of = near.groups.of.clone();
-            assert_eq!(pushed, project_by_bvh(&mut every, &mut reference, &start, &fixed, &group_of), "step {step}");
+            let listed = near.near.clone();
+            assert_eq!(pushed, project_by_bvh(&mut every, &mut reference, &start, &fixed, &listed), "step {step}");
             for (p, q) in moved.iter().zip(&reference) {
                 assert!((*p - *q).length() < 1e-12, "step {step}: {p} against {q}");
             }

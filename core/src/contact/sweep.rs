@@ -6,11 +6,16 @@
 //! - **lift-off**: a flap face and a face that stays lie in one stack; the flap may not start moving toward it
 //!   (the order puts that face on the side the flap turns to: the flap would pass through it at once);
 //! - **the turn**: at every [`SWEEP_STEP_RAD`] of the turn (strictly between its start and its end, where flaps
-//!   rest flat on their stacks) no flap face may cross a face that stays and shares no vertex with it.
+//!   rest flat on their stacks) no flap face may cross a face that stays and shares no vertex with it; and between
+//!   one sample and the next (the flap's corners taken to move straight), no corner of the flap may pass through a
+//!   face that stays, no corner of a face that stays may pass through a flap face, and no edge of either through an
+//!   edge of the other. The second catches what falls between samples: a small face standing in the way, which the
+//!   flap sweeps past in less than a sample.
 
 use glam::DVec3;
 
 use super::bvh::{Aabb, Bvh};
+use super::segments::crossed;
 use crate::error::FoldError;
 use crate::fold::{FoldPlan, Rotation};
 use crate::ids::FaceId;
@@ -52,11 +57,12 @@ fn lift_off(mesh: &Mesh, plan: &FoldPlan, angle_rad: f64, in_flap: &[bool]) -> R
 fn turn(mesh: &Mesh, plan: &FoldPlan, angle_rad: f64, in_flap: &[bool]) -> Result<(), FoldError> {
     let stayed: Vec<FaceId> = mesh.face_ids().filter(|f| !in_flap[f.index()]).collect();
     let boxes: Vec<Aabb> = stayed.iter().map(|&f| Aabb::around(mesh.face_world(f).into_iter(), 0.0)).collect();
-    let bvh = Bvh::build(&boxes);
-    let steps = (angle_rad.abs() / SWEEP_STEP_RAD).ceil() as usize;
+    let bvh = Bvh::build(&boxes, 0.0);
+    let steps = (angle_rad.abs() / SWEEP_STEP_RAD).ceil().max(1.0) as usize;
     let eps = STACK_EPS * mesh.size();
     let mut positions = mesh.world_positions();
-    for k in 1..steps {
+    let mut previous = positions.clone();
+    for k in 1..=steps {
         let angle = angle_rad * k as f64 / steps as f64;
         let rotation = Rotation::about(plan.axis_dir, angle);
         for &v in &plan.moving_vertices {
@@ -64,18 +70,96 @@ fn turn(mesh: &Mesh, plan: &FoldPlan, angle_rad: f64, in_flap: &[bool]) -> Resul
         }
         for &m in &plan.moving {
             let corners: Vec<DVec3> = mesh.face(m).vertices.iter().map(|v| positions[v.index()]).collect();
-            let mut hit = false;
-            bvh.query(&Aabb::around(corners.iter().copied(), eps), &boxes, |i| {
+            let before: Vec<DVec3> = mesh.face(m).vertices.iter().map(|v| previous[v.index()]).collect();
+            let (mut hit, swept) = (false, Aabb::around(corners.iter().chain(&before).copied(), eps));
+            bvh.query(&swept, |i| {
                 let s = stayed[i];
+                if hit || !boxes[i].meets(&swept) {
+                    return;
+                }
                 let shares = mesh.face(s).vertices.iter().any(|v| mesh.face(m).vertices.contains(v));
-                hit |= !shares && crosses(&corners, &mesh.face_world(s), eps);
+                let still = mesh.face_world(s);
+                hit =
+                    !shares && (k < steps && crosses(&corners, &still, eps) || passes(&before, &corners, &still, eps));
             });
             if hit {
                 return Err(FoldError::PassesThrough(angle.to_degrees()));
             }
         }
+        previous.copy_from_slice(&positions);
     }
     Ok(())
+}
+
+/// Whether a face moving straight from corners `before` to `after` passes through the still face `still` (convex
+/// polygons, world space) between the two: a point of the outline of either (its corners, and points along its
+/// edges, which catch an edge that sweeps through a face while its ends ride the face's outline) through the other,
+/// or an edge through an edge. Nothing passes when one face lies wholly on one side of the other then and now.
+fn passes(before: &[DVec3], after: &[DVec3], still: &[DVec3], eps: f64) -> bool {
+    if one_side(still, &[before, after], eps) || one_side(&[before, after].concat(), &[still], eps) {
+        return false;
+    }
+    let (n, m) = (after.len(), still.len());
+    let along = |face: &[DVec3], i: usize, u: f64| face[i].lerp(face[(i + 1) % face.len()], u);
+    let moving_through_still = (0..n).any(|i| {
+        OUTLINE_POINTS.iter().any(|&u| point_passes(along(before, i, u), along(after, i, u), still, still, eps))
+    });
+    let still_through_moving = (0..m).any(|i| {
+        OUTLINE_POINTS.iter().any(|&u| point_passes(along(still, i, u), along(still, i, u), before, after, eps))
+    });
+    let edges = (0..n).any(|i| {
+        let (a0, b0, a1, b1) = (before[i], before[(i + 1) % n], after[i], after[(i + 1) % n]);
+        (0..m).any(|j| {
+            let (c, d) = (still[j], still[(j + 1) % m]);
+            crossed([a0, b0, c, d], [a1, b1, c, d], eps)
+        })
+    });
+    moving_through_still || still_through_moving || edges
+}
+
+/// Where along each edge (from its first corner) the sweep tests a point of a face's outline: its corner, and three
+/// points along it.
+const OUTLINE_POINTS: [f64; 4] = [0.0, 0.25, 0.5, 0.75];
+
+/// Whether every corner of `face` lies more than `eps` on one and the same side of each of the planes of `others`
+/// (the same face at two times, say).
+fn one_side(face: &[DVec3], others: &[&[DVec3]], eps: f64) -> bool {
+    let mut sign = 0.0;
+    others.iter().all(|other| {
+        let n = polygon_normal(other);
+        n != DVec3::ZERO
+            && face.iter().all(|&p| {
+                let d = n.dot(p - other[0]);
+                if sign == 0.0 {
+                    sign = d.signum();
+                }
+                d * sign > eps
+            })
+    })
+}
+
+/// Whether a point moving straight from `p0` to `p1` passes through the plane of the polygon (at `face0` then,
+/// `face1` now, corners moving straight) by more than `eps` either way, at a moment when it lies inside it.
+fn point_passes(p0: DVec3, p1: DVec3, face0: &[DVec3], face1: &[DVec3], eps: f64) -> bool {
+    let (n0, n1) = (polygon_normal(face0), polygon_normal(face1));
+    let (d0, d1) = (n0.dot(p0 - face0[0]), n1.dot(p1 - face1[0]));
+    if !(d0 > eps && d1 < -eps || d0 < -eps && d1 > eps) {
+        return false;
+    }
+    let tau = d0 / (d0 - d1);
+    let face: Vec<DVec3> = face0.iter().zip(face1).map(|(&a, &b)| a.lerp(b, tau)).collect();
+    inside(&face, p0.lerp(p1, tau), eps)
+}
+
+/// Whether `p` (near the plane of the convex polygon `face`) lies inside it, more than `eps` from its outline.
+fn inside(face: &[DVec3], p: DVec3, eps: f64) -> bool {
+    let n = polygon_normal(face);
+    let k = face.len();
+    n != DVec3::ZERO
+        && (0..k).all(|i| {
+            let (a, b) = (face[i], face[(i + 1) % k]);
+            (b - a).cross(p - a).dot(n) > eps * (b - a).length()
+        })
 }
 
 fn centre(mesh: &Mesh, face: FaceId) -> DVec3 {
