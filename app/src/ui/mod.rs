@@ -266,9 +266,12 @@ fn file_action(app: &mut AppState, action: FileAction, path: &Path) -> Result<St
     match action {
         FileAction::Open => {
             let text = platform::read_text(path)?;
-            let doc = fold_file::read_document(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+            let (doc, notes) =
+                fold_file::read_document_with_notes(&text).map_err(|e| format!("{}: {e}", path.display()))?;
             app.replace_document(doc);
-            Ok(format!("Opened {}.", path.display()))
+            // What an imported crease pattern left out (dangling or outside lines, aux lines).
+            let notes: String = notes.iter().map(|n| format!(" Note: {n}.")).collect();
+            Ok(format!("Opened {}.{notes}", path.display()))
         }
         FileAction::SaveScript => {
             platform::write_bytes(path, app.doc().script().to_json().as_bytes())?;
