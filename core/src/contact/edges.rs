@@ -1,6 +1,6 @@
 //! Edges through edges: the vertex projection keeps vertices out of faces, but an edge can pass through another
 //! while every vertex stays beside the faces it passes (a flap's edge swung across the corner of a layer: it crosses
-//! the layer's edges first). This pass, run after the vertex pass in each step ([`Contact::project`]), tests every
+//! the layer's edges first). This pass, run before the vertex pass in each step ([`Contact::project`]), tests every
 //! pair of edges of faces that are not each other's (an edge against the edges of the faces listed near it) and puts
 //! back a pair that came within the thickness or crossed.
 //!
@@ -26,8 +26,12 @@ use super::segments::{closest_params, common_normal};
 /// say on which side of the normal each edge lies.
 const ORDER_LEAN: f64 = 0.5;
 
+/// Edges closer to parallel than this (sine of the angle between them) are left to the vertex tests: their common
+/// normal swings with the slightest turn, so a side read along it at the start of a step means little at its end.
+const EDGE_ANGLE_SINE: f64 = 0.1;
+
 impl Contact {
-    /// One edge pass (after the vertex pass of the same step): returns how many edge pairs were put back.
+    /// One edge pass (before the vertex pass of the same step): returns how many edge pairs were put back.
     pub(super) fn edge_pass(&mut self, positions: &mut [DVec3], start: &[DVec3], fixed: &[bool]) -> usize {
         let mut pushed = 0;
         for k in 0..self.edges.len() {
@@ -97,6 +101,9 @@ impl Contact {
     ) -> usize {
         let ([a, b], [c, d]) = (e.map(|v| positions[v]), g.map(|v| positions[v]));
         let Some(n) = common_normal(a, b, c, d) else { return 0 };
+        if (b - a).cross(d - c).length() < EDGE_ANGLE_SINE * (b - a).length() * (d - c).length() {
+            return 0; // nearly parallel: the common normal turns fast, and the vertex tests see such a pair's ends
+        }
         let (s, s0) = (n.dot(c - a), n.dot(start[g[0]] - start[e[0]]));
         let Some((side, clearance)) = self.edge_side(s0, n, f, e, start) else { return 0 };
         let depth = clearance - side * s;
@@ -159,6 +166,9 @@ impl Contact {
         if norm <= 0.0 {
             return;
         }
+        // A free end near a held one would have to go far to move the point: it goes at most twice the way.
+        let norm =
+            norm.max(0.5 * weights.iter().zip(ends).filter(|(_, v)| !fixed[*v]).map(|(w, _)| *w).fold(0.0, f64::max));
         for i in (0..2).filter(|&i| !fixed[ends[i]]) {
             positions[ends[i]] += shift * (weights[i] / norm);
             self.moved_vertex(ends[i], positions);

@@ -1,6 +1,6 @@
-//! The contact projection of both solvers: every step, a vertex that came within the paper's thickness of a face it
-//! lies over (or passed through it) is put back on the side it was on, and then the edge pass
-//! ([`super::edges`]) does the same for edges that came to cross.
+//! The contact projection of both solvers: every step, an edge that came to cross another is put back
+//! ([`super::edges`]), then a vertex that came within the paper's thickness of a face it lies over (or passed
+//! through it) is put back on the side it was on.
 //!
 //! ## Who moves
 //! Sides are read *relative*: a vertex's distance at the start of the step is taken against the face as it lay at
@@ -175,14 +175,15 @@ impl Contact {
     }
 
     /// One contact pass after a solver step: refits to `positions` (`start`: the positions when the step began;
-    /// `fixed` vertices do not move), then puts back every vertex that came within the thickness of a face it lies
-    /// over or crossed it, and every edge that came to cross another (see the module docs for who moves). Returns how
+    /// `fixed` vertices do not move), then puts back every edge that came to cross another and every vertex that came
+    /// within the thickness of a face it lies over or crossed it (see the module docs for who moves). Returns how
     /// many pairs were put back. Allocates nothing unless the near pairs are found again.
     pub fn project(&mut self, positions: &mut [DVec3], start: &[DVec3], fixed: &[bool]) -> usize {
         if !self.prepare(positions, start) {
             return 0;
         }
-        let pushed = self.vertex_pass(positions, start, fixed) + self.edge_pass(positions, start, fixed);
+        // Edges first: the vertex pass, last, leaves every vertex on its side of every face at the end of the step.
+        let pushed = self.edge_pass(positions, start, fixed) + self.vertex_pass(positions, start, fixed);
         self.last.clear();
         self.last.extend_from_slice(positions);
         pushed
