@@ -57,8 +57,15 @@ fn make_private(_dir: &Path) -> bool {
     false
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 fn run_window(launch: window::Launch) -> Result<(), Failure> {
     window::run(launch).map_err(Failure::Internal)
+}
+
+/// Built for wasm32 this binary has no window: the browser build opens it from the page (`app/web`).
+#[cfg(target_arch = "wasm32")]
+fn run_window(_launch: window::Launch) -> Result<(), Failure> {
+    Err(Failure::Internal("the window opens in the browser build (app/web), not in this binary".into()))
 }
 
 /// `--demo SCRIPT`: the script must parse and its paper must make a sheet before any window opens.

@@ -13,6 +13,7 @@ use std::rc::Rc;
 
 use glam::DVec3;
 use kamiori_core::{Document, PaperSpec, Script, fold_file};
+use kamiori_render::gpu::{PendingReadback, RgbaImage};
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 
@@ -38,10 +39,6 @@ const LOADING_ID: &str = "kamiori-loading";
 const FRAME_TIMES_KEPT: usize = 120;
 /// Pen pressures kept for the snapshot.
 const PEN_PRESSURES_KEPT: usize = 256;
-/// Below this page width (CSS px) the panels shrink, down to [`MIN_ZOOM`]: a phone in landscape.
-const FULL_SIZE_WIDTH_CSS: f64 = 1000.0;
-/// The smallest zoom of the panels (their 44 pt targets stay 31 CSS px or more).
-const MIN_ZOOM: f32 = 0.7;
 
 /// Which graphics backend the page asked for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -177,6 +174,44 @@ struct Shared {
     pen: PenState,
     pen_pressures: VecDeque<f64>,
     demo_done: Option<bool>,
+    widgets: Vec<Widget>,
+}
+
+/// A widget that can be tapped, as the last frame laid it out (for the tests' hit targets).
+#[derive(Clone, Copy, Debug)]
+struct Widget {
+    /// The part that can be tapped (clipped by its scroll area), CSS px: min x, min y, max x, max y.
+    rect_css: [f32; 4],
+    /// The whole widget, CSS px (beyond `rect_css` where a scroll area hides part of it).
+    full_css: [f32; 4],
+    enabled: bool,
+    /// The layer's order: "Background" for the panels, "Middle" for windows, "Foreground" for the message bar.
+    order: egui::Order,
+}
+
+/// Every widget of the last frame that senses a tap, in CSS px (egui points, moved by their layer's transform,
+/// times the zoom factor).
+fn clickable_widgets(ctx: &egui::Context) -> Vec<Widget> {
+    // Between passes the finished one is `prev_pass` (egui swaps them as a pass ends).
+    let rects: Vec<egui::WidgetRect> = ctx.viewport(|v| {
+        let widgets = &v.prev_pass.widgets;
+        let all = widgets.layer_ids().flat_map(|layer| widgets.get_layer(layer));
+        all.filter(|w| w.sense.senses_click() && w.visible).copied().collect()
+    });
+    let zoom = ctx.zoom_factor();
+    let css = |r: egui::Rect| [r.min.x * zoom, r.min.y * zoom, r.max.x * zoom, r.max.y * zoom];
+    rects
+        .into_iter()
+        .map(|w| {
+            let to_global = ctx.layer_transform_to_global(w.layer_id).unwrap_or_default();
+            Widget {
+                rect_css: css(to_global * w.interact_rect),
+                full_css: css(to_global * w.rect),
+                enabled: w.enabled,
+                order: w.layer_id.order,
+            }
+        })
+        .collect()
 }
 
 /// The window's browser side: the inbox of opened files, the pen, the hook's shared state, the stored document.
@@ -186,10 +221,11 @@ pub struct WebSide {
     pub inbox: Rc<RefCell<Inbox>>,
     shared: Rc<RefCell<Shared>>,
     note: Option<String>,
-    zoom: f32,
     seen_revision: Option<u64>,
     saved_json: Option<String>,
     frame_start: Option<Instant>,
+    /// A picture export on its way back from the GPU, and the name it is downloaded as.
+    picture: Option<(std::path::PathBuf, PendingReadback)>,
 }
 
 impl WebSide {
@@ -201,10 +237,10 @@ impl WebSide {
             inbox: Rc::default(),
             shared: Rc::default(),
             note,
-            zoom: 1.0,
             seen_revision: None,
             saved_json: None,
             frame_start: None,
+            picture: None,
         };
         if let Err(e) = web_files::listen_for_drops(&side.inbox) {
             show_error(&e);
@@ -253,12 +289,13 @@ impl WebSide {
         if let Some(note) = self.note.take() {
             state.say(note);
         }
-        let width = web_sys::window().and_then(|w| w.inner_width().ok()).and_then(|w| w.as_f64());
-        let zoom = width.map_or(1.0, |w| ((w / FULL_SIZE_WIDTH_CSS) as f32).clamp(MIN_ZOOM, 1.0));
-        if zoom != self.zoom {
-            self.zoom = zoom;
-            ctx.set_zoom_factor(zoom);
+        // The panels are never zoomed out, not even on a phone: a point is a CSS pixel, so every button stays
+        // a 44 px finger target (a phone in landscape keeps a canvas of about half its width). Labels are not
+        // selectable: on a tablet a touch that selects text is a touch lost.
+        if self.seen_revision.is_none() {
+            ctx.all_styles_mut(|s| s.interaction.selectable_labels = false);
         }
+        self.shared.borrow_mut().widgets = clickable_widgets(ctx);
         let opened = std::mem::take(&mut self.inbox.borrow_mut().opened);
         let mut doc = None;
         for file in opened {
@@ -285,6 +322,35 @@ impl WebSide {
             if let Err(e) = web_files::pick_file(&self.inbox) {
                 state.say(e);
             }
+        }
+    }
+
+    /// A picture export has been drawn: it is downloaded once it has come back from the GPU.
+    pub fn start_picture(&mut self, path: std::path::PathBuf, pending: PendingReadback) {
+        self.picture = Some((path, pending));
+    }
+
+    /// Whether a picture is on its way back from the GPU (the window keeps drawing frames to ask for it).
+    pub fn picture_pending(&self) -> bool {
+        self.picture.is_some()
+    }
+
+    /// Asks for the picture on its way back; once it is there, downloads it as a PNG and says so.
+    pub fn poll_picture(&mut self, device: &wgpu::Device, state: &mut AppState) {
+        let Some((path, pending)) = &mut self.picture else { return };
+        let Some(image) = pending.poll(device) else { return };
+        let path = path.clone();
+        self.picture = None;
+        let saved = image.map_err(|e| e.to_string()).and_then(|mut image| {
+            for p in image.pixels.chunks_exact_mut(4) {
+                p[3] = 255; // the canvas is opaque
+            }
+            let png = encode_png(&image)?;
+            crate::platform::write_bytes(&path, &png)
+        });
+        match saved {
+            Ok(()) => state.say(format!("Saved a picture to {}.", path.display())),
+            Err(e) => state.say(format!("The picture could not be saved: {e}")),
         }
     }
 
@@ -320,6 +386,19 @@ impl WebSide {
         shared.message = state.message.as_ref().map(|m| m.text.clone());
         shared.demo_done = demo_done;
     }
+}
+
+/// An 8-bit RGBA PNG of `image`, in memory.
+fn encode_png(image: &RgbaImage) -> Result<Vec<u8>, String> {
+    let mut bytes = Vec::new();
+    let mut encoder = png::Encoder::new(&mut bytes, image.width, image.height);
+    encoder.set_color(png::ColorType::Rgba);
+    encoder.set_depth(png::BitDepth::Eight);
+    encoder.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
+    let mut writer = encoder.write_header().map_err(|e| e.to_string())?;
+    writer.write_image_data(&image.pixels).map_err(|e| e.to_string())?;
+    writer.finish().map_err(|e| e.to_string())?;
+    Ok(bytes)
 }
 
 /// A capture-phase listener on the page sees each pointer event before winit's own listener on the canvas.
@@ -396,6 +475,9 @@ fn snapshot_json(s: &Shared) -> String {
         "message": s.message,
         "pen": { "pressures": s.pen_pressures, "tilt_deg": s.pen.tilt_deg },
         "demo_done": s.demo_done,
+        "widgets": s.widgets.iter().map(|w| serde_json::json!({
+            "rect": w.rect_css, "full": w.full_css, "enabled": w.enabled, "order": format!("{:?}", w.order),
+        })).collect::<Vec<_>>(),
     })
     .to_string()
 }

@@ -281,6 +281,11 @@ impl WindowApp {
             free = f;
         });
         egui_state.handle_platform_output(&window, output.platform_output);
+        // egui asks for another frame at once when it needs one (a window's first, sizing pass is invisible):
+        // after a tap nothing else would wake the window.
+        if output.viewport_output.get(&egui::ViewportId::ROOT).is_some_and(|v| v.repaint_delay.is_zero()) {
+            window.request_redraw();
+        }
         #[cfg(target_arch = "wasm32")]
         if let Some(web) = &self.web {
             web.after_ui(&mut self.state, &mut self.ui);
@@ -377,19 +382,25 @@ impl WindowApp {
             cam.camera.rotation = self.state.view.camera.rotation;
             cam.camera.projection = self.state.view.camera.projection;
             #[cfg(not(target_arch = "wasm32"))]
-            let result = gpu
+            match gpu
                 .capture(PICTURE_SIZE, &picture_scene, &Overlays::default(), &cam.camera, None)
-                .and_then(|image| save_png(&image, &path).map_err(|e| e.to_string()));
-            // Reading a frame back blocks, which a page cannot do: the browser build exports the crease pattern.
-            #[cfg(target_arch = "wasm32")]
-            let result: Result<(), String> = {
-                let _ = (&picture_scene, &cam);
-                Err("Pictures of the model are not exported in the browser yet: export the crease pattern (CP).".into())
-            };
-            match result {
+                .and_then(|image| save_png(&image, &path).map_err(|e| e.to_string()))
+            {
                 Ok(()) => self.state.say(format!("Saved a picture to {}.", path.display())),
                 Err(e) => self.state.say(e),
             }
+            // A page cannot wait for the GPU: the picture is read back on later frames and then downloaded.
+            #[cfg(target_arch = "wasm32")]
+            if let Some(web) = &mut self.web {
+                let texture =
+                    gpu.draw_to_texture(PICTURE_SIZE, &picture_scene, &Overlays::default(), &cam.camera, None);
+                let pending = kamiori_render::gpu::PendingReadback::start(&gpu.device, &gpu.queue, &texture);
+                web.start_picture(path, pending);
+            }
+        }
+        #[cfg(target_arch = "wasm32")]
+        if let Some(web) = &mut self.web {
+            web.poll_picture(&gpu.device, &mut self.state);
         }
         for id in &textures.free {
             gpu.egui_renderer.free_texture(id);
@@ -481,6 +492,9 @@ impl ApplicationHandler for WindowApp {
 
     fn about_to_wait(&mut self, _event_loop: &ActiveEventLoop) {
         let animating = self.demo.as_ref().is_some_and(|d| d.player.done_at_s().is_none() || d.screenshot.is_some());
+        // A picture on its way back from the GPU is asked for on each frame.
+        #[cfg(target_arch = "wasm32")]
+        let animating = animating || self.web.as_ref().is_some_and(crate::web::WebSide::picture_pending);
         if let Some(window) = &self.window
             && (animating || self.state.busy() || self.show_stats)
         {
@@ -665,6 +679,30 @@ impl Gpu {
         self.queue.submit(extra.into_iter().chain(std::iter::once(encoder.finish())));
     }
 
+    /// Draws a frame into a new texture of the window's format that can be copied from.
+    fn draw_to_texture(
+        &mut self,
+        size: [u32; 2],
+        scene: &Scene,
+        overlays: &Overlays,
+        camera: &kamiori_render::gpu::Camera,
+        egui: Option<(&[egui::ClippedPrimitive], &egui_wgpu::ScreenDescriptor)>,
+    ) -> wgpu::Texture {
+        let texture = self.device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("kamiori capture"),
+            size: wgpu::Extent3d { width: size[0], height: size[1], depth_or_array_layers: 1 },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: self.config.format,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+            view_formats: &[],
+        });
+        let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
+        self.draw(&view, size, scene, overlays, camera, egui);
+        texture
+    }
+
     /// Draws a frame into a texture of the window's format and reads it back (the screenshot, pictures).
     fn capture(
         &mut self,
@@ -675,18 +713,7 @@ impl Gpu {
         egui: Option<(&[egui::ClippedPrimitive], &egui_wgpu::ScreenDescriptor)>,
     ) -> Result<RgbaImage, String> {
         let extent = wgpu::Extent3d { width: size[0], height: size[1], depth_or_array_layers: 1 };
-        let texture = self.device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("kamiori capture"),
-            size: extent,
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: self.config.format,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-            view_formats: &[],
-        });
-        let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
-        self.draw(&view, size, scene, overlays, camera, egui);
+        let texture = self.draw_to_texture(size, scene, overlays, camera, egui);
         let padded_row =
             (size[0] * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
         let buffer = self.device.create_buffer(&wgpu::BufferDescriptor {

@@ -43,9 +43,19 @@ export function startServer() {
   });
 }
 
-/** One page of the app in a fresh browser context (fresh localStorage), with touch, at a tablet's size. */
-export async function openApp(browser, backend, query = '', viewport = { width: 1280, height: 800 }) {
-  const context = await browser.newContext({ hasTouch: true, viewport, deviceScaleFactor: 1 });
+/**
+ * One page of the app in a fresh browser context (fresh localStorage), with touch, at a tablet's size unless
+ * `device` says otherwise (Playwright's viewport, deviceScaleFactor, isMobile).
+ */
+export async function openApp(browser, backend, query = '', device = {}) {
+  const context = await browser.newContext({
+    hasTouch: true, viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1, acceptDownloads: true, ...device,
+  });
+  if ((device.deviceScaleFactor ?? 1) !== 1) {
+    // Headless Chromium's ResizeObserver measures the device-pixel box without the emulated pixel ratio, so
+    // the canvas would stay at CSS size: winit then measures as on Safari (CSS size times devicePixelRatio).
+    await context.addInitScript(() => { delete ResizeObserverEntry.prototype.devicePixelContentBoxSize; });
+  }
   const page = await context.newPage();
   const errors = [];
   page.on('pageerror', (e) => errors.push(e.message));
@@ -134,3 +144,124 @@ export async function penStroke(t, from, to, steps, [p0, p1], tilt = [0, 0]) {
 
 /** Every op of the document's script, in order. */
 export const ops = (snap) => snap.script.steps.flatMap((s) => s.ops);
+
+/**
+ * The widgets that take a tap, as the last frame laid them out, in rows (top to bottom, each row left to right):
+ * `where` is 'left' or 'right' (the side panels), or an egui layer order ('Middle' for windows).
+ */
+export async function widgetRows(t, where) {
+  const snap = await snapshot(t);
+  const [[freeLeft], [freeRight]] = snap.camera.free_css;
+  const pick = {
+    left: (w) => w.order === 'Background' && w.full[2] <= freeLeft + 1,
+    right: (w) => w.order === 'Background' && w.full[0] >= freeRight - 1,
+  }[where] ?? ((w) => w.order === where);
+  let widgets = snap.widgets.filter(pick);
+  if (where === 'right') widgets = rightPanelOnPage(snap, widgets);
+  const rows = [];
+  for (const w of widgets.sort((a, b) => a.full[1] - b.full[1] || a.full[0] - b.full[0])) {
+    const row = rows.at(-1);
+    if (row && Math.abs(row[0].full[1] - w.full[1]) < 4) row.push(w);
+    else rows.push([w]);
+  }
+  return rows;
+}
+
+/**
+ * egui 0.37 records the right panel's widgets as laid out against its default 10000-point-wide screen (they
+ * are drawn and hit where they belong): move them back by the panel's right edge, which lies on the page's,
+ * the panel's margin (the left panel's, from its widgets' left edge) beyond its widgets.
+ */
+function rightPanelOnPage(snap, widgets) {
+  const width = snap.camera.viewport_px[0] / snap.scale;
+  const margin = Math.min(...snap.widgets.filter((w) => w.order === 'Background').map((w) => w.full[0]));
+  const right = Math.max(...widgets.map((w) => w.full[2]));
+  const dx = width - margin - right;
+  const move = (r) => [r[0] + dx, r[1], r[2] + dx, r[3]];
+  return widgets.map((w) => ({ ...w, rect: move(w.rect), full: move(w.full) }));
+}
+
+/** The centre of a widget's tappable part. */
+export const centre = (w) => [(w.rect[0] + w.rect[2]) / 2, (w.rect[1] + w.rect[3]) / 2];
+
+/** Taps a widget with a finger and lets the app draw. */
+export async function tapWidget(t, w) {
+  await t.page.touchscreen.tap(...centre(w));
+  await frame(t);
+}
+
+/** The right panel's file buttons by name (its first three rows: New Open / Save FOLD / CP Picture). */
+export async function fileButton(t, name) {
+  const names = [['New', 'Open'], ['Save', 'FOLD'], ['CP', 'Picture']];
+  const rows = await widgetRows(t, 'right');
+  const r = names.findIndex((row) => row.includes(name));
+  const w = rows[r]?.[names[r].indexOf(name)];
+  if (!w) throw new Error(`no "${name}" button in the right panel: ${JSON.stringify(rows)}`);
+  return w;
+}
+
+/**
+ * Saves by a file button: taps it, taps the file window's formats (`choose`, e.g. ['PNG']) and OK, and returns
+ * the download's name and bytes.
+ */
+export async function saveBy(t, name, choose = []) {
+  // The file window's rows run down from its close button, a few px apart; the message bar (its layer too)
+  // lies far below, at the bottom of the page.
+  const windowRows = async () => {
+    const rows = await widgetRows(t, 'Middle');
+    const end = rows.findIndex((row, i) => i > 0 && row[0].full[1] - rows[i - 1][0].full[3] > 40);
+    return end < 0 ? rows : rows.slice(0, end);
+  };
+  await tapWidget(t, await fileButton(t, name));
+  await frame(t);
+  for (const label of choose) {
+    // The CP window's rows: the close button, the name field, SVG PNG, OK Cancel.
+    const rows = await windowRows();
+    await tapWidget(t, rows.at(-2)[['SVG', 'PNG'].indexOf(label)]);
+  }
+  const rows = await windowRows();
+  const ok = rows.at(-1)?.[0];
+  if (!ok) throw new Error(`no file window after "${name}"`);
+  const download = t.page.waitForEvent('download', { timeout: 30000 });
+  await tapWidget(t, ok);
+  const d = await download.catch(async (e) => {
+    throw new Error(`no download after "${name}" ${choose}: the app says ${(await snapshot(t)).message}; ${e.message}`);
+  });
+  const file = await d.path();
+  return { name: d.suggestedFilename(), bytes: fs.readFileSync(file) };
+}
+
+/**
+ * Decodes a PNG in the page. Gives its size, the top-left pixel (the background), how many pixels differ from it
+ * by more than 40 in a channel, and their mean colour.
+ */
+export async function decodePng(t, bytes) {
+  return t.page.evaluate(async (b64) => {
+    const data = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+    const bitmap = await createImageBitmap(new Blob([data], { type: 'image/png' }));
+    const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
+    const ctx = canvas.getContext('2d');
+    ctx.drawImage(bitmap, 0, 0);
+    const px = ctx.getImageData(0, 0, bitmap.width, bitmap.height).data;
+    const corner = [px[0], px[1], px[2], px[3]];
+    let differing = 0;
+    const sum = [0, 0, 0];
+    for (let i = 0; i < px.length; i += 4) {
+      if (Math.max(...[0, 1, 2].map((c) => Math.abs(px[i + c] - corner[c]))) > 40) {
+        differing++;
+        for (let c = 0; c < 3; c++) sum[c] += px[i + c];
+      }
+    }
+    const mean = sum.map((v) => Math.round(v / Math.max(differing, 1)));
+    return { width: bitmap.width, height: bitmap.height, corner, differing, mean };
+  }, Buffer.from(bytes).toString('base64'));
+}
+
+/** Drops a file on the page, as a user drags one in. */
+export async function dropFile(t, name, text) {
+  await t.page.evaluate(([name, text]) => {
+    const dt = new DataTransfer();
+    dt.items.add(new File([text], name, { type: 'application/json' }));
+    document.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+  }, [name, text]);
+}

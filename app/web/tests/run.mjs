@@ -9,6 +9,7 @@ import assert from 'node:assert/strict';
 import { chromium } from 'playwright-core';
 import {
   FLAGS, SITE, startServer, openApp, waitReady, snapshot, toScreen, frame, touch, fingerDrag, penStroke, ops, lift,
+  widgetRows, fileButton, tapWidget, saveBy, decodePng, dropFile,
 } from './lib.mjs';
 
 const BACKENDS = (process.env.KAMIORI_WEB_BACKENDS || 'webgpu,webgl').split(',').filter(Boolean);
@@ -115,6 +116,118 @@ const tests = {
     return t;
   },
 
+  /**
+   * Two fingers on the table pinch: the camera zooms by the ratio of their spreads. Then they twist: the model
+   * turns on screen as far as the fingers turned, the same way. The document never changes.
+   */
+  async 'pinch zooms and a twist turns the view'(browser, backend) {
+    const t = await openApp(browser, backend);
+    const before = await snapshot(t);
+    const [[l, top], [r, bottom]] = before.camera.free_css;
+    const c = [(l + r) / 2, (top + bottom) / 2];
+    const half = (r - l) / 2 - 30;
+    const paper = [await toScreen(t, [0, 0.5]), await toScreen(t, [1, 0.5])];
+    assert.ok(c[0] - half < paper[0][0] && c[0] + half > paper[1][0], `both fingers land off the paper: ${paper}`);
+    // Pinch in to 0.6 of the spread, about the middle of the free canvas.
+    const at = (angle, spread) => [0, 1].map((i) => {
+      const s = i === 0 ? -1 : 1;
+      return [c[0] + s * spread * Math.cos(angle), c[1] - s * spread * Math.sin(angle)];
+    });
+    await twoFingers(t, (i) => at(0, half * (1 - 0.4 * i)));
+    const pinched = await snapshot(t);
+    near(pinched.camera.zoom / before.camera.zoom, 0.6, 0.02, 'zoom ratio after a pinch to 0.6 of the spread');
+    assert.deepEqual(pinched.script, before.script, 'a pinch leaves the document');
+    await shot(t, 'pinch');
+    // Twist by 30 degrees counter-clockwise on screen (y down: the fingers' line turns up on the right).
+    const screenAngle = async () => {
+      const [o, p] = [await toScreen(t, [0.5, 0.5]), await toScreen(t, [0.9, 0.5])];
+      return Math.atan2(-(p[1] - o[1]), p[0] - o[0]) * 180 / Math.PI;
+    };
+    const angle0 = await screenAngle();
+    const spread = half * 0.8;
+    await twoFingers(t, (i) => at((30 * Math.PI / 180) * i, spread));
+    const twisted = await snapshot(t);
+    near((await screenAngle()) - angle0, 30, 3, 'the model turned on screen with the fingers (degrees)');
+    near(twisted.camera.zoom / pinched.camera.zoom, 1, 0.02, 'a twist at a constant spread does not zoom');
+    assert.deepEqual(twisted.script, before.script, 'a twist leaves the document');
+    await shot(t, 'twist');
+    return t;
+  },
+
+  /**
+   * Save, FOLD, CP (SVG, and PNG by its format button) and Picture download their files, each checked byte by
+   * byte; the saved script, dropped on a fresh page, opens to the same document.
+   */
+  async 'downloads: script, FOLD, CP and the picture'(browser, backend) {
+    const t = await openApp(browser, backend, '&open=/fixtures/creased.json');
+    await fingerDrag(t, new Map(), 1, [0.5, 0.9], [0.5, 0.1], 14);
+    const snap = await snapshot(t);
+    assert.deepEqual(ops(snap).map((o) => o.op), ['crease', 'fold'], JSON.stringify(snap.script));
+
+    const script = await saveBy(t, 'Save');
+    assert.equal(script.name, 'kamiori.json');
+    const saved = JSON.parse(script.bytes.toString('utf8'));
+    assert.deepEqual(saved, snap.script, 'the downloaded script is the document');
+    assert.match((await snapshot(t)).message ?? '', /Saved kamiori\.json/);
+
+    const fold = await saveBy(t, 'FOLD');
+    assert.equal(fold.name, 'kamiori.fold');
+    const f = JSON.parse(fold.bytes.toString('utf8'));
+    assert.equal(f.file_creator, 'kamiori');
+    assert.deepEqual(f['kamiori:script'], snap.script, 'the FOLD file carries the script');
+    assert.ok(f.faces_vertices.length >= 2 && f.edges_assignment.includes('B'), `a creased sheet: ${fold.bytes}`);
+    assert.equal(f.file_frames.length, 1, 'one folded frame per step');
+
+    const svg = await saveBy(t, 'CP');
+    assert.equal(svg.name, 'kamiori-cp.svg');
+    const svgText = svg.bytes.toString('utf8');
+    assert.match(svgText, /^(<\?xml[^>]*>\s*)?<svg[\s>]/, 'an SVG document');
+    assert.ok((svgText.match(/<(line|path|polyline)\b/g) ?? []).length >= 2, `lines in the SVG: ${svgText.slice(0, 400)}`);
+
+    const cpPng = await saveBy(t, 'CP', ['PNG']);
+    assert.equal(cpPng.name, 'kamiori-cp.png');
+    assert.deepEqual([...cpPng.bytes.subarray(0, 8)], [137, 80, 78, 71, 13, 10, 26, 10], 'a PNG signature');
+    const cp = await decodePng(t, cpPng.bytes);
+    assert.ok(cp.width >= 256 && cp.width === cp.height, `a square CP picture: ${cp.width}x${cp.height}`);
+    assert.ok(cp.differing > cp.width * 2, `the CP has lines: ${JSON.stringify(cp)}`);
+
+    const picture = await saveBy(t, 'Picture');
+    assert.equal(picture.name, 'kamiori.png');
+    fs.writeFileSync(path.join(SHOTS, `${backend}-picture-download.png`), picture.bytes);
+    const pic = await decodePng(t, picture.bytes);
+    assert.deepEqual([pic.width, pic.height], [1024, 1024], 'the picture is the export size');
+    const share = pic.differing / (pic.width * pic.height);
+    assert.ok(share > 0.1 && share < 0.9, `the paper covers part of the picture: ${JSON.stringify(pic)}`);
+    await t.page.waitForFunction(() => /Saved a picture to kamiori\.png/.test(window.kamiori.snapshot().message));
+    await shot(t, 'downloads');
+
+    const fresh = await openApp(browser, backend, '&fresh');
+    await dropFile(fresh, 'kamiori.json', script.bytes.toString('utf8'));
+    await fresh.page.waitForFunction(() => window.kamiori.snapshot().script.steps.length === 1, null, { timeout: 10000 });
+    assert.deepEqual((await snapshot(fresh)).script, snap.script, 'the saved script reopens to the same document');
+    return t;
+  },
+
+  /** A phone in landscape: the panels fit beside a canvas, every button is a 44 px target, a finger folds. */
+  async 'phone in landscape: 44 px targets and a one-finger fold'(browser, backend) {
+    const device = { viewport: { width: 740, height: 360 }, deviceScaleFactor: 3, isMobile: true };
+    const t = await openApp(browser, backend, '&open=/fixtures/creased.json', device);
+    await checkLayout(t, device);
+    await foldWithAFinger(t, 'phone');
+    return t;
+  },
+
+  /** A 13-inch tablet in landscape: everything in view at once, 44 px targets, a finger folds. */
+  async 'tablet 13 inch: 44 px targets and a one-finger fold'(browser, backend) {
+    const device = { viewport: { width: 1376, height: 1032 }, deviceScaleFactor: 2, isMobile: true };
+    const t = await openApp(browser, backend, '&open=/fixtures/creased.json', device);
+    await checkLayout(t, device);
+    const rows = [...await widgetRows(t, 'left'), ...await widgetRows(t, 'right')];
+    for (const w of rows.flat()) assert.ok(w.full[3] <= device.viewport.height, `in view: ${JSON.stringify(w)}`);
+    await foldWithAFinger(t, 'tablet13');
+    return t;
+  },
+
   /** ?demo=URL plays a fold script to its end. */
   async 'demo plays a script'(browser, backend) {
     const t = await openApp(browser, backend, '&demo=/fixtures/fold-in-half.json');
@@ -151,6 +264,78 @@ const tests = {
     return t;
   },
 };
+
+/**
+ * Two fingers down at `at(0)` (two points, CSS px), moved through `at(i)` for i in (0, 1], then lifted; the
+ * first finger lands a frame before the second, as hands do.
+ */
+async function twoFingers(t, at, steps = 12) {
+  const [a, b] = at(0);
+  await touch(t, 'touchStart', new Map([[1, a]]));
+  await frame(t);
+  await touch(t, 'touchStart', new Map([[1, a], [2, b]]));
+  await frame(t);
+  for (let i = 1; i <= steps; i++) {
+    const [na, nb] = at(i / steps);
+    await touch(t, 'touchMove', new Map([[1, na], [2, nb]]));
+    await frame(t);
+  }
+  await touch(t, 'touchEnd', new Map());
+  await frame(t);
+}
+
+/** Smallest finger target, CSS px (the panels' 44 pt buttons at a zoom of 1). */
+const TARGET_CSS = 44;
+
+/**
+ * The page at `device`'s size: the canvas is drawn at the device's pixel ratio, the panels fit across the page
+ * and leave a canvas, every button is a 44 px target, and one out of view below the left panel scrolls into
+ * view by a finger's swipe on the panel.
+ */
+async function checkLayout(t, { viewport: { width, height }, deviceScaleFactor }) {
+  const snap = await snapshot(t);
+  assert.equal(snap.scale, deviceScaleFactor, 'the canvas has the device pixel ratio');
+  assert.deepEqual(snap.camera.viewport_px, [width * deviceScaleFactor, height * deviceScaleFactor]);
+  const [[freeLeft], [freeRight]] = snap.camera.free_css;
+  assert.ok(freeRight - freeLeft >= width * 0.4, `a canvas beside the panels: ${snap.camera.free_css}`);
+  const rows = [...await widgetRows(t, 'left'), ...await widgetRows(t, 'right')];
+  assert.ok(rows.flat().length >= 25, `the panels' buttons: ${rows.flat().length}`);
+  for (const w of rows.flat()) {
+    const [x0, y0, x1, y1] = w.full;
+    assert.ok(y1 - y0 >= TARGET_CSS - 0.5 && x1 - x0 >= TARGET_CSS - 0.5, `a finger target: ${JSON.stringify(w)}`);
+    assert.ok(x0 >= 0 && x1 <= width, `across the page: ${JSON.stringify(w)}`);
+  }
+  const left = await widgetRows(t, 'left');
+  const last = left.at(-1)[0];
+  if (last.full[3] > height) {
+    const x = (last.full[0] + last.full[2]) / 2;
+    for (let swipe = 0; swipe < 6 && (await widgetRows(t, 'left')).at(-1)[0].full[3] > height; swipe++) {
+      await touch(t, 'touchStart', new Map([[1, [x, height - 20]]]));
+      for (let i = 1; i <= 8; i++) {
+        await touch(t, 'touchMove', new Map([[1, [x, height - 20 - 30 * i]]]));
+        await frame(t);
+      }
+      await touch(t, 'touchEnd', new Map());
+      await frame(t);
+    }
+    await frame(t);
+    const after = (await widgetRows(t, 'left')).at(-1)[0];
+    assert.ok(after.full[3] <= height + 0.5, `the last button scrolled into view: ${JSON.stringify(after)}`);
+    assert.ok(after.rect[3] - after.rect[1] >= TARGET_CSS - 0.5, `and can be tapped whole: ${JSON.stringify(after)}`);
+    await shot(t, `layout-${width}x${height}-scrolled`);
+  }
+}
+
+/** The creased sheet folded in half by one finger on the canvas. */
+async function foldWithAFinger(t, name) {
+  await fingerDrag(t, new Map(), 1, [0.5, 0.9], [0.5, 0.1], 14);
+  const snap = await snapshot(t);
+  const fold = ops(snap).at(-1);
+  assert.equal(fold.op, 'fold', `the finger folded: ${JSON.stringify(snap.script)}`);
+  assert.ok(Math.abs(fold.angle) >= 150, `folded about flat: ${fold.angle}`);
+  await frame(t);
+  await shot(t, `${name}-fold`);
+}
 
 fs.mkdirSync(SHOTS, { recursive: true });
 const server = await startServer();

@@ -1,5 +1,8 @@
 //! Headless rendering: a device of its own (a GPU, or lavapipe on machines without one), a target texture and a
-//! read-back into an [`RgbaImage`].
+//! read-back into an [`RgbaImage`]: blocking ([`Offscreen::render`]), or asked for on later frames
+//! ([`PendingReadback`], for a page, which cannot wait for the GPU).
+
+use std::sync::{Arc, Mutex};
 
 use super::camera::Camera;
 use super::overlays::Overlays;
@@ -104,6 +107,33 @@ impl Offscreen {
         read_back(&self.device, target)
     }
 
+    /// Draws one picture as [`Offscreen::render`] does, without waiting for it: the image comes from
+    /// [`PendingReadback::poll`] with [`Offscreen::device`] once the GPU is done.
+    pub fn render_pending(
+        &mut self,
+        scene: &Scene,
+        overlays: &Overlays,
+        camera: &Camera,
+        size_px: [u32; 2],
+    ) -> Result<PendingReadback, RenderError> {
+        let max = self.device.limits().max_texture_dimension_2d;
+        if size_px.iter().any(|&s| s == 0 || s > max) {
+            return Err(RenderError::BadSize { width: size_px[0], height: size_px[1], max });
+        }
+        self.ensure_target(size_px);
+        let target = self.target.as_ref().ok_or_else(|| RenderError::Gpu("no target texture".into()))?;
+        let mut encoder =
+            self.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("kamiori offscreen") });
+        self.renderer.draw(&self.device, &self.queue, &mut encoder, &target.view, size_px, scene, overlays, camera);
+        self.queue.submit([encoder.finish()]);
+        Ok(PendingReadback::start(&self.device, &self.queue, &target.texture))
+    }
+
+    /// The device the pictures are drawn on (to poll a [`PendingReadback`] with).
+    pub fn device(&self) -> &wgpu::Device {
+        &self.device
+    }
+
     fn ensure_target(&mut self, size: [u32; 2]) {
         if self.target.as_ref().is_some_and(|t| t.size == size) {
             return;
@@ -154,6 +184,108 @@ fn extent(size: [u32; 2]) -> wgpu::Extent3d {
     wgpu::Extent3d { width: size[0], height: size[1], depth_or_array_layers: 1 }
 }
 
+/// A picture on its way back from the GPU, asked for on later frames instead of waited for: a page cannot block
+/// on the GPU (the browser maps buffers in its own time). [`PendingReadback::start`] copies a texture that has
+/// been drawn into a buffer of its own and asks for the mapping; [`PendingReadback::poll`] gives the image once
+/// the mapping has come.
+pub struct PendingReadback {
+    buffer: wgpu::Buffer,
+    size: [u32; 2],
+    padded_row: u32,
+    /// The texture's pixels are BGRA (a window surface's format) and are swapped into RGBA.
+    bgra: bool,
+    /// Set by the mapping's callback.
+    mapped: Arc<Mutex<Option<Result<(), wgpu::BufferAsyncError>>>>,
+    taken: bool,
+}
+
+impl PendingReadback {
+    /// Copies `texture` (8-bit RGBA or BGRA, with `COPY_SRC`; drawn by work already submitted) into a new
+    /// buffer and asks for it to be mapped.
+    pub fn start(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Texture) -> Self {
+        let size = [texture.width(), texture.height()];
+        let padded_row = (size[0] * BYTES_PER_PIXEL).next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
+        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("kamiori pending read-back"),
+            size: u64::from(padded_row) * u64::from(size[1]),
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        let mut encoder =
+            device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("kamiori read-back copy") });
+        encoder.copy_texture_to_buffer(
+            texture.as_image_copy(),
+            wgpu::TexelCopyBufferInfo {
+                buffer: &buffer,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(padded_row),
+                    rows_per_image: Some(size[1]),
+                },
+            },
+            extent(size),
+        );
+        queue.submit([encoder.finish()]);
+        let mapped = Arc::new(Mutex::new(None));
+        let done = mapped.clone();
+        buffer.slice(..).map_async(wgpu::MapMode::Read, move |result| {
+            if let Ok(mut slot) = done.lock() {
+                *slot = Some(result);
+            }
+        });
+        let bgra = matches!(texture.format(), wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb);
+        Self { buffer, size, padded_row, bgra, mapped, taken: false }
+    }
+
+    /// The picture's size in pixels.
+    pub fn size(&self) -> [u32; 2] {
+        self.size
+    }
+
+    /// Lets the device run its callbacks without waiting, then gives the image once it has been mapped (once:
+    /// later calls give an error); `None` while the GPU is still at it.
+    pub fn poll(&mut self, device: &wgpu::Device) -> Option<Result<RgbaImage, RenderError>> {
+        if self.taken {
+            return Some(Err(RenderError::Readback("the picture was already taken".into())));
+        }
+        if let Err(e) = device.poll(wgpu::PollType::Poll) {
+            return Some(Err(RenderError::Readback(e.to_string())));
+        }
+        let result = self.mapped.lock().ok().and_then(|mut slot| slot.take())?;
+        self.taken = true;
+        Some(
+            result
+                .map_err(|e| RenderError::Readback(e.to_string()))
+                .and_then(|()| self.copy_out().map_err(RenderError::Readback)),
+        )
+    }
+
+    fn copy_out(&self) -> Result<RgbaImage, String> {
+        let slice = self.buffer.slice(..);
+        let mut image = {
+            let mapped = slice.get_mapped_range().map_err(|e| e.to_string())?;
+            unpad(&mapped, self.size, self.padded_row)
+        };
+        self.buffer.unmap();
+        if self.bgra {
+            for p in image.pixels.chunks_exact_mut(4) {
+                p.swap(0, 2);
+            }
+        }
+        Ok(image)
+    }
+}
+
+/// The rows of a mapped read-back buffer without their padding.
+fn unpad(mapped: &[u8], [width, height]: [u32; 2], padded_row: u32) -> RgbaImage {
+    let row = (width * BYTES_PER_PIXEL) as usize;
+    let mut pixels = Vec::with_capacity(row * height as usize);
+    for chunk in mapped.chunks(padded_row as usize).take(height as usize) {
+        pixels.extend_from_slice(&chunk[..row]);
+    }
+    RgbaImage { width, height, pixels }
+}
+
 /// Maps the read-back buffer, waits for the GPU, and copies the rows out without their padding.
 fn read_back(device: &wgpu::Device, target: &Target) -> Result<RgbaImage, RenderError> {
     let (sender, receiver) = std::sync::mpsc::channel();
@@ -167,15 +299,49 @@ fn read_back(device: &wgpu::Device, target: &Target) -> Result<RgbaImage, Render
         .recv()
         .map_err(|e| RenderError::Readback(e.to_string()))?
         .map_err(|e| RenderError::Readback(e.to_string()))?;
-    let [width, height] = target.size;
-    let row = (width * BYTES_PER_PIXEL) as usize;
-    let mut pixels = Vec::with_capacity(row * height as usize);
-    {
+    let image = {
         let mapped = slice.get_mapped_range().map_err(|e| RenderError::Readback(e.to_string()))?;
-        for chunk in mapped.chunks(target.padded_row as usize).take(height as usize) {
-            pixels.extend_from_slice(&chunk[..row]);
-        }
-    }
+        unpad(&mapped, target.size, target.padded_row)
+    };
     target.readback.unmap();
-    Ok(RgbaImage { width, height, pixels })
+    Ok(image)
+}
+
+#[cfg(test)]
+mod tests {
+    use kamiori_core::{Document, Script};
+
+    use super::*;
+
+    /// A sheet folded in half, drawn at 300x200 (rows of 1200 bytes padded to 1280): the picture that comes back
+    /// by polling is the blocking one's, pixel for pixel.
+    #[test]
+    fn a_pending_read_back_gives_the_blocking_picture() {
+        let script = Script::parse(
+            r#"{ "format": "kamiori-script", "version": 1, "paper": {}, "steps": [ { "title": "half", "ops": [
+                { "op": "crease", "from": [0.0, 0.5], "to": [1.0, 0.5] },
+                { "op": "fold", "at": [0.5, 0.9], "angle": 120 } ] } ] }"#,
+        )
+        .expect("a valid script");
+        let doc = Document::from_script(&script).expect("the script replays");
+        let scene = Scene::from_model(doc.model(), doc.paper(), doc.thickness());
+        let camera = Camera::iso(scene.sheet_min, scene.sheet_max);
+        let size = [300, 200];
+        let mut offscreen = Offscreen::new().expect("the render tests need a graphics adapter");
+        let blocking = offscreen.render(&scene, &Overlays::default(), &camera, size).expect("drawn");
+        let mut pending = offscreen.render_pending(&scene, &Overlays::default(), &camera, size).expect("started");
+        assert_eq!(pending.size(), size);
+        // Polled as a page would, on frame after frame (a bound instead of a clock: a hang fails the test).
+        let polled = (0..1_000_000)
+            .find_map(|_| {
+                std::thread::yield_now();
+                pending.poll(offscreen.device())
+            })
+            .expect("the picture came back")
+            .expect("read back");
+        assert_eq!(polled, blocking);
+        let background = blocking.pixel(0, 0).expect("a corner");
+        assert!(blocking.pixels.chunks_exact(4).any(|p| p != background), "the paper is in the picture");
+        assert!(matches!(pending.poll(offscreen.device()), Some(Err(RenderError::Readback(_)))), "taken once");
+    }
 }
