@@ -156,6 +156,9 @@ fn file_window(ctx: &egui::Context, st: &mut UiState, out: &mut Vec<UiCommand>) 
             egui::TextEdit::singleline(&mut st.path_text).desired_width(360.0).min_size(Vec2::new(360.0, TARGET_PT)),
         );
         let enter = edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+        if action == FileAction::ExportCp {
+            cp_format_buttons(ui, &mut st.path_text);
+        }
         ui.horizontal(|ui| {
             if ui.add(Button::new(RichText::new("OK").size(16.0)).min_size(Vec2::new(100.0, TARGET_PT))).clicked()
                 || enter
@@ -172,6 +175,20 @@ fn file_window(ctx: &egui::Context, st: &mut UiState, out: &mut Vec<UiCommand>) 
         st.file = None;
         st.path_text.clear();
     }
+}
+
+/// SVG or PNG by a tap (a tablet in the browser has no keyboard to type the extension with).
+fn cp_format_buttons(ui: &mut egui::Ui, path_text: &mut String) {
+    ui.horizontal(|ui| {
+        for ext in ["svg", "png"] {
+            let path = Path::new(path_text.trim());
+            let chosen = path.extension().is_some_and(|e| e.eq_ignore_ascii_case(ext));
+            let button = Button::selectable(chosen, RichText::new(ext.to_uppercase()).size(16.0));
+            if ui.add(button.min_size(Vec2::new(100.0, TARGET_PT))).clicked() {
+                *path_text = path.with_extension(ext).display().to_string();
+            }
+        }
+    });
 }
 
 fn new_sheet_window(ctx: &egui::Context, st: &mut UiState, out: &mut Vec<UiCommand>) {
