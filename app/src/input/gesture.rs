@@ -86,6 +86,8 @@ struct Primary {
     id: PointerId,
     kind: PointerKind,
     start_px: DVec2,
+    /// Where the contact is now (a second finger's camera move starts from here).
+    last_px: DVec2,
     start_s: f64,
     moved: bool,
     started_on_paper: bool,
@@ -164,6 +166,7 @@ impl GestureRecognizer {
             id: e.id,
             kind: e.kind,
             start_px: e.pos_px,
+            last_px: e.pos_px,
             start_s: e.time_s,
             moved: false,
             started_on_paper: on_paper(e.pos_px),
@@ -196,8 +199,9 @@ impl GestureRecognizer {
                 pressure: e.pressure,
                 time_s: e.time_s,
             });
-            // The first finger's position is its start: the camera moves from here on.
-            let state = State::TwoFinger { a: (p.id, p.start_px), b: (e.id, e.pos_px) };
+            // The camera moves from where both fingers are now: the first may have slid on the table before
+            // the second landed (from its start, the first move would jump by that slide).
+            let state = State::TwoFinger { a: (p.id, p.last_px), b: (e.id, e.pos_px) };
             return (state, vec![cancel, Gesture::Camera(CameraGesture::Begin)]);
         }
         self.ignored.insert(e.id);
@@ -258,6 +262,7 @@ fn primary_event(mut p: Primary, e: &PointerEvent) -> (State, Vec<Gesture>) {
         Phase::Down => (State::Tool(p), Vec::new()),
         Phase::Move => {
             p.moved |= (e.pos_px - p.start_px).length() > TAP_SLOP_PX;
+            p.last_px = e.pos_px;
             (State::Tool(p), vec![tool(p, ToolPhase::Move, e)])
         }
         Phase::Up => {
@@ -361,6 +366,32 @@ mod tests {
         assert!(g.handle(&finger(2, Phase::Move, 900.0, 100.0, 0.3), &paper).is_empty(), "the rest is ignored");
         g.handle(&finger(2, Phase::Up, 900.0, 100.0, 0.4), &paper);
         assert!(g.is_idle());
+    }
+
+    #[test]
+    fn a_pinch_after_the_first_finger_slid_on_the_table_starts_where_the_fingers_are() {
+        let mut g = GestureRecognizer::default();
+        g.handle(&finger(1, Phase::Down, 600.0, 100.0, 0.0), &paper);
+        g.handle(&finger(1, Phase::Move, 640.0, 100.0, 0.05), &paper);
+        let out = g.handle(&finger(2, Phase::Down, 840.0, 100.0, 0.1), &paper);
+        assert_eq!(out[1], Gesture::Camera(CameraGesture::Begin));
+        // The second finger moves out: the spread goes from 200 to 300 px, and nothing pans sideways but that.
+        let out = g.handle(&finger(2, Phase::Move, 940.0, 100.0, 0.15), &paper);
+        let [Gesture::Camera(CameraGesture::Move(mv))] = out.as_slice() else { panic!("{out:?}") };
+        assert!((mv.zoom - 1.5).abs() < 1e-12, "spread 200 -> 300 px: {mv:?}");
+        assert!((mv.pan_px - DVec2::new(50.0, 0.0)).length() < 1e-12, "{mv:?}");
+    }
+
+    #[test]
+    fn a_twist_at_a_constant_spread_turns_without_zooming() {
+        let mut g = GestureRecognizer::default();
+        g.handle(&finger(1, Phase::Down, 600.0, 100.0, 0.0), &paper);
+        g.handle(&finger(2, Phase::Down, 800.0, 100.0, 0.05), &paper);
+        // The second finger swings a quarter turn about the first: counter-clockwise on screen (y down).
+        let out = g.handle(&finger(2, Phase::Move, 600.0, -100.0, 0.1), &paper);
+        let [Gesture::Camera(CameraGesture::Move(mv))] = out.as_slice() else { panic!("{out:?}") };
+        assert!((mv.zoom - 1.0).abs() < 1e-12, "{mv:?}");
+        assert!((mv.twist_rad - std::f64::consts::FRAC_PI_2).abs() < 1e-12, "{mv:?}");
     }
 
     #[test]

@@ -125,7 +125,7 @@ const tests = {
     const before = await snapshot(t);
     const [[l, top], [r, bottom]] = before.camera.free_css;
     const c = [(l + r) / 2, (top + bottom) / 2];
-    const half = (r - l) / 2 - 30;
+    const half = (r - l) / 2 - 50;
     const paper = [await toScreen(t, [0, 0.5]), await toScreen(t, [1, 0.5])];
     assert.ok(c[0] - half < paper[0][0] && c[0] + half > paper[1][0], `both fingers land off the paper: ${paper}`);
     // Pinch in to 0.6 of the spread, about the middle of the free canvas.
@@ -266,13 +266,17 @@ const tests = {
 };
 
 /**
- * Two fingers down at `at(0)` (two points, CSS px), moved through `at(i)` for i in (0, 1], then lifted; the
- * first finger lands a frame before the second, as hands do.
+ * Two fingers down at `at(0)` (two points, CSS px), moved through `at(i)` for i in (0, 1], then lifted. As hands
+ * do, the first finger lands first, 40 px left of its place, and slides there before the second lands.
  */
 async function twoFingers(t, at, steps = 12) {
   const [a, b] = at(0);
-  await touch(t, 'touchStart', new Map([[1, a]]));
+  await touch(t, 'touchStart', new Map([[1, [a[0] - 40, a[1]]]]));
   await frame(t);
+  for (const dx of [-25, -10, 0]) {
+    await touch(t, 'touchMove', new Map([[1, [a[0] + dx, a[1]]]]));
+    await frame(t);
+  }
   await touch(t, 'touchStart', new Map([[1, a], [2, b]]));
   await frame(t);
   for (let i = 1; i <= steps; i++) {
