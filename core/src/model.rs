@@ -4,7 +4,7 @@ use std::collections::BTreeSet;
 
 use glam::{DVec2, DVec3};
 
-use crate::contact::check_sweep;
+use crate::contact::{Contact, check_sweep};
 use crate::crease::cut;
 use crate::error::{FoldError, OpError};
 use crate::fold::{FoldPlan, Rotation, flips, landing, plan_fold, rotate};
@@ -14,7 +14,7 @@ use crate::layers::{Stacking, restack, stacking};
 use crate::mesh::Mesh;
 use crate::op::{Op, TurnAxis};
 use crate::pick::pick_top;
-use crate::solver::{DragTarget, SolverMode, SolverParams, settle};
+use crate::solver::{DragTarget, SolverMode, SolverParams, settle, settle_in};
 use crate::tolerance::{PIN_PICK_RADIUS, WELD_EPS};
 
 /// A finger holding the paper: the material point under it and the face around it keep their place.
@@ -167,13 +167,27 @@ impl Model {
             fixed[v] = true;
         }
         let increments = (angle_rad.abs().to_degrees() / FURUTA_INCREMENT_DEG).ceil().max(1.0) as usize;
+        // One contact state for the whole turn: the sides it reads as the fold begins hold through it (a follower
+        // lying on the touched face stays on its side however the springs bend it on the way).
+        let mut contact = None;
         for k in 1..=increments {
             let rotation = Rotation::about(plan.axis_dir, angle_rad * k as f64 / increments as f64);
+            let before = self.mesh.world_positions();
+            let mut after = before.clone();
             for (&v, &p) in touched.iter().zip(&start) {
-                let id = crate::ids::VertexId::from_index(v);
-                self.mesh.set_world(id, plan.axis_origin + rotation.apply(p - plan.axis_origin));
+                after[v] = plan.axis_origin + rotation.apply(p - plan.axis_origin);
             }
-            settle(&mut self.mesh, &mut self.velocities, cx.mode, cx.params, &fixed, None, FURUTA_STEPS_PER_INCREMENT)?;
+            if contact.is_none() {
+                contact = cx.params.contact_thickness.and_then(|t| Contact::new(&self.mesh, t));
+            }
+            // The driven turn is a step of the spring motion too: paper it comes onto (a follower lagging on the
+            // touched face) gives way, as in the solver's own steps, instead of being passed through.
+            if let Some(c) = contact.as_mut() {
+                c.project(&mut after, &before, &fixed);
+            }
+            self.mesh.set_world_positions(&after);
+            let steps = FURUTA_STEPS_PER_INCREMENT;
+            settle_in(&mut self.mesh, &mut self.velocities, cx.mode, cx.params, &fixed, None, steps, &mut contact)?;
         }
         // The hand lets go of a paper at rest: springs only carry internal forces after that, so the sheet
         // cannot drift away with momentum the driven face gave it (relative damping never stops a drift).

@@ -356,3 +356,32 @@ mod random {
         }
     }
 }
+
+#[test]
+fn a_furuta_fold_keeps_a_flap_lying_on_the_touched_face_on_its_side() {
+    // In the 2006 mode only the touched face is turned; the rest follows by springs. A strip folded onto the
+    // touched face lags behind it: without contact during the spring motion (the driven turns included) the turning
+    // face passes up through it and it ends on the far side, 0.11 off. With it, it stays on the face's upper side,
+    // lying on it as in the default mode.
+    let mut doc = Document::new(kamiori_core::PaperSpec::default()).expect("square");
+    doc.set_solver(kamiori_core::SolverMode::Furuta2006);
+    let strip = Op::Fold {
+        at: [0.5, 0.9],
+        angle: 180.0,
+        axis: Some([[0.0, 0.8], [1.0, 0.8]]),
+        layers: Layers::Top,
+        unfold: false,
+    };
+    for op in [crease([-0.1, 0.5], [1.1, 0.5]), crease([-0.1, 0.8], [1.1, 0.8]), strip] {
+        doc.apply(op).expect("setup");
+    }
+    let axis = Some([[0.0, 0.5], [1.0, 0.5]]);
+    doc.apply(Op::Fold { at: [0.5, 0.55], angle: 90.0, axis, layers: Layers::Top, unfold: false }).expect("fold");
+    let mesh = &doc.model().mesh;
+    let touched = face_at(&doc, [0.5, 0.65]);
+    let (n, corner) = (mesh.face_normal(touched), mesh.vertex(mesh.face(touched).vertices[0]).world);
+    for (_, v) in mesh.vertices().filter(|(_, v)| v.sheet.y > 1.0 - 1e-9) {
+        // The strip lay on the touched face's front (+z, its normal) and turned with it.
+        assert!(n.dot(v.world - corner) > -1e-6, "the strip's free corner went through the touched face: {}", v.world);
+    }
+}

@@ -13,7 +13,7 @@
 //!
 //! ## Who moves
 //! The edge that moved (an end moved) is pushed along `±n`, the other left alone; when both moved each goes half
-//! way. An edge's share goes to its free ends weighted by where along it the two come closest (as position-based
+//! way; when the one that moved is held (a face a fold drives), the other gives way. An edge's share goes to its free ends weighted by where along it the two come closest (as position-based
 //! dynamics distributes a point constraint), so a held end stays and the other swings.
 
 use glam::DVec3;
@@ -119,11 +119,15 @@ impl Contact {
         if !(mt..=1.0 - mt).contains(&t) || !(mr..=1.0 - mr).contains(&r) {
             return 0;
         }
-        let moved = |x: [usize; 2]| x.iter().any(|&v| positions[v] != start[v]) && x.iter().any(|&v| !fixed[v]);
+        let free = |x: [usize; 2]| x.iter().any(|&v| !fixed[v]);
+        let moved = |x: [usize; 2]| free(x) && x.iter().any(|&v| positions[v] != start[v]);
         let (e_share, g_share) = match (moved(e), moved(g)) {
             (true, true) => (0.5, 0.5),
             (true, false) => (1.0, 0.0),
             (false, true) => (0.0, 1.0),
+            // What moved is held (a face a fold drives): the other gives way.
+            (false, false) if free(e) => (1.0, 0.0),
+            (false, false) if free(g) => (0.0, 1.0),
             (false, false) => return 0,
         };
         let push = n * (side * depth);

@@ -269,13 +269,14 @@ impl Contact {
         {
             return 0;
         }
-        if !fixed[v] && p != p0 {
+        // The vertex stayed (or is held): the face came onto it and goes back, unless it is held too (a face driven
+        // by a fold), and then the vertex gives way.
+        let corners: Vec<usize> = self.face(f).iter().map(|&c| c as usize).filter(|&c| !fixed[c]).collect();
+        if !fixed[v] && (p != p0 || corners.is_empty()) {
             positions[v] += n * (side * depth);
             self.moved_vertex(v, positions);
             return 1;
         }
-        // The vertex stayed (or is held): the face came onto it and goes back.
-        let corners: Vec<usize> = self.face(f).iter().map(|&c| c as usize).filter(|&c| !fixed[c]).collect();
         for &c in &corners {
             positions[c] -= n * (side * depth);
             self.moved_vertex(c, positions);

@@ -137,6 +137,24 @@ pub fn settle(
     drag: Option<DragTarget>,
     max_steps: usize,
 ) -> Result<SettleReport, SolverError> {
+    // Contact runs after each step of either solver; a mesh with nothing near anything else has none (no cost).
+    let mut contact = params.contact_thickness.and_then(|t| Contact::new(mesh, t));
+    settle_in(mesh, velocities, mode, params, fixed, drag, max_steps, &mut contact)
+}
+
+/// [`settle`] with a contact state the caller keeps between settles of one motion (the sides it read when the motion
+/// began hold through it: the `furuta2006` fold settles after every increment of its driven face).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn settle_in(
+    mesh: &mut Mesh,
+    velocities: &mut Vec<DVec3>,
+    mode: SolverMode,
+    params: &SolverParams,
+    fixed: &[bool],
+    drag: Option<DragTarget>,
+    max_steps: usize,
+    contact: &mut Option<Contact>,
+) -> Result<SettleReport, SolverError> {
     let mut positions = mesh.world_positions();
     let mut vel = velocities.clone();
     vel.resize(positions.len(), DVec3::ZERO);
@@ -147,8 +165,6 @@ pub fn settle(
     };
     let mut report = SettleReport { steps: 0, settled: false, last: StepStats::default() };
     let mut window_start = positions.clone();
-    // Contact runs after each step of either solver; a mesh with nothing near anything else has none (no cost).
-    let mut contact = params.contact_thickness.and_then(|t| Contact::new(mesh, t));
     let mut step_start = Vec::new();
     while report.steps < max_steps {
         if contact.is_some() {
