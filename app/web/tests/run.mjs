@@ -228,6 +228,33 @@ const tests = {
     return t;
   },
 
+  /**
+   * An ORIPA crease pattern (.cp, MIT corpus) dropped on the page opens as a flat sheet carrying its creases:
+   * per assignment, the document's creases are as long in all as the file's lines (scaled to the sheet).
+   */
+  async 'files: an ORIPA crease pattern opens with its creases'(browser, backend) {
+    const t = await openApp(browser, backend, '&fresh');
+    const text = fs.readFileSync(new URL('../../../tests/fixtures/corpus-mit/oe-birdbase.cp', import.meta.url), 'utf8');
+    await dropFile(t, 'oe-birdbase.cp', text);
+    await t.page.waitForFunction(() => /Opened oe-birdbase\.cp/.test(window.kamiori.snapshot().message ?? ''),
+      null, { timeout: 10000 });
+    const snap = await snapshot(t);
+    const creases = snap.script.paper.creases ?? [];
+    const lines = text.trim().split('\n').map((l) => l.trim().split(/\s+/).map(Number));
+    const xs = lines.flatMap(([, x0, , x1]) => [x0, x1]);
+    const side = Math.max(...xs) - Math.min(...xs);
+    const length = ([x0, y0], [x1, y1]) => Math.hypot(x1 - x0, y1 - y0);
+    for (const [type, assignment] of [[2, 'M'], [3, 'V']]) {
+      const inFile = lines.filter((l) => l[0] === type).reduce((sum, l) => sum + length(l.slice(1, 3), l.slice(3, 5)), 0);
+      const inDoc = creases.filter((c) => c.assignment === assignment).reduce((sum, c) => sum + length(c.from, c.to), 0);
+      near(inDoc, inFile / side, 1e-6, `total length of the ${assignment} creases`);
+    }
+    assert.equal(ops(snap).length, 0, 'opened, nothing done yet');
+    await frame(t);
+    await shot(t, 'cp-import');
+    return t;
+  },
+
   /** ?demo=URL plays a fold script to its end. */
   async 'demo plays a script'(browser, backend) {
     const t = await openApp(browser, backend, '&demo=/fixtures/fold-in-half.json');
