@@ -21,7 +21,7 @@ const OFFSET_GRID: f64 = 1.0;
 #[derive(Clone, Copy, Debug, Default)]
 pub(super) struct GroupPlane {
     plane: Plane,
-    /// The largest difference between a member's oriented normal and this one's.
+    /// The largest difference between a member's oriented normal and this one's (`|·|₁`, which bounds the length).
     normal_slack: f64,
     /// The largest difference between a member's oriented offset and this one's (sheet units).
     offset_slack: f64,
@@ -124,7 +124,8 @@ impl PlaneGroups {
             let (g, s) = (self.of[f] as usize, self.sign[f]);
             self.moved[g] |= moved[f];
             for (group, plane) in [(&mut self.start[g], start[f]), (&mut self.now[g], now[f])] {
-                group.normal_slack = group.normal_slack.max((plane.normal * s - group.plane.normal).length());
+                group.normal_slack =
+                    group.normal_slack.max((plane.normal * s - group.plane.normal).abs().element_sum());
                 group.offset_slack = group.offset_slack.max((plane.offset * s - group.plane.offset).abs());
             }
         }
@@ -134,7 +135,7 @@ impl PlaneGroups {
     pub(super) fn widen(&mut self, f: usize, now: Plane) {
         let (g, s) = (self.of[f] as usize, self.sign[f]);
         let group = &mut self.now[g];
-        group.normal_slack = group.normal_slack.max((now.normal * s - group.plane.normal).length());
+        group.normal_slack = group.normal_slack.max((now.normal * s - group.plane.normal).abs().element_sum());
         group.offset_slack = group.offset_slack.max((now.offset * s - group.plane.offset).abs());
         self.moved[g] = true;
         self.widened[g] += 1;

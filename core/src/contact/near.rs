@@ -44,6 +44,9 @@ pub(super) struct NearPairs {
     skin: f64,
     /// The faces found for one item, before they are grouped.
     found: Vec<u32>,
+    /// Per face: the item (plus one) it was last marked as its own for; and one item's own faces.
+    own_mark: Vec<u32>,
+    own: Vec<u32>,
 }
 
 impl NearPairs {
@@ -64,9 +67,9 @@ impl NearPairs {
                 .all(|((&p, &p0), &b)| (p - b).abs().max_element() <= reach && (p0 - b).abs().max_element() <= reach)
     }
 
-    /// Rebuilds at `positions`: for every item, the faces whose `boxes` (grown by half the skin) meet its path over
-    /// the step (`paths`, one per item, grown alike) and that `skip` does not rule out (its own faces), grouped by
-    /// `group_of`. The path, not only where it is: the step that rebuilds must find
+    /// Rebuilds at `positions`: for every item, the faces whose boxes (grown by half the skin; as `bvh` clusters
+    /// them) meet its path over the step (`paths`, one per item, grown alike) and that `skip` does not rule out (its
+    /// own faces: `own` lists them), grouped by `group_of`. The path, not only where it is: the step that rebuilds must find
     /// the faces a long move went through. An edge's path holds its ends' paths, so while its ends stay within half
     /// the skin of `positions` its path stays within its grown box: [`NearPairs::covers`] holds for edges too.
     pub(super) fn rebuild(
@@ -74,23 +77,32 @@ impl NearPairs {
         positions: &[DVec3],
         paths: impl Iterator<Item = Aabb>,
         bvh: &Bvh,
-        boxes: &[Aabb],
         group_of: &[u32],
-        skip: impl Fn(usize, usize) -> bool,
+        own: impl Fn(usize, &mut Vec<u32>),
     ) {
         let grow = DVec3::splat(self.skin);
         self.built_at.clear();
         self.built_at.extend_from_slice(positions);
         self.item_start.clear();
         self.segments.clear();
+        self.own_mark.clear(); // marks from an earlier build would match this build's items
         self.faces.clear();
         let mut found = std::mem::take(&mut self.found);
         for (item, path) in paths.enumerate() {
             self.item_start.push(self.segments.len() as u32);
             let query = Aabb { min: path.min - grow, max: path.max + grow };
             found.clear();
+            // A cluster's faces lie over one another: its box stands for theirs (a few more pairs, far fewer tests).
+            let mut own_faces = std::mem::take(&mut self.own);
+            own_faces.clear();
+            own(item, &mut own_faces);
+            let mark = item as u32 + 1;
+            self.own_mark.resize(group_of.len(), 0);
+            own_faces.iter().for_each(|&f| self.own_mark[f as usize] = mark);
+            self.own = own_faces;
+            let own_mark = &self.own_mark;
             bvh.query(&query, |f| {
-                if boxes[f].meets(&query) && !skip(item, f) {
+                if own_mark[f] != mark {
                     found.push(f as u32);
                 }
             });

@@ -108,6 +108,11 @@ impl Contact {
         &self.face_verts[self.face_start[f] as usize..self.face_start[f + 1] as usize]
     }
 
+    /// The faces vertex `v` is a corner of.
+    fn faces_of(&self, v: usize) -> &[u32] {
+        &self.vertex_faces[self.vertex_faces_start[v] as usize..self.vertex_faces_start[v + 1] as usize]
+    }
+
     pub(super) fn is_corner(&self, v: usize, f: usize) -> bool {
         self.face(f).contains(&(v as u32))
     }
@@ -220,13 +225,14 @@ impl Contact {
         self.groups.refit(&self.start_planes, &self.planes, &self.face_moved);
         let (mut near, mut edge_near) = (std::mem::take(&mut self.near), std::mem::take(&mut self.edge_near));
         let paths = positions.iter().zip(start).map(|(&p, &p0)| Aabb { min: p.min(p0), max: p.max(p0) });
-        near.rebuild(positions, paths, &self.bvh, &self.boxes, &self.groups.of, |v, f| self.is_corner(v, f));
+        near.rebuild(positions, paths, &self.bvh, &self.groups.of, |v, own| own.extend(self.faces_of(v)));
         let edge_paths = self
             .edges
             .iter()
             .map(|e| Aabb::around(e.iter().flat_map(|&v| [positions[v as usize], start[v as usize]]), 0.0));
-        let own = |k: usize, f: usize| self.edges[k].iter().any(|&v| self.is_corner(v as usize, f));
-        edge_near.rebuild(positions, edge_paths, &self.bvh, &self.boxes, &self.groups.of, own);
+        let own =
+            |k: usize, own: &mut Vec<u32>| self.edges[k].iter().for_each(|&v| own.extend(self.faces_of(v as usize)));
+        edge_near.rebuild(positions, edge_paths, &self.bvh, &self.groups.of, own);
         (self.near, self.edge_near) = (near, edge_near);
     }
 
