@@ -185,7 +185,7 @@ struct Widget {
     /// The whole widget, CSS px (beyond `rect_css` where a scroll area hides part of it).
     full_css: [f32; 4],
     enabled: bool,
-    /// The layer's order: "Background" for the panels, "Middle" for windows, "Foreground" for the message bar.
+    /// The layer's order: `Background` for the panels, `Middle` for windows and the message bar.
     order: egui::Order,
 }
 
