@@ -385,3 +385,24 @@ fn a_furuta_fold_keeps_a_flap_lying_on_the_touched_face_on_its_side() {
         assert!(n.dot(v.world - corner) > -1e-6, "the strip's free corner went through the touched face: {}", v.world);
     }
 }
+
+#[test]
+fn half_the_sheet_dragged_down_onto_a_standing_strip_stops_on_it() {
+    // The bottom strip stands up 0.1 tall at y = 0.1; the middle is pinned and the top half pulled over and down
+    // toward the table. Nothing lies near anything else when the drag begins: contact must start once the paper
+    // comes near, or the top half ends with the strip poking through it.
+    let mut doc =
+        square_with(&[crease([-0.1, 0.5], [1.1, 0.5]), crease([-0.1, 0.1], [1.1, 0.1]), fold([0.5, 0.05], 90.0)]);
+    doc.apply(Op::Pin { at: [0.46, 0.16] }).expect("pin");
+    let report = doc.apply(Op::Drag { at: [0.9, 0.85], to: [0.45, 0.4, 0.02] }).expect("drag");
+    assert!(report.drag_shortfall.expect("shortfall") > 0.1, "the strip holds the top half up");
+    let mesh = &doc.model().mesh;
+    let (top, strip) = (face_at(&doc, [0.5, 0.75]), face_at(&doc, [0.5, 0.05]));
+    let eps = 1e-7 * mesh.size();
+    assert!(!kamiori_core::contact::crosses(&mesh.face_world(top), &mesh.face_world(strip), eps), "through the strip");
+    let (n, hinge) = (mesh.face_normal(top), world_at(&doc, [0.0, 0.5]));
+    for corner in [[0.0, 0.0], [1.0, 0.0]] {
+        // The strip's top corners stay on the side of the top half they began on: its front, which now faces down.
+        assert!(n.dot(world_at(&doc, corner) - hinge) >= -1e-9, "the strip's corner {corner:?} came through");
+    }
+}

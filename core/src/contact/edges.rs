@@ -13,8 +13,9 @@
 //!
 //! ## Who moves
 //! The edge that moved (an end moved) is pushed along `±n`, the other left alone; when both moved each goes half
-//! way; when the one that moved is held (a face a fold drives), the other gives way. An edge's share goes to its free ends weighted by where along it the two come closest (as position-based
-//! dynamics distributes a point constraint), so a held end stays and the other swings.
+//! way; when the one that moved is held (a face a fold drives), the other gives way. An edge's share goes to its free
+//! ends weighted by where along it the two come closest (as position-based dynamics distributes a point
+//! constraint), so a held end stays and the other swings (at most twice as far as the point must go).
 
 use glam::DVec3;
 

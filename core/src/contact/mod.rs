@@ -17,5 +17,5 @@ mod sides;
 mod sweep;
 
 pub use bvh::{Aabb, Bvh};
-pub use project::{CONTACT_SKIN, Contact};
+pub use project::{CONTACT_IDLE_REACH, CONTACT_SKIN, Contact};
 pub use sweep::{check_sweep, crosses};

@@ -55,6 +55,11 @@ impl NearPairs {
         Self { skin, ..Self::default() }
     }
 
+    /// The skin (sheet units).
+    pub(super) fn skin(&self) -> f64 {
+        self.skin
+    }
+
     /// Whether every vertex, now and at the start of the step, lies within half the skin of where the list was
     /// built (so the list holds every pair a pass must test).
     pub(super) fn covers(&self, positions: &[DVec3], start: &[DVec3]) -> bool {
@@ -68,10 +73,10 @@ impl NearPairs {
     }
 
     /// Rebuilds at `positions`: for every item, the faces whose boxes (grown by half the skin; as `bvh` clusters
-    /// them) meet its path over the step (`paths`, one per item, grown alike) and that `skip` does not rule out (its
-    /// own faces: `own` lists them), grouped by `group_of`. The path, not only where it is: the step that rebuilds must find
-    /// the faces a long move went through. An edge's path holds its ends' paths, so while its ends stay within half
-    /// the skin of `positions` its path stays within its grown box: [`NearPairs::covers`] holds for edges too.
+    /// them) meet its path over the step (`paths`, one per item, grown alike), less its own faces (`own` lists them),
+    /// grouped by `group_of`. The path, not only where it is: the step that rebuilds must find the faces a long move
+    /// went through. An edge's path holds its ends' paths, so while its ends stay within half the skin of
+    /// `positions` its path stays within its grown box: [`NearPairs::covers`] holds for edges too.
     pub(super) fn rebuild(
         &mut self,
         positions: &[DVec3],

@@ -6,13 +6,14 @@
 //! Sides are read *relative*: a vertex's distance at the start of the step is taken against the face as it lay at
 //! the start of the step, so a face that moves onto a vertex that stays still is caught as surely as a vertex that
 //! moves into a face. The side that moved is the one put back: a vertex that moved (and is free) is pushed along the
-//! face's normal; a vertex that stayed (or is held by a pin) pushes the face's free corners back instead.
+//! face's normal; a vertex that stayed (or is held by a pin) pushes the face's free corners back instead, and when
+//! those are held too (the face a fold drives) the vertex gives way after all.
 //!
 //! ## What a step costs
-//! A step refits the face boxes and planes (at the start of the step too, for the faces that moved), then tests each
-//! vertex against the faces listed near it ([`super::near`]: built with the BVH, rebuilt only once something has
-//! moved more than half [`CONTACT_SKIN`]). Three things keep that cheap without testing less than every pair whose
-//! boxes meet:
+//! A step refits the boxes and planes of the faces that moved (those at the start of the step are the last pass's
+//! when the step starts where it left off, as in a settle), then tests each vertex and edge against the faces listed
+//! near it ([`super::near`]: built with the BVH, rebuilt only once something has moved more than half
+//! [`CONTACT_SKIN`]). Three things keep that cheap without testing less than every pair whose boxes meet:
 //! - a vertex and a face that both stayed still keep their distance: such pairs are skipped (a settled stack costs
 //!   nothing at all);
 //! - the faces near a vertex come grouped by plane ([`super::groups`]): one plane distance clears a vertex of a whole
@@ -34,8 +35,16 @@ use crate::mesh::Mesh;
 use crate::tolerance::STACK_EPS;
 
 /// How far (times the sheet size, per axis) the vertices may move in all before the near pairs are found again.
-/// Larger lists more pairs per step; smaller rebuilds more often (a rebuild costs about a dozen unlisted steps).
+/// Larger lists more pairs per step; smaller rebuilds more often (a rebuild costs about twenty unlisted steps).
 pub const CONTACT_SKIN: f64 = 0.01;
+
+/// Paper with nothing near anything else ([`Contact::new`] gave `None`) needs no contact until some vertex has
+/// moved this far (times the sheet size, per axis) from where that was found: a quarter of the skin, so two vertices
+/// and faces that close in on each other from both sides still leave half the skin between them.
+pub const CONTACT_IDLE_REACH: f64 = 0.25 * CONTACT_SKIN;
+
+/// A face put back off a still vertex gets at most this many pushes (see [`Contact::push_face_back`]).
+const FACE_PUSH_ROUNDS: usize = 4;
 
 /// The contact state of one mesh topology: faces, the BVH, the near pairs and the side every stacked vertex keeps.
 #[derive(Clone, Debug)]
@@ -71,9 +80,14 @@ pub struct Contact {
 
 impl Contact {
     /// The contact of `mesh` as it lies now, keeping faces `thickness` (sheet units) apart. `None` when no two faces
-    /// that are not neighbours lie near each other (a sheet with nothing stacked or folded over: no cost per step).
+    /// that are not neighbours lie near each other (a sheet with nothing stacked or folded over: no cost per step;
+    /// ask again once something has moved [`CONTACT_IDLE_REACH`]).
     pub fn new(mesh: &Mesh, thickness: f64) -> Option<Self> {
-        let positions = mesh.world_positions();
+        Self::new_at(mesh, mesh.world_positions(), thickness)
+    }
+
+    /// [`Contact::new`] with `mesh`'s vertices at `positions` (world space) instead of where the mesh has them.
+    pub fn new_at(mesh: &Mesh, positions: Vec<DVec3>, thickness: f64) -> Option<Self> {
         let (face_start, face_verts) = face_runs(mesh);
         let (vertex_faces_start, vertex_faces) = vertex_face_runs(&face_start, &face_verts, positions.len());
         let edges = face_edges(&face_start, &face_verts);
@@ -84,7 +98,7 @@ impl Contact {
             edges,
             vertex_faces_start,
             vertex_faces,
-            sides: StackedSides::new(mesh, &positions),
+            sides: StackedSides::default(),
             thickness,
             coplanar: STACK_EPS * mesh.size(),
             boxes: Vec::new(),
@@ -101,7 +115,12 @@ impl Contact {
         };
         contact.refit(&positions, &positions);
         contact.bvh = Bvh::build(&contact.boxes, contact.coplanar);
-        contact.has_near_pairs(&positions).then_some(contact)
+        if !contact.has_near_pairs(&positions) {
+            return None;
+        }
+        // The costly part (finding every stack's layers), only for paper that has something near.
+        contact.sides = StackedSides::new(mesh, &positions);
+        Some(contact)
     }
 
     pub(super) fn face(&self, f: usize) -> &[u32] {
@@ -155,11 +174,14 @@ impl Contact {
         self.groups.refit(&self.start_planes, &self.planes, &self.face_moved);
     }
 
-    /// Whether any vertex lies in the box of a face it is not a corner of.
+    /// Whether any vertex lies within half the skin of the box of a face it is not a corner of. When none does, no
+    /// contact can arise until something has moved a quarter of the skin ([`CONTACT_IDLE_REACH`]).
     fn has_near_pairs(&self, positions: &[DVec3]) -> bool {
+        let reach = DVec3::splat(0.5 * self.near.skin());
         positions.iter().enumerate().any(|(v, &p)| {
+            let query = Aabb { min: p - reach, max: p + reach };
             let mut near = false;
-            self.bvh.query(&Aabb { min: p, max: p }, |f| near |= self.boxes[f].contains(p) && !self.is_corner(v, f));
+            self.bvh.query(&query, |f| near |= self.boxes[f].meets(&query) && !self.is_corner(v, f));
             near
         })
     }
@@ -283,11 +305,39 @@ impl Contact {
             self.moved_vertex(v, positions);
             return 1;
         }
-        for &c in &corners {
-            positions[c] -= n * (side * depth);
-            self.moved_vertex(c, positions);
+        self.push_face_back(f, &corners, p, side, clearance, depth, positions);
+        1
+    }
+
+    /// Moves the free `corners` of face `f` along its normal until `p` lies `clearance` on side `side` of it again
+    /// (`depth` short now). With some corners held the face turns rather than slides, and the point of it over `p`
+    /// moves less than the corners do: each round pushes by what is left over what the last round achieved.
+    #[allow(clippy::too_many_arguments)]
+    fn push_face_back(
+        &mut self,
+        f: usize,
+        corners: &[usize],
+        p: DVec3,
+        side: f64,
+        clearance: f64,
+        mut depth: f64,
+        positions: &mut [DVec3],
+    ) {
+        let mut push = depth;
+        for _ in 0..FACE_PUSH_ROUNDS {
+            let n = self.planes[f].normal;
+            for &c in corners {
+                positions[c] -= n * (side * push);
+                self.moved_vertex(c, positions);
+            }
+            let left = clearance - side * self.planes[f].distance(p);
+            let achieved = (depth - left) / push;
+            if left <= self.coplanar || achieved <= 0.0 {
+                return;
+            }
+            // At most ten times what is left: a contact next to a held hinge would ask for a long swing.
+            (push, depth) = ((left / achieved).min(10.0 * left), left);
         }
-        usize::from(!corners.is_empty())
     }
 
     /// The side (±1 along the face's normal) a vertex at plane distance `d` (`d0` when the step began) must keep,
@@ -473,8 +523,9 @@ mod tests {
         assert!(moved.iter().any(|p| p.z < -1e-6), "the sheet went back (down at its crease)");
     }
 
-    /// The vertex pass done the long way: every vertex against every face whose box meets its path box, in turn. The reference the near pairs and their group skips must agree with; `listed` (the
-    /// near list the pass used) gives only the order to test them in, and must hold every face found.
+    /// The vertex pass done the long way: every vertex against every face whose box meets its path box, in turn. The
+    /// reference the near pairs and their group skips must agree with; `listed` (the near list the pass used) gives
+    /// only the order to test them in, and must hold every face found.
     fn project_by_bvh(
         c: &mut Contact,
         positions: &mut [DVec3],

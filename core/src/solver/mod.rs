@@ -17,7 +17,7 @@ pub use rigid::{RigidParams, RigidSolver};
 use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
 
-use crate::contact::Contact;
+use crate::contact::{CONTACT_IDLE_REACH, Contact};
 use crate::error::SolverError;
 use crate::geom::widest_triangle;
 use crate::ids::FaceId;
@@ -166,7 +166,19 @@ pub(crate) fn settle_in(
     let mut report = SettleReport { steps: 0, settled: false, last: StepStats::default() };
     let mut window_start = positions.clone();
     let mut step_start = Vec::new();
+    // Where nothing was found near anything else: until something moves away from there, contact cannot arise.
+    let mut idle_at = contact.is_none().then(|| positions.clone());
     while report.steps < max_steps {
+        if let (Some(t), Some(at)) = (params.contact_thickness, idle_at.as_mut())
+            && positions.iter().zip(at.iter()).any(|(p, q)| (*p - *q).abs().max_element() > CONTACT_IDLE_REACH * size)
+        {
+            *contact = Contact::new_at(mesh, positions.clone(), t);
+            if contact.is_some() {
+                idle_at = None;
+            } else {
+                at.clone_from(&positions);
+            }
+        }
         if contact.is_some() {
             step_start.clone_from(&positions);
         }
