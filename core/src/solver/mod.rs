@@ -167,7 +167,7 @@ pub(crate) fn settle_in(
     let mut window_start = positions.clone();
     let mut step_start = Vec::new();
     // Where nothing was found near anything else: until something moves away from there, contact cannot arise.
-    let mut idle_at = contact.is_none().then(|| positions.clone());
+    let mut idle_at = (contact.is_none() && params.contact_thickness.is_some()).then(|| positions.clone());
     while report.steps < max_steps {
         if let (Some(t), Some(at)) = (params.contact_thickness, idle_at.as_mut())
             && positions.iter().zip(at.iter()).any(|(p, q)| (*p - *q).abs().max_element() > CONTACT_IDLE_REACH * size)
