@@ -10,7 +10,7 @@
 
 use glam::DVec3;
 
-use super::project::Plane;
+use super::faces::Plane;
 
 /// Plane normals are grouped on a grid this fine (per component, unit normals) ...
 const NORMAL_GRID: f64 = 1e-6;

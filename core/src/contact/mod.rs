@@ -9,6 +9,7 @@
 
 mod bvh;
 mod edges;
+mod faces;
 mod groups;
 mod near;
 mod project;
