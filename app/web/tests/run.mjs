@@ -198,6 +198,9 @@ const tests = {
     assert.deepEqual([pic.width, pic.height], [1024, 1024], 'the picture is the export size');
     const share = pic.differing / (pic.width * pic.height);
     assert.ok(share > 0.1 && share < 0.9, `the paper covers part of the picture: ${JSON.stringify(pic)}`);
+    // The table is blue-grey and the folded half shows the cream back: a BGRA surface's bytes were swapped.
+    assert.ok(pic.corner[2] > pic.corner[0] + 5, `the table's colour: ${JSON.stringify(pic)}`);
+    assert.ok(pic.mean[0] > pic.mean[2] + 5, `the cream back's colour: ${JSON.stringify(pic)}`);
     await t.page.waitForFunction(() => /Saved a picture to kamiori\.png/.test(window.kamiori.snapshot().message));
     await shot(t, 'downloads');
 
