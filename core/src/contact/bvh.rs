@@ -149,6 +149,26 @@ impl Bvh {
 
     /// Calls `visit` with every face of every cluster whose box meets `query`.
     pub fn query(&self, query: &Aabb, mut visit: impl FnMut(usize)) {
+        self.query_clusters(query, |c| self.faces[self.cluster_faces(c)].iter().for_each(|&f| visit(f as usize)));
+    }
+
+    /// How many clusters there are.
+    pub fn cluster_count(&self) -> usize {
+        self.cluster_boxes.len()
+    }
+
+    /// Where cluster `c`'s faces lie in [`Bvh::cluster_face`]'s numbering.
+    pub fn cluster_faces(&self, c: usize) -> std::ops::Range<usize> {
+        self.cluster_start[c] as usize..self.cluster_start[c + 1] as usize
+    }
+
+    /// The `k`th face of all clusters' runs (see [`Bvh::cluster_faces`]).
+    pub fn cluster_face(&self, k: usize) -> usize {
+        self.faces[k] as usize
+    }
+
+    /// Calls `visit` with every cluster whose box meets `query`.
+    pub fn query_clusters(&self, query: &Aabb, mut visit: impl FnMut(usize)) {
         if self.nodes.is_empty() {
             return;
         }
@@ -164,8 +184,7 @@ impl Bvh {
             if n.count > 0 {
                 for &c in &self.order[n.first as usize..(n.first + n.count) as usize] {
                     if self.cluster_boxes[c as usize].meets(query) {
-                        let run = self.cluster_start[c as usize] as usize..self.cluster_start[c as usize + 1] as usize;
-                        self.faces[run].iter().for_each(|&f| visit(f as usize));
+                        visit(c as usize);
                     }
                 }
             } else if top + 2 <= stack.len() {

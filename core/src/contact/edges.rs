@@ -20,6 +20,7 @@
 use glam::DVec3;
 
 use super::groups::{Clear, classify};
+use super::near::MIXED;
 use super::project::Contact;
 use super::segments::{closest_params, common_normal};
 
@@ -41,19 +42,24 @@ impl Contact {
             for s in 0..self.edge_near.segments(k).len() {
                 let segment = self.edge_near.segments(k)[s];
                 let g = segment.group as usize;
-                if !moved && !self.groups.moved[g] {
-                    continue;
-                }
-                let (coplanar, thickness) = (self.coplanar, self.thickness);
-                let [ca, cb] =
-                    ends.map(|v| self.groups.clear_vertex(v, g, positions[v], start[v], coplanar, thickness));
-                if ca == cb && ca != Clear::No {
-                    continue; // both ends in the group's plane, or both clear on one side: so is the whole edge
+                if segment.group != MIXED {
+                    if !moved && !self.groups.moved[g] {
+                        continue;
+                    }
+                    let (coplanar, thickness) = (self.coplanar, self.thickness);
+                    let [ca, cb] =
+                        ends.map(|v| self.groups.clear_vertex(v, g, positions[v], start[v], coplanar, thickness));
+                    if ca == cb && ca != Clear::No {
+                        continue; // both ends in the group's plane, or both clear on one side: so is the whole edge
+                    }
                 }
                 for entry in segment.entries() {
-                    let f = self.edge_near.face(entry);
-                    if (moved || self.face_moved[f]) && !self.edge_clear_of(f, ends, positions, start) {
-                        pushed += self.edge_face_edges(ends, f, positions, start, fixed);
+                    for i in self.bvh.cluster_faces(self.edge_near.cluster(entry)) {
+                        let f = self.bvh.cluster_face(i);
+                        let own = ends.iter().any(|&v| self.is_corner(v, f));
+                        if !own && (moved || self.face_moved[f]) && !self.edge_clear_of(f, ends, positions, start) {
+                            pushed += self.edge_face_edges(ends, f, positions, start, fixed);
+                        }
                     }
                 }
             }

@@ -30,7 +30,7 @@ use glam::DVec3;
 use super::bvh::{Aabb, Bvh};
 use super::faces::{Plane, box_and_plane, face_edges, face_runs, vertex_face_runs};
 use super::groups::{Clear, PlaneGroups};
-use super::near::NearPairs;
+use super::near::{MIXED, NearPairs, Segment};
 use super::sides::StackedSides;
 use crate::mesh::Mesh;
 use crate::tolerance::STACK_EPS;
@@ -74,6 +74,8 @@ pub struct Contact {
     pub(super) groups: PlaneGroups,
     /// Over the faces' boxes; built again only when the near pairs are found again.
     pub(super) bvh: Bvh,
+    /// Per cluster of the BVH: the plane group of all its faces, or [`MIXED`].
+    pub(super) cluster_group: Vec<u32>,
     pub(super) near: NearPairs,
     /// The near pairs of the edges (entries by index into `edges`), found with the vertices'.
     pub(super) edge_near: NearPairs,
@@ -111,6 +113,7 @@ impl Contact {
             last: positions.clone(),
             groups: PlaneGroups::default(),
             bvh: Bvh::default(),
+            cluster_group: Vec::new(),
             near: NearPairs::new(skin),
             edge_near: NearPairs::new(skin),
         };
@@ -126,11 +129,6 @@ impl Contact {
 
     pub(super) fn face(&self, f: usize) -> &[u32] {
         &self.face_verts[self.face_start[f] as usize..self.face_start[f + 1] as usize]
-    }
-
-    /// The faces vertex `v` is a corner of.
-    fn faces_of(&self, v: usize) -> &[u32] {
-        &self.vertex_faces[self.vertex_faces_start[v] as usize..self.vertex_faces_start[v + 1] as usize]
     }
 
     pub(super) fn is_corner(&self, v: usize, f: usize) -> bool {
@@ -246,16 +244,21 @@ impl Contact {
         self.bvh = Bvh::build(&self.boxes, self.coplanar);
         self.groups.regroup(&self.planes, self.coplanar);
         self.groups.refit(&self.start_planes, &self.planes, &self.face_moved);
+        self.cluster_group = (0..self.bvh.cluster_count())
+            .map(|c| {
+                let mut groups = self.bvh.cluster_faces(c).map(|k| self.groups.of[self.bvh.cluster_face(k)]);
+                let first = groups.next().unwrap_or(MIXED);
+                if groups.all(|g| g == first) { first } else { MIXED }
+            })
+            .collect();
         let (mut near, mut edge_near) = (std::mem::take(&mut self.near), std::mem::take(&mut self.edge_near));
         let paths = positions.iter().zip(start).map(|(&p, &p0)| Aabb { min: p.min(p0), max: p.max(p0) });
-        near.rebuild(positions, paths, &self.bvh, &self.groups.of, |v, own| own.extend(self.faces_of(v)));
+        near.rebuild(positions, paths, &self.bvh, &self.cluster_group);
         let edge_paths = self
             .edges
             .iter()
             .map(|e| Aabb::around(e.iter().flat_map(|&v| [positions[v as usize], start[v as usize]]), 0.0));
-        let own =
-            |k: usize, own: &mut Vec<u32>| self.edges[k].iter().for_each(|&v| own.extend(self.faces_of(v as usize)));
-        edge_near.rebuild(positions, edge_paths, &self.bvh, &self.groups.of, own);
+        edge_near.rebuild(positions, edge_paths, &self.bvh, &self.cluster_group);
         (self.near, self.edge_near) = (near, edge_near);
     }
 
@@ -265,23 +268,30 @@ impl Contact {
             let moved = positions[v] != start[v];
             for k in 0..self.near.segments(v).len() {
                 let segment = self.near.segments(v)[k];
-                let g = segment.group as usize;
                 // Both still: nothing changed between them. Clear of the whole group: no face of it can push.
-                if !moved && !self.groups.moved[g]
-                    || self.groups.clear_vertex(v, g, positions[v], start[v], self.coplanar, self.thickness)
-                        != Clear::No
-                {
+                if self.segment_clear(&segment, v, moved, positions[v], start[v]) {
                     continue;
                 }
                 for entry in segment.entries() {
-                    let f = self.near.face(entry);
-                    if moved || self.face_moved[f] {
-                        pushed += self.vertex_face(v, f, positions, start, fixed);
+                    for i in self.bvh.cluster_faces(self.near.cluster(entry)) {
+                        let f = self.bvh.cluster_face(i);
+                        if (moved || self.face_moved[f]) && !self.is_corner(v, f) {
+                            pushed += self.vertex_face(v, f, positions, start, fixed);
+                        }
                     }
                 }
             }
         }
         pushed
+    }
+
+    /// Whether vertex `v` (moved or not, at `p0` when the step began and at `p` now) needs no test against any face
+    /// of `segment`: it and they all stayed still, or it lies clear of their whole group.
+    fn segment_clear(&mut self, segment: &Segment, v: usize, moved: bool, p: DVec3, p0: DVec3) -> bool {
+        let g = segment.group as usize;
+        segment.group != MIXED
+            && (!moved && !self.groups.moved[g]
+                || self.groups.clear_vertex(v, g, p, p0, self.coplanar, self.thickness) != Clear::No)
     }
 
     /// Tests vertex `v` against face `f` and puts it back on its side if it came too close or crossed: returns 1 if
@@ -454,6 +464,7 @@ mod tests {
         start: &[DVec3],
         fixed: &[bool],
         listed: &NearPairs,
+        bvh: &Bvh,
     ) -> usize {
         c.refit(positions, start);
         let mut pushed = 0;
@@ -462,8 +473,12 @@ mod tests {
             let path = Aabb { min: p.min(p0), max: p.max(p0) };
             let mut hits: Vec<usize> =
                 (0..c.boxes.len()).filter(|&f| c.boxes[f].meets(&path) && !c.is_corner(v, f)).collect();
-            let order: Vec<usize> =
-                listed.segments(v).iter().flat_map(|s| s.entries()).map(|e| listed.face(e)).collect();
+            let order: Vec<usize> = listed
+                .segments(v)
+                .iter()
+                .flat_map(|s| s.entries())
+                .flat_map(|e| bvh.cluster_faces(listed.cluster(e)).map(|k| bvh.cluster_face(k)))
+                .collect();
             let rank = |f: usize| order.iter().position(|&g| g == f).unwrap_or_else(|| panic!("({v}, {f}) not listed"));
             hits.sort_by_key(|&f| rank(f));
             for f in hits {
@@ -519,12 +534,16 @@ mod tests {
             }
             let mut reference = moved.clone();
             let pushed = near.project_vertices(&mut moved, &start, &fixed);
-            let listed = near.near.clone();
-            assert_eq!(pushed, project_by_bvh(&mut every, &mut reference, &start, &fixed, &listed), "step {step}");
+            let (listed, bvh) = (near.near.clone(), near.bvh.clone());
+            let reference_pushed = project_by_bvh(&mut every, &mut reference, &start, &fixed, &listed, &bvh);
+            assert_eq!(pushed, reference_pushed, "step {step}");
             for (p, q) in moved.iter().zip(&reference) {
                 assert!((*p - *q).length() < 1e-12, "step {step}: {p} against {q}");
             }
-            let faces = |v: usize| near.near.segments(v).iter().map(|s| s.entries().len()).sum::<usize>();
+            let faces = |v: usize| {
+                let entries = near.near.segments(v).iter().flat_map(|s| s.entries());
+                entries.map(|e| near.bvh.cluster_faces(near.near.cluster(e)).len()).sum::<usize>()
+            };
             skipped += (0..moved.len()).filter(|&v| near.near.segments(v).len() < faces(v)).count();
             total += pushed;
             start = moved;
