@@ -70,7 +70,7 @@ fn bench_mesh(c: &mut Criterion, group: &str, name: String, mesh: &Mesh) {
     let (pairs, edge_pairs, segments) =
         (contact.near_pair_count(), contact.near_edge_pair_count(), contact.near_segment_count());
     eprintln!(
-        "{group}/{name}: {} vertices, {pairs} near pairs, {edge_pairs} near edge pairs, {segments} near segments",
+        "{group}/{name}: {} vertices, near: {pairs} vertex-cluster, {edge_pairs} edge-cluster, {segments} segments",
         start.len()
     );
     let top = top_layer(mesh);

@@ -36,7 +36,7 @@ use crate::mesh::Mesh;
 use crate::tolerance::STACK_EPS;
 
 /// How far (times the sheet size, per axis) the vertices may move in all before the near pairs are found again.
-/// Larger lists more pairs per step; smaller rebuilds more often (a rebuild costs about twenty unlisted steps).
+/// Larger lists more pairs per step; smaller rebuilds more often (a rebuild costs about seven unlisted steps).
 pub const CONTACT_SKIN: f64 = 0.01;
 
 /// Paper with nothing near anything else ([`Contact::new`] gave `None`) needs no contact until some vertex has
@@ -185,12 +185,12 @@ impl Contact {
         })
     }
 
-    /// How many (vertex, face) pairs the near list holds now (the most a step tests).
+    /// How many (vertex, cluster of faces) pairs the near list holds now.
     pub fn near_pair_count(&self) -> usize {
         self.near.len()
     }
 
-    /// How many (edge, face) pairs the edge pass's near list holds now (each face stands for its edges).
+    /// How many (edge, cluster of faces) pairs the edge pass's near list holds now (each face stands for its edges).
     pub fn near_edge_pair_count(&self) -> usize {
         self.edge_near.len()
     }
