@@ -31,7 +31,9 @@ pub struct FoldPlan {
 }
 
 /// Plans a fold at `at` (world x, y): picks the touched face, chooses the axis (or takes the crease on `axis`),
-/// and collects what moves. `pinned` faces may not move.
+/// and collects what moves. `pinned` faces may not move. When the paper's rule picks a crease that cannot be a
+/// hinge (a crease that ends inside the paper, as crease patterns opened from other tools have: folding about it
+/// would tear), the next crease in the rule's order that can is taken; when none can, the rule's choice is refused.
 pub fn plan_fold(
     mesh: &Mesh,
     at: DVec2,
@@ -41,10 +43,31 @@ pub fn plan_fold(
 ) -> Result<FoldPlan, FoldError> {
     let under = faces_under(mesh, at);
     let touched = *under.first().ok_or(FoldError::NothingUnder(at.x, at.y))?;
-    let axis_edge = match axis {
-        Some(line) => named_axis(mesh, touched.face, line)?,
-        None => choose_axis(mesh, &touched)?,
+    let candidates = match axis {
+        Some(line) => vec![named_axis(mesh, touched.face, line)?],
+        None => axis_candidates(mesh, &touched)?,
     };
+    let mut first_error = None;
+    for axis_edge in candidates {
+        match plan_about(mesh, &under, axis_edge, layers, pinned) {
+            Err(e @ (FoldError::WouldTear | FoldError::FlapBound)) => {
+                first_error.get_or_insert(e);
+            }
+            result => return result,
+        }
+    }
+    Err(first_error.unwrap_or(FoldError::NoCrease))
+}
+
+/// The fold of the topmost face of `under` about `axis_edge`.
+fn plan_about(
+    mesh: &Mesh,
+    under: &[Hit],
+    axis_edge: EdgeId,
+    layers: Layers,
+    pinned: &BTreeSet<FaceId>,
+) -> Result<FoldPlan, FoldError> {
+    let touched = under[0];
     let [a, b] = mesh.edge(axis_edge).ends.map(|v| mesh.vertex(v).world);
     let axis_origin = a;
     let axis_dir = (b - a).normalize();
@@ -73,8 +96,9 @@ pub fn plan_fold(
 /// The paper's rule: the plane through the face centre and the touch, perpendicular to the face, crosses some of
 /// its creases; the crossed crease farthest from the touch is the axis ("hold the door far from the hinge").
 /// The face is rigid, so the rule is applied in sheet space. When the line crosses no crease (or the touch is the
-/// centre), the crease farthest from the touch is taken.
-fn choose_axis(mesh: &Mesh, touched: &Hit) -> Result<EdgeId, FoldError> {
+/// centre), the crease farthest from the touch is taken. Returned in the rule's order of preference: its choice,
+/// then the other crossed creases farthest first, then the rest farthest first.
+fn axis_candidates(mesh: &Mesh, touched: &Hit) -> Result<Vec<EdgeId>, FoldError> {
     let face = mesh.face(touched.face);
     let sheet = mesh.face_sheet(touched.face);
     let n = sheet.len();
@@ -90,20 +114,28 @@ fn choose_axis(mesh: &Mesh, touched: &Hit) -> Result<EdgeId, FoldError> {
         return Err(FoldError::NoCrease);
     }
     let dir = p - centre;
-    let crossed = if dir.length() > AXIS_EPS * mesh.size() {
+    let mut crossed: Vec<(EdgeId, f64)> = if dir.length() > AXIS_EPS * mesh.size() {
         creases
             .iter()
             .filter_map(|&(e, a, b)| line_meets_segment(centre, dir, a, b).map(|x| (e, (x - p).length())))
-            .max_by(|x, y| x.1.total_cmp(&y.1))
+            .collect()
     } else {
-        None
+        Vec::new()
     };
-    let farthest =
-        || creases.iter().map(|&(e, a, b)| (e, segment_distance(p, a, b))).max_by(|x, y| x.1.total_cmp(&y.1));
-    crossed.or_else(farthest).map(|(e, _)| e).ok_or(FoldError::NoCrease)
+    let mut rest: Vec<(EdgeId, f64)> = creases
+        .iter()
+        .filter(|(e, _, _)| !crossed.iter().any(|(c, _)| c == e))
+        .map(|&(e, a, b)| (e, segment_distance(p, a, b)))
+        .collect();
+    // The rule's choice (of equally far ones, the last in the face's order), then the others farthest first.
+    let farthest = |list: &[(EdgeId, f64)]| list.iter().copied().max_by(|x, y| x.1.total_cmp(&y.1));
+    let choice = farthest(&crossed).or_else(|| farthest(&rest)).map(|(e, _)| e).ok_or(FoldError::NoCrease)?;
+    crossed.sort_by(|x, y| y.1.total_cmp(&x.1));
+    rest.sort_by(|x, y| y.1.total_cmp(&x.1));
+    let others = crossed.into_iter().chain(rest).map(|(e, _)| e).filter(|&e| e != choice);
+    Ok(std::iter::once(choice).chain(others).collect())
 }
 
-/// Where the infinite line through `o` along `dir` meets the segment `a`-`b`, if it does.
 fn line_meets_segment(o: DVec2, dir: DVec2, a: DVec2, b: DVec2) -> Option<DVec2> {
     let (da, db) = (cross2(dir, a - o), cross2(dir, b - o));
     if (da > 0.0 && db > 0.0) || (da < 0.0 && db < 0.0) || da == db {

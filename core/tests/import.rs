@@ -8,8 +8,8 @@ use std::path::{Path, PathBuf};
 
 use glam::DVec2;
 use kamiori_core::crease_pattern::{Assignment, CreasePattern};
-use kamiori_core::fold_file::{read_document, read_document_with_notes};
-use kamiori_core::{Document, EdgeKind, FoldError, Layers, Op, OpError};
+use kamiori_core::fold_file::{edge_folds, read_document, read_document_with_notes};
+use kamiori_core::{Document, EdgeKind, Layers, Op};
 
 /// The shared corpus beside this checkout, else the MIT files copied into the project's fixtures.
 fn corpus() -> (PathBuf, bool) {
@@ -227,10 +227,29 @@ fn the_automatic_axis_and_undo_work_on_an_imported_sheet() {
     let mut doc = open("cp/oe-birdbase.cp");
     let before = doc.model().mesh.world_positions();
     // The top-left corner triangle: the rule's axis there is a crease that ends inside the paper, which cannot be
-    // a hinge alone; the fold is refused and nothing changes.
-    let partial = Op::Fold { at: [0.4, 0.97], angle: 90.0, axis: None, layers: Layers::Top, unfold: false };
-    let err = doc.apply(partial).expect_err("refused");
-    assert!(matches!(err, OpError::Fold(FoldError::FlapBound | FoldError::WouldTear)), "{err}");
+    // a hinge alone (folding about it would tear); the next crease in the rule's order that runs across the paper
+    // is taken instead (this fold was refused before that fallback).
+    let corner = Op::Fold { at: [0.4, 0.97], angle: 90.0, axis: None, layers: Layers::Top, unfold: false };
+    let mut trial = doc.clone();
+    trial.apply(corner).unwrap_or_else(|e| panic!("the fold falls back to a crease that can hinge: {e}"));
+    let mesh = &trial.model().mesh;
+    mesh.validate().expect("valid");
+    assert!(mesh.rigidity_error() < 1e-9);
+    let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
+    let folds = edge_folds(mesh, &mesh.world_positions(), &stacks, None);
+    let hinge: Vec<[DVec2; 2]> = mesh
+        .edges()
+        .filter(|(id, _)| (folds[id.index()].angle_deg.abs() - 90.0).abs() < 1e-6)
+        .map(|(_, e)| e.ends.map(|v| mesh.vertex(v).sheet))
+        .collect();
+    assert!(!hinge.is_empty(), "a crease turned 90 degrees");
+    // The hinge is one straight line from border to border of the sheet.
+    let (a, b) = (hinge[0][0], hinge[0][1]);
+    let off_line = |p: DVec2| ((b - a).perp_dot(p - a) / (b - a).length()).abs();
+    assert!(hinge.iter().flatten().all(|&p| off_line(p) < 1e-9), "{hinge:?}");
+    let on_border =
+        |p: DVec2| p.x.abs() < 1e-9 || p.y.abs() < 1e-9 || (p.x - 1.0).abs() < 1e-9 || (p.y - 1.0).abs() < 1e-9;
+    assert_eq!(hinge.iter().flatten().filter(|&&p| on_border(p)).count(), 2, "{hinge:?}");
     assert_eq!(doc.model().mesh.world_positions(), before);
     // The face between the valley diagonal, the mountain from (0, 0) and the mountain v = 0.5, touched near the
     // latter: the line from its centre through the touch crosses the diagonal farthest away, so that is the axis.
