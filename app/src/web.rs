@@ -300,11 +300,12 @@ impl WebSide {
         let mut doc = None;
         for file in opened {
             let read = file.and_then(|f| {
-                fold_file::read_document(&f.text).map(|d| (f.name.clone(), d)).map_err(|e| format!("{}: {e}", f.name))
+                let read = fold_file::read_document_with_notes(&f.text);
+                read.map(|(d, notes)| (f.name.clone(), d, notes)).map_err(|e| format!("{}: {e}", f.name))
             });
             match read {
-                Ok((name, d)) => {
-                    state.say(format!("Opened {name}."));
+                Ok((name, d, notes)) => {
+                    state.say(crate::ui::opened_message(&name, &notes));
                     doc = Some(d);
                 }
                 Err(e) => state.say(e),

@@ -279,6 +279,12 @@ pub fn apply(app: &mut AppState, command: UiCommand) -> Option<PathBuf> {
     None
 }
 
+/// "Opened NAME.", with what an imported crease pattern left out (dangling or outside lines, aux lines).
+pub(crate) fn opened_message(name: &str, notes: &[String]) -> String {
+    let notes: String = notes.iter().map(|n| format!(" Note: {n}.")).collect();
+    format!("Opened {name}.{notes}")
+}
+
 fn file_action(app: &mut AppState, action: FileAction, path: &Path) -> Result<String, String> {
     match action {
         FileAction::Open => {
@@ -286,9 +292,7 @@ fn file_action(app: &mut AppState, action: FileAction, path: &Path) -> Result<St
             let (doc, notes) =
                 fold_file::read_document_with_notes(&text).map_err(|e| format!("{}: {e}", path.display()))?;
             app.replace_document(doc);
-            // What an imported crease pattern left out (dangling or outside lines, aux lines).
-            let notes: String = notes.iter().map(|n| format!(" Note: {n}.")).collect();
-            Ok(format!("Opened {}.{notes}", path.display()))
+            Ok(opened_message(&path.display().to_string(), &notes))
         }
         FileAction::SaveScript => {
             platform::write_bytes(path, app.doc().script().to_json().as_bytes())?;
