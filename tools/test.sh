@@ -1,5 +1,6 @@
 #!/bin/sh
-# Installs what the test suite needs (as root on Debian 12) and runs every test of the workspace.
+# Installs what the test suite needs (as root on Debian 12: Debian packages, Rust, Node.js >= 20, the wasm tools)
+# and runs every test of the workspace, then the browser tests.
 # Headless rendering uses Mesa's software Vulkan driver (lavapipe); the window test uses Xvfb.
 set -eu
 cd "$(dirname "$0")/.."
@@ -17,10 +18,23 @@ cargo test --workspace --locked
 KAMIORI_PACKAGES="chromium"
 command -v npm >/dev/null 2>&1 || KAMIORI_PACKAGES="$KAMIORI_PACKAGES nodejs npm"
 . tools/setup.sh
-# playwright-core needs Node.js 20 or later (Debian 12's own nodejs is 18).
-node_major=$(node -p 'process.versions.node.split(".")[0]' 2>/dev/null || echo 0)
-if [ "$node_major" -lt 20 ]; then
-    echo "tools/test.sh: the browser tests need Node.js >= 20 (found ${node_major}); install it and rerun" >&2
+# playwright-core needs Node.js 20 or later. Debian 12's own nodejs is 18: then Node.js 20 comes from the npm
+# registry (the official binaries, published as node-linux-<arch>) into a cache outside the checkout.
+node_major() { node -p 'process.versions.node.split(".")[0]' 2>/dev/null || echo 0; }
+if [ "$(node_major)" -lt 20 ]; then
+    case "$(uname -m)" in
+        x86_64) node_arch=x64 ;;
+        aarch64) node_arch=arm64 ;;
+        *) node_arch=unknown ;;
+    esac
+    node_dir="${XDG_CACHE_HOME:-$HOME/.cache}/kamiori/node20"
+    [ -x "$node_dir/node_modules/node-linux-$node_arch/bin/node" ] ||
+        npm install --no-audit --no-fund --prefix "$node_dir" "node-linux-$node_arch@20.20.2"
+    PATH="$node_dir/node_modules/node-linux-$node_arch/bin:$PATH"
+    export PATH
+fi
+if [ "$(node_major)" -lt 20 ]; then
+    echo "tools/test.sh: the browser tests need Node.js >= 20 (found $(node_major)); install it and rerun" >&2
     exit 1
 fi
 sh app/web/build.sh
