@@ -104,6 +104,11 @@ fn ray_sphere_or_nearest(origin: DVec3, dir: DVec3, centre: DVec3, radius: f64) 
 /// paper moves exactly, as the op moves it. `None` when there is nothing to pull there or the solver fails (the
 /// preview then shows the document's paper; lifting says why).
 fn follow(cx: &ToolContext, live: Option<Box<Model>>, grab: DVec3, target: DVec3) -> Option<Box<Model>> {
+    if cx.model.pins.is_empty() && cx.held.is_empty() {
+        let mut moved = Box::new(cx.model.clone());
+        moved.apply(&Op::Drag { at: xy(grab), to: target.to_array() }, cx.ops).ok()?;
+        return Some(moved);
+    }
     let mut model = match live {
         Some(model) => model,
         None => {
@@ -114,11 +119,6 @@ fn follow(cx: &ToolContext, live: Option<Box<Model>>, grab: DVec3, target: DVec3
             copy
         }
     };
-    if model.pins.is_empty() {
-        let mut moved = Box::new(cx.model.clone());
-        moved.apply(&Op::Drag { at: xy(grab), to: target.to_array() }, cx.ops).ok()?;
-        return Some(moved);
-    }
     // The material point the op will pull: the topmost under the grab, on the document's paper.
     let hit = pick_top(&cx.model.mesh, grab.truncate())?;
     let pull = DragTarget::new(&model.mesh, hit.face, hit.sheet, target)?;

@@ -107,10 +107,8 @@ impl Contact {
         fixed: &[bool],
     ) -> usize {
         let ([a, b], [c, d]) = (e.map(|v| positions[v]), g.map(|v| positions[v]));
-        let Some(n) = common_normal(a, b, c, d) else { return 0 };
-        if (b - a).cross(d - c).length() < EDGE_ANGLE_SINE * (b - a).length() * (d - c).length() {
-            return 0; // nearly parallel: the common normal turns fast, and the vertex tests see such a pair's ends
-        }
+        // Nearly parallel edges are left out: their common normal turns fast, and the vertex tests see their ends.
+        let Some(n) = common_normal(a, b, c, d, EDGE_ANGLE_SINE) else { return 0 };
         let (s, s0) = (n.dot(c - a), n.dot(start[g[0]] - start[e[0]]));
         let Some((side, clearance)) = self.edge_side(s0, n, f, e, start) else { return 0 };
         let depth = clearance - side * s;

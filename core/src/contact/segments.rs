@@ -11,11 +11,12 @@ use glam::DVec3;
 /// perpendicular to tell sides along (a crossing of parallel edges shows up at the edges beside them).
 pub const PARALLEL_SINE: f64 = 1e-6;
 
-/// The unit common normal of segments `a`-`b` and `c`-`d` (`(b - a) × (d - c)`, normalised); `None` when parallel.
-pub fn common_normal(a: DVec3, b: DVec3, c: DVec3, d: DVec3) -> Option<DVec3> {
+/// The unit common normal of segments `a`-`b` and `c`-`d` (`(b - a) × (d - c)`, normalised); `None` when the sine
+/// of their angle is at most `min_sine` (parallel, for [`PARALLEL_SINE`]).
+pub fn common_normal(a: DVec3, b: DVec3, c: DVec3, d: DVec3, min_sine: f64) -> Option<DVec3> {
     let (u, w) = (b - a, d - c);
     let n = u.cross(w);
-    (n.length() > PARALLEL_SINE * u.length() * w.length()).then(|| n.normalize())
+    (n.length() > min_sine * u.length() * w.length()).then(|| n.normalize())
 }
 
 /// The parameters (`t` along `a`→`b`, `r` along `c`→`d`) of the closest points of the two segments' lines; `None`
@@ -43,7 +44,7 @@ pub fn meet_inside(a: DVec3, b: DVec3, c: DVec3, d: DVec3, margin: f64) -> bool 
 /// in that order, moving straight between them): their side changed by more than `eps` either way, and where it
 /// changed (linearly interpolated) their lines met inside both segments.
 pub fn crossed(then: [DVec3; 4], now: [DVec3; 4], eps: f64) -> bool {
-    let Some(n) = common_normal(now[0], now[1], now[2], now[3]) else { return false };
+    let Some(n) = common_normal(now[0], now[1], now[2], now[3], PARALLEL_SINE) else { return false };
     let (s0, s1) = (n.dot(then[2] - then[0]), n.dot(now[2] - now[0]));
     if !(s0 > eps && s1 < -eps || s0 < -eps && s1 > eps) {
         return false;

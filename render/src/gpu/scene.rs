@@ -11,7 +11,7 @@
 //! from it when it sees the underside, so layers never z-fight even at zero thickness; only the depth moves.
 
 use glam::{DVec2, DVec3, Vec3};
-use kamiori_core::fold_file::edge_folds;
+use kamiori_core::fold_file::{EdgeFold, edge_folds};
 use kamiori_core::{Color, EdgeKind, FaceId, Mesh, Model, PaperSpec, layers};
 
 /// Depth gap between adjacent layers of one plane, in sheet sizes. Large enough for a 32-bit depth buffer to
@@ -89,7 +89,8 @@ impl Scene {
         let mesh = &model.mesh;
         let (sheet_min, sheet_max) = bounds2(mesh.outline());
         let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
-        let stacking = layers::stacking(mesh, &mesh.world_positions(), &stacks);
+        let positions = mesh.world_positions();
+        let stacking = layers::stacking(mesh, &positions, &stacks);
         let thickness = if thickness.is_finite() { thickness.max(0.0) } else { 0.0 };
         let offsets = stacking.offsets(thickness);
         let faces = mesh
@@ -109,7 +110,8 @@ impl Scene {
                 }
             })
             .collect();
-        let (edges, bends) = scene_edges(mesh, &stacking, &offsets);
+        let folds = edge_folds(mesh, &positions, &stacks, None);
+        let (edges, bends) = scene_edges(mesh, &folds, &stacking, &offsets);
         Scene {
             faces,
             edges,
@@ -147,9 +149,12 @@ fn bounds2(points: &[DVec2]) -> (DVec2, DVec2) {
 /// The border and crease edges with their kinds, each drawn where its face lies (a crease between faces on
 /// different layers twice, once per face, with a bend between); facet edges (splits of a non-convex sheet) are
 /// not drawn.
-fn scene_edges(mesh: &Mesh, stacking: &layers::Stacking, offsets: &[DVec3]) -> (Vec<SceneEdge>, Vec<SceneBend>) {
-    let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
-    let folds = edge_folds(mesh, &mesh.world_positions(), &stacks, None);
+fn scene_edges(
+    mesh: &Mesh,
+    folds: &[EdgeFold],
+    stacking: &layers::Stacking,
+    offsets: &[DVec3],
+) -> (Vec<SceneEdge>, Vec<SceneBend>) {
     let sides = mesh.edge_faces();
     let (mut edges, mut bends) = (Vec::new(), Vec::new());
     for (id, edge) in mesh.edges() {
