@@ -4,10 +4,10 @@ use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
 
 use crate::error::CreaseError;
+use crate::geometry::tolerance::{MIN_STROKE, PLANE_EPS, WELD_EPS};
 use crate::ids::{EdgeId, FaceId, VertexId};
 use crate::mesh::Mesh;
 use crate::pick::pick_top;
-use crate::tolerance::{MIN_STROKE, PLANE_EPS, WELD_EPS};
 
 /// Which stacked layers an operation reaches.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -51,7 +51,7 @@ impl StrokePlane {
 
     /// Signed distance of a world point from the plane (positive on the stroke's left in the top view).
     pub fn distance(&self, p: DVec3) -> f64 {
-        crate::geom::cross2(self.dir, p.truncate() - self.origin)
+        crate::geometry::cross2(self.dir, p.truncate() - self.origin)
     }
 
     /// Position of a world point's projection along the stroke, 0 at its start, `length` at its end.

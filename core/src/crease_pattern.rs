@@ -10,6 +10,7 @@ use glam::DVec2;
 use thiserror::Error;
 
 use crate::fold_file::pattern_folds;
+use crate::geometry::arrangement::LineKind;
 use crate::mesh::Mesh;
 
 pub use unfold::UnfoldError;
@@ -55,6 +56,19 @@ impl Assignment {
     pub fn from_letter(letter: char) -> Option<Self> {
         let upper = letter.to_ascii_uppercase();
         Self::ALL.into_iter().find(|a| a.letter() == upper)
+    }
+}
+
+impl LineKind for Assignment {
+    const BORDER: Self = Self::Border;
+    /// Where lines coincide the border wins, then a mountain or valley, then an unassigned crease, then a flat one.
+    fn rank(self) -> u8 {
+        match self {
+            Self::Border | Self::Cut => 0,
+            Self::Mountain | Self::Valley => 1,
+            Self::Unassigned => 2,
+            Self::Flat | Self::Join => 3,
+        }
     }
 }
 

@@ -7,11 +7,11 @@ use serde_json::{Value, json};
 use crate::crease_pattern::Assignment;
 use crate::document::Document;
 use crate::error::{FoldFormatError, ScriptError};
-use crate::geom::{FaceMap, in_convex};
+use crate::geometry::tolerance::{FLAT_ANGLE_EPS_DEG, WELD_EPS};
+use crate::geometry::{FaceMap, in_convex};
 use crate::import::{self, Format};
 use crate::mesh::{EdgeKind, Mesh};
 use crate::script::{SCRIPT_FORMAT, Script};
-use crate::tolerance::{FLAT_ANGLE_EPS_DEG, WELD_EPS};
 
 /// The FOLD key a Kamiori file keeps its fold script under.
 pub const SCRIPT_KEY: &str = "kamiori:script";

@@ -23,10 +23,10 @@
 
 use glam::{DVec2, DVec3};
 
-use crate::geom::{cross2, signed_area};
+use crate::geometry::tolerance::{COPLANAR_NORMAL_EPS, STACK_EPS};
+use crate::geometry::{cross2, signed_area};
 use crate::ids::FaceId;
 use crate::mesh::Mesh;
-use crate::tolerance::{COPLANAR_NORMAL_EPS, STACK_EPS};
 
 /// Overlaps smaller than this (times the sheet area) are faces touching along an edge, not layers.
 const OVERLAP_AREA_EPS: f64 = 1e-9;

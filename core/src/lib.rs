@@ -41,7 +41,7 @@ pub mod document;
 pub mod error;
 pub mod fold;
 pub mod fold_file;
-pub mod geom;
+pub mod geometry;
 pub mod ids;
 pub mod import;
 pub mod layers;
@@ -52,7 +52,6 @@ pub mod paper;
 pub mod pick;
 pub mod script;
 pub mod solver;
-pub mod tolerance;
 mod validate;
 
 pub use crease::{CutReport, Layers};
@@ -67,3 +66,15 @@ pub use op::{Op, TurnAxis};
 pub use paper::{Color, PaperShape, PaperSize, PaperSpec, PlannedCrease, PlannedFold};
 pub use script::{Script, ScriptStep};
 pub use solver::{SolverMode, SolverParams};
+
+// Paths from before core was laid out in floors, kept so code written against them still compiles. New code
+// imports from the crate root (or the new module paths); code inside core must not use these (core/tests/floors.rs
+// checks it).
+#[doc(hidden)]
+pub mod geom {
+    pub use crate::geometry::{FaceMap, cross2, in_convex, line_distance3, segment_distance, signed_area};
+}
+#[doc(hidden)]
+pub mod tolerance {
+    pub use crate::geometry::tolerance::*;
+}

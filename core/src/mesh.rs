@@ -5,10 +5,9 @@ use std::collections::HashMap;
 use glam::{DVec2, DVec3};
 
 use crate::crease_pattern::Assignment;
-use crate::geom::{FaceMap, signed_area};
+use crate::geometry::arrangement::{PlanarSheet, SheetEdgeKind};
+use crate::geometry::{FaceMap, convex_pieces, signed_area};
 use crate::ids::{EdgeId, FaceId, VertexId};
-use crate::import::planar::{PlanarSheet, SheetEdgeKind};
-use crate::paper::convex_pieces;
 
 /// A material point of the paper.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -102,7 +101,7 @@ impl Mesh {
 
     /// The flat sheet of a planarised crease pattern (see [`crate::PaperSpec::mesh`]): its border, its creases
     /// (kind `Crease`, no `born_step`, with their planned assignment), facet edges and convex faces as given.
-    pub(crate) fn from_planar(outline: &[DVec2], sheet: &PlanarSheet) -> Self {
+    pub(crate) fn from_planar(outline: &[DVec2], sheet: &PlanarSheet<Assignment>) -> Self {
         let (min, max) = outline.iter().fold((DVec2::MAX, DVec2::MIN), |(lo, hi), &p| (lo.min(p), hi.max(p)));
         let mut mesh = Self {
             vertices: sheet.points.iter().map(|&p| Vertex { sheet: p, world: p.extend(0.0) }).collect(),

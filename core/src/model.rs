@@ -8,14 +8,14 @@ use crate::contact::{Contact, check_sweep};
 use crate::crease::cut;
 use crate::error::{FoldError, OpError};
 use crate::fold::{FoldPlan, Rotation, flips, landing, plan_fold, rotate};
-use crate::geom::in_convex;
+use crate::geometry::in_convex;
+use crate::geometry::tolerance::{PIN_PICK_RADIUS, WELD_EPS};
 use crate::ids::FaceId;
 use crate::layers::{Stacking, restack, stacking};
 use crate::mesh::Mesh;
 use crate::op::{Op, TurnAxis};
 use crate::pick::pick_top;
 use crate::solver::{DragTarget, SolverMode, SolverParams, settle, settle_in};
-use crate::tolerance::{PIN_PICK_RADIUS, WELD_EPS};
 
 /// A finger holding the paper: the material point under it and the face around it keep their place.
 #[derive(Clone, Copy, Debug, PartialEq)]

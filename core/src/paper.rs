@@ -5,8 +5,9 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use crate::crease_pattern::Assignment;
 use crate::error::PaperError;
-use crate::geom::{cross2, signed_area};
-use crate::import::planar::{self, ArrangeError, IMPORT_WELD_EPS, Segment};
+use crate::geometry::arrangement::{self, ArrangeError, Segment};
+use crate::geometry::tolerance::IMPORT_WELD_EPS;
+use crate::geometry::{cross2, segments_touch, signed_area};
 use crate::mesh::Mesh;
 
 /// The `paper` object of a fold script.
@@ -190,7 +191,7 @@ impl PaperSpec {
 
 impl PaperSpec {
     /// The flat sheet this spec describes: its outline, with `creases` planarised on it (see
-    /// [`crate::import::planar::build_sheet`]) when it has any.
+    /// [`crate::geometry::arrangement::build_sheet`]) when it has any.
     pub fn mesh(&self) -> Result<Mesh, PaperError> {
         let outline = self.outline()?;
         let Some(creases) = &self.creases else {
@@ -218,7 +219,7 @@ impl PaperSpec {
         if signed_area(&ring) < 0.0 {
             ring.reverse();
         }
-        match planar::build_sheet(&ring, &segments, weld) {
+        match arrangement::build_sheet(&ring, &segments, weld) {
             Ok(sheet) => Ok(Mesh::from_planar(&outline, &sheet)),
             Err(ArrangeError::FaceWithHole { source }) => Err(PaperError::CreaseFaceWithHole(source)),
             Err(ArrangeError::OpenBorder { .. }) => Err(PaperError::NoFace),
@@ -280,106 +281,9 @@ fn first_crossing(poly: &[DVec2]) -> Option<(usize, usize)> {
     None
 }
 
-fn segments_touch(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> bool {
-    let (d1, d2) = (cross2(b - a, c - a), cross2(b - a, d - a));
-    let (d3, d4) = (cross2(d - c, a - c), cross2(d - c, b - c));
-    if d1 * d2 < 0.0 && d3 * d4 < 0.0 {
-        return true;
-    }
-    let on = |p: DVec2, q: DVec2, r: DVec2| {
-        cross2(q - p, r - p) == 0.0
-            && r.x >= p.x.min(q.x)
-            && r.x <= p.x.max(q.x)
-            && r.y >= p.y.min(q.y)
-            && r.y <= p.y.max(q.y)
-    };
-    on(a, b, c) || on(a, b, d) || on(c, d, a) || on(c, d, b)
-}
-
-/// Splits a counter-clockwise simple polygon into convex pieces (indices into `poly`, each counter-clockwise):
-/// ear-clipping triangulation, then Hertel–Mehlhorn merging of triangles across diagonals while convex.
-pub fn convex_pieces(poly: &[DVec2]) -> Vec<Vec<usize>> {
-    if is_convex(poly, &(0..poly.len()).collect::<Vec<_>>()) {
-        return vec![(0..poly.len()).collect()];
-    }
-    let mut pieces = ear_clip(poly);
-    let mut merged = true;
-    while merged {
-        merged = false;
-        'search: for a in 0..pieces.len() {
-            for b in a + 1..pieces.len() {
-                if let Some(joined) = join_across_shared_side(&pieces[a], &pieces[b])
-                    && is_convex(poly, &joined)
-                {
-                    pieces[a] = joined;
-                    pieces.remove(b);
-                    merged = true;
-                    break 'search;
-                }
-            }
-        }
-    }
-    pieces
-}
-
-fn is_convex(poly: &[DVec2], piece: &[usize]) -> bool {
-    let n = piece.len();
-    (0..n).all(|i| {
-        let (a, b, c) = (poly[piece[i]], poly[piece[(i + 1) % n]], poly[piece[(i + 2) % n]]);
-        cross2(b - a, c - b) >= 0.0
-    })
-}
-
-fn ear_clip(poly: &[DVec2]) -> Vec<Vec<usize>> {
-    let mut ring: Vec<usize> = (0..poly.len()).collect();
-    let mut triangles = Vec::new();
-    while ring.len() > 3 {
-        let n = ring.len();
-        let ear = (0..n).find(|&i| {
-            let (a, b, c) = (ring[(i + n - 1) % n], ring[i], ring[(i + 1) % n]);
-            cross2(poly[b] - poly[a], poly[c] - poly[b]) > 0.0
-                && ring.iter().all(|&p| {
-                    p == a || p == b || p == c || !crate::geom::in_convex(&[poly[a], poly[b], poly[c]], poly[p], 0.0)
-                })
-        });
-        let Some(i) = ear else { break };
-        triangles.push(vec![ring[(i + n - 1) % n], ring[i], ring[(i + 1) % n]]);
-        ring.remove(i);
-    }
-    triangles.push(ring);
-    triangles
-}
-
-/// Joins two counter-clockwise pieces that share one side (traversed in opposite directions).
-fn join_across_shared_side(a: &[usize], b: &[usize]) -> Option<Vec<usize>> {
-    let (na, nb) = (a.len(), b.len());
-    for i in 0..na {
-        let (p, q) = (a[i], a[(i + 1) % na]);
-        if let Some(j) = (0..nb).find(|&j| b[j] == q && b[(j + 1) % nb] == p) {
-            // a up to p, then b's vertices after p around to q (exclusive), then a from q on.
-            let mut joined: Vec<usize> = (0..na).map(|k| a[(i + 1 + k) % na]).collect(); // starts at q, ends at p
-            joined.extend((2..nb).map(|k| b[(j + k) % nb]));
-            return Some(joined);
-        }
-    }
-    None
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn l_shape_splits_into_two_convex_pieces_covering_it() {
-        let pts = [[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [1.0, 1.0], [1.0, 2.0], [0.0, 2.0]];
-        let spec = PaperSpec { shape: PaperShape::Polygon, points: Some(pts.to_vec()), ..PaperSpec::default() };
-        let poly = spec.outline().expect("valid L");
-        let pieces = convex_pieces(&poly);
-        assert_eq!(pieces.len(), 2);
-        let area: f64 = pieces.iter().map(|p| signed_area(&p.iter().map(|&i| poly[i]).collect::<Vec<_>>())).sum();
-        assert!((area - 3.0).abs() < 1e-12);
-        assert!(pieces.iter().all(|p| is_convex(&poly, p)));
-    }
 
     #[test]
     fn clockwise_polygon_is_reoriented_and_bowtie_refused() {

@@ -1,10 +1,10 @@
 //! The mesh invariants, checked in tests and debug builds after every operation.
 
 use crate::error::MeshError;
-use crate::geom::{cross2, segment_distance, signed_area};
+use crate::geometry::tolerance::{AREA_EPS, CONVEX_EPS, WELD_EPS};
+use crate::geometry::{cross2, segment_distance, signed_area};
 use crate::ids::EdgeId;
 use crate::mesh::{EdgeKind, Mesh};
-use crate::tolerance::{AREA_EPS, CONVEX_EPS, WELD_EPS};
 
 impl Mesh {
     /// Checks that faces are convex and counter-clockwise, every face side is an edge, edges conform (a border edge

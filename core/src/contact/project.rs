@@ -32,8 +32,8 @@ use super::faces::{Plane, box_and_plane, face_edges, face_runs, vertex_face_runs
 use super::groups::{Clear, PlaneGroups};
 use super::near::{MIXED, NearPairs, Segment};
 use super::sides::StackedSides;
+use crate::geometry::tolerance::STACK_EPS;
 use crate::mesh::Mesh;
-use crate::tolerance::STACK_EPS;
 
 /// How far (times the sheet size, per axis) the vertices may move in all before the near pairs are found again.
 /// Larger lists more pairs per step; smaller rebuilds more often (a rebuild costs about seven unlisted steps).

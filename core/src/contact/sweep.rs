@@ -18,10 +18,10 @@ use super::bvh::{Aabb, Bvh};
 use super::segments::crossed;
 use crate::error::FoldError;
 use crate::fold::{FoldPlan, Rotation};
+use crate::geometry::tolerance::{APPROACH_ANGLE, APPROACH_EPS, STACK_EPS};
 use crate::ids::FaceId;
 use crate::layers::{polygon_normal, stacking};
 use crate::mesh::Mesh;
-use crate::tolerance::{APPROACH_ANGLE, APPROACH_EPS, STACK_EPS};
 
 /// The turn is checked at this angular increment (radians): fine enough that a flap cannot step over a face.
 pub const SWEEP_STEP_RAD: f64 = 1.0 * std::f64::consts::PI / 180.0;

@@ -9,20 +9,20 @@
 //! - **Normalising.** The outline's bounding box is moved to start at (0, 0) and scaled so its longer side is 1.
 //! - **Outline.** The outer boundary of the border lines (type 1, FOLD `B` / `C`); without any, the convex hull
 //!   of all lines (the notes say so). Border lines inside the sheet (cuts) are left out: a sheet has no cuts.
-//! - **Planarising** ([`planar`]): split at crossings and T-junctions, weld at [`planar::IMPORT_WELD_EPS`], drop
+//! - **Planarising** ([`arrangement`]): split at crossings and T-junctions, weld at [`IMPORT_WELD_EPS`], drop
 //!   duplicates, pieces outside the outline, dangling ends and loose loops, each counted in the notes.
 
 mod cp;
 mod opx;
-pub mod planar;
 
 use glam::DVec2;
 use serde_json::Value;
 
 use crate::crease_pattern::{Assignment, CreasePattern};
 use crate::error::{ImportError, Origin, PaperError};
+use crate::geometry::arrangement::{self, ArrangeError, Dropped, Segment, SheetEdgeKind};
+use crate::geometry::tolerance::IMPORT_WELD_EPS;
 use crate::paper::{PaperShape, PaperSpec, PlannedCrease};
-use planar::{ArrangeError, Dropped, IMPORT_WELD_EPS, Segment, SheetEdgeKind};
 
 /// The kinds of text a document opens from, told apart by content.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -136,12 +136,13 @@ fn finish(parsed: Parsed, y: YAxis) -> Result<Imported, ImportError> {
         return Err(ImportError::AllZeroLength);
     }
     let segment = |i: usize| Segment { a: lines[i].a, b: lines[i].b, assignment: lines[i].assignment, source: i };
-    let borders: Vec<Segment> = long.iter().copied().filter(|&i| is_border(&lines[i])).map(segment).collect();
+    let borders: Vec<Segment<Assignment>> =
+        long.iter().copied().filter(|&i| is_border(&lines[i])).map(segment).collect();
     let outline = if borders.is_empty() {
         notes.push("the file has no border lines: the sheet is the convex hull of its lines".into());
         convex_hull(long.iter().flat_map(|&i| [lines[i].a, lines[i].b]).collect())
     } else {
-        planar::border_outline(&borders, weld).map_err(|e| arrange_error(e, &lines))?
+        arrangement::border_outline(&borders, weld).map_err(|e| arrange_error(e, &lines))?
     };
     // Border lines off the outline widened the first box: fit the outline itself to (0, 0)-(1, 1).
     let (lo, hi) = outline.iter().fold((DVec2::MAX, DVec2::MIN), |(lo, hi), &p| (lo.min(p), hi.max(p)));
@@ -153,7 +154,7 @@ fn finish(parsed: Parsed, y: YAxis) -> Result<Imported, ImportError> {
     let outline: Vec<DVec2> = outline.into_iter().map(refit).collect();
     let lines: Vec<RawLine> = lines.iter().map(|l| RawLine { a: refit(l.a), b: refit(l.b), ..*l }).collect();
     let segment = |i: usize| Segment { a: lines[i].a, b: lines[i].b, assignment: lines[i].assignment, source: i };
-    let borders: Vec<Segment> = borders.iter().map(|s| segment(s.source)).collect();
+    let borders: Vec<Segment<Assignment>> = borders.iter().map(|s| segment(s.source)).collect();
     let spec = PaperSpec {
         shape: PaperShape::Polygon,
         points: Some(outline.iter().map(|p| p.to_array()).collect()),
@@ -169,8 +170,9 @@ fn finish(parsed: Parsed, y: YAxis) -> Result<Imported, ImportError> {
     if cuts > 0 {
         notes.push(format!("{cuts} border or cut line(s) off the sheet's outline were left out (a sheet has no cuts)"));
     }
-    let creases: Vec<Segment> = long.iter().copied().filter(|&i| !is_border(&lines[i])).map(segment).collect();
-    let sheet = planar::build_sheet(&ring, &creases, weld).map_err(|e| arrange_error(e, &lines))?;
+    let creases: Vec<Segment<Assignment>> =
+        long.iter().copied().filter(|&i| !is_border(&lines[i])).map(segment).collect();
+    let sheet = arrangement::build_sheet(&ring, &creases, weld).map_err(|e| arrange_error(e, &lines))?;
     let dropped = Dropped { zero_length: lines.len() - long.len(), ..sheet.dropped };
     notes.extend(dropped_notes(&dropped));
     let planned = sheet
@@ -204,9 +206,9 @@ fn arrange_error(e: ArrangeError, lines: &[RawLine]) -> ImportError {
 }
 
 /// Whether a border segment lies along the outline (both ends and its middle within `eps` of it).
-fn on_outline(outline: &[DVec2], s: &Segment, eps: f64) -> bool {
+fn on_outline(outline: &[DVec2], s: &Segment<Assignment>, eps: f64) -> bool {
     let n = outline.len();
-    let near = |p: DVec2| (0..n).any(|i| crate::geom::segment_distance(p, outline[i], outline[(i + 1) % n]) <= eps);
+    let near = |p: DVec2| (0..n).any(|i| crate::geometry::segment_distance(p, outline[i], outline[(i + 1) % n]) <= eps);
     near(s.a) && near(s.b) && near((s.a + s.b) / 2.0)
 }
 
@@ -239,7 +241,7 @@ fn convex_hull(mut points: Vec<DVec2>) -> Vec<DVec2> {
             if pass == 0 { Box::new(points.iter()) } else { Box::new(points.iter().rev()) };
         for &p in iter {
             while hull.len() >= start + 2
-                && crate::geom::cross2(hull[hull.len() - 1] - hull[hull.len() - 2], p - hull[hull.len() - 1]) <= 0.0
+                && crate::geometry::cross2(hull[hull.len() - 1] - hull[hull.len() - 2], p - hull[hull.len() - 1]) <= 0.0
             {
                 hull.pop();
             }

@@ -19,7 +19,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::contact::{CONTACT_IDLE_REACH, Contact};
 use crate::error::SolverError;
-use crate::geom::widest_triangle;
+use crate::geometry::widest_triangle;
 use crate::ids::FaceId;
 use crate::mesh::Mesh;
 
@@ -94,8 +94,8 @@ impl DragTarget {
         let pts = mesh.face_sheet(face);
         let (i, j, k) = widest_triangle(&pts)?;
         let (e1, e2, d) = (pts[j] - pts[i], pts[k] - pts[i], sheet - pts[i]);
-        let det = crate::geom::cross2(e1, e2);
-        let (a, b) = (crate::geom::cross2(d, e2) / det, crate::geom::cross2(e1, d) / det);
+        let det = crate::geometry::cross2(e1, e2);
+        let (a, b) = (crate::geometry::cross2(d, e2) / det, crate::geometry::cross2(e1, d) / det);
         Some(Self {
             corners: [verts[i].index(), verts[j].index(), verts[k].index()],
             weights: [1.0 - a - b, a, b],

@@ -142,8 +142,8 @@ fn build_hinges(mesh: &Mesh, crease_memory: f64) -> Vec<Hinge> {
         let (pa, pb) = (mesh.vertex(a).sheet, mesh.vertex(b).sheet);
         let wing = |f| {
             mesh.face(f).vertices.iter().copied().filter(|&v| v != a && v != b).max_by(|&x, &y| {
-                let dx = crate::geom::segment_distance(mesh.vertex(x).sheet, pa, pb);
-                let dy = crate::geom::segment_distance(mesh.vertex(y).sheet, pa, pb);
+                let dx = crate::geometry::segment_distance(mesh.vertex(x).sheet, pa, pb);
+                let dy = crate::geometry::segment_distance(mesh.vertex(y).sheet, pa, pb);
                 dx.total_cmp(&dy)
             })
         };

@@ -5,41 +5,42 @@ use std::collections::HashMap;
 
 use glam::DVec2;
 
-use crate::crease_pattern::Assignment;
-use crate::geom::{cross2, segment_distance, signed_area};
-use crate::paper::convex_pieces;
-use crate::tolerance::CONVEX_EPS;
+use super::convex::convex_pieces;
+use super::lines::{cross2, segment_distance};
+use super::polygon::signed_area;
+use super::tolerance::{CONVEX_EPS, IMPORT_WELD_EPS, STRAIGHT_TURN_EPS};
 
-/// Points closer than this (times the sheet size) are one vertex, and a point this close to a segment splits it.
-/// Files from ORIPA and Oriedita carry rounding noise near 1e-16 of their size; real features are far above 1e-6.
-pub const IMPORT_WELD_EPS: f64 = 1e-8;
-
-/// A face corner whose turn is below this (times the sheet size squared) is straight: it is left out when a
-/// non-convex face is split into convex pieces, and put back on the piece's side afterwards.
-pub const STRAIGHT_TURN_EPS: f64 = 1e-12;
+/// What a segment is, as far as the arrangement cares: the outline's own kind, and which of two coincident
+/// pieces stays. The mesh's `Assignment` is one; the arrangement carries the kind through untouched.
+pub trait LineKind: Copy + PartialEq + std::fmt::Debug {
+    /// The kind of the outline's segments (and of border lines).
+    const BORDER: Self;
+    /// Of two coincident pieces, the one of lower rank stays.
+    fn rank(self) -> u8;
+}
 
 /// A segment of the input, with the index of what it came from (a file's line, a FOLD edge, a `creases` entry).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Segment {
+pub struct Segment<K> {
     pub a: DVec2,
     pub b: DVec2,
-    pub assignment: Assignment,
+    pub assignment: K,
     pub source: usize,
 }
 
 /// An edge of the arrangement between two of its points.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct GraphEdge {
+pub struct GraphEdge<K> {
     pub ends: [usize; 2],
-    pub assignment: Assignment,
+    pub assignment: K,
     pub source: usize,
 }
 
 /// Points and edges that meet only at their ends (no crossing, no T-junction, no duplicate).
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Graph {
+#[derive(Clone, Debug, PartialEq)]
+pub struct Graph<K> {
     pub points: Vec<DVec2>,
-    pub edges: Vec<GraphEdge>,
+    pub edges: Vec<GraphEdge<K>>,
 }
 
 /// What the arrangement left out, for the notes of an import.
@@ -69,28 +70,34 @@ pub enum ArrangeError {
 }
 
 /// The sheet as the mesh needs it: points, border / crease / facet edges, convex counter-clockwise faces.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct PlanarSheet {
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlanarSheet<K> {
     pub points: Vec<DVec2>,
     /// Ends, and the crease's planned assignment (`None` for border and facet edges), and whether it is a facet.
-    pub edges: Vec<SheetEdge>,
+    pub edges: Vec<SheetEdge<K>>,
     pub faces: Vec<Vec<usize>>,
     pub dropped: Dropped,
 }
 
+impl<K> Default for PlanarSheet<K> {
+    fn default() -> Self {
+        Self { points: Vec::new(), edges: Vec::new(), faces: Vec::new(), dropped: Dropped::default() }
+    }
+}
+
 /// One edge of a [`PlanarSheet`].
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SheetEdge {
+pub struct SheetEdge<K> {
     pub ends: [usize; 2],
-    pub kind: SheetEdgeKind,
+    pub kind: SheetEdgeKind<K>,
 }
 
 /// What a [`SheetEdge`] is.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum SheetEdgeKind {
+pub enum SheetEdgeKind<K> {
     Border,
     /// A crease with its planned assignment (M, V, F or U).
-    Crease(Assignment),
+    Crease(K),
     /// A split of a non-convex face; never folds.
     Facet,
 }
@@ -98,10 +105,14 @@ pub enum SheetEdgeKind {
 /// The sheet bounded by `outline` (counter-clockwise, sheet units) with `creases` on it: creases are split where
 /// they cross, pieces outside the outline, dangling or loose are dropped (and counted), faces are found and split
 /// into convex pieces.
-pub fn build_sheet(outline: &[DVec2], creases: &[Segment], weld: f64) -> Result<PlanarSheet, ArrangeError> {
+pub fn build_sheet<K: LineKind>(
+    outline: &[DVec2],
+    creases: &[Segment<K>],
+    weld: f64,
+) -> Result<PlanarSheet<K>, ArrangeError> {
     let n = outline.len();
-    let mut segments: Vec<Segment> = (0..n)
-        .map(|i| Segment { a: outline[i], b: outline[(i + 1) % n], assignment: Assignment::Border, source: usize::MAX })
+    let mut segments: Vec<Segment<K>> = (0..n)
+        .map(|i| Segment { a: outline[i], b: outline[(i + 1) % n], assignment: K::BORDER, source: usize::MAX })
         .collect();
     segments.extend_from_slice(creases);
     let (mut graph, mut dropped) = arrange(&segments, weld);
@@ -133,10 +144,7 @@ pub fn build_sheet(outline: &[DVec2], creases: &[Segment], weld: f64) -> Result<
         .iter()
         .map(|e| SheetEdge {
             ends: e.ends,
-            kind: match e.assignment {
-                Assignment::Border => SheetEdgeKind::Border,
-                a => SheetEdgeKind::Crease(a),
-            },
+            kind: if e.assignment == K::BORDER { SheetEdgeKind::Border } else { SheetEdgeKind::Crease(e.assignment) },
         })
         .collect();
     for face in faces {
@@ -159,7 +167,7 @@ pub fn build_sheet(outline: &[DVec2], creases: &[Segment], weld: f64) -> Result<
     Ok(sheet)
 }
 
-/// Whether a face is convex and counter-clockwise as [`crate::Mesh::validate`] wants it, on a sheet of `size`.
+/// Whether a face is convex and counter-clockwise as the mesh's validation wants it, on a sheet of `size`.
 fn is_convex_face(points: &[DVec2], face: &[usize], size: f64) -> bool {
     let n = face.len();
     let pts: Vec<DVec2> = face.iter().map(|&v| points[v]).collect();
@@ -172,7 +180,7 @@ fn is_convex_face(points: &[DVec2], face: &[usize], size: f64) -> bool {
 }
 
 /// The outer boundary of the region that border segments enclose, counter-clockwise, or why there is none.
-pub fn border_outline(borders: &[Segment], weld: f64) -> Result<Vec<DVec2>, ArrangeError> {
+pub fn border_outline<K: LineKind>(borders: &[Segment<K>], weld: f64) -> Result<Vec<DVec2>, ArrangeError> {
     let (mut graph, _) = arrange(borders, weld);
     let (_, first_dangling) = graph.prune_dangling();
     let cycles = graph.face_cycles();
@@ -198,9 +206,9 @@ pub fn border_outline(borders: &[Segment], weld: f64) -> Result<Vec<DVec2>, Arra
 
 /// Splits every segment where others cross or touch it, welds points closer than `weld`, and keeps one edge of
 /// each set of coincident pieces (border first, then M/V, U, F). Zero-length pieces and duplicates are counted.
-pub fn arrange(segments: &[Segment], weld: f64) -> (Graph, Dropped) {
+pub fn arrange<K: LineKind>(segments: &[Segment<K>], weld: f64) -> (Graph<K>, Dropped) {
     let mut dropped = Dropped::default();
-    let segs: Vec<Segment> = segments
+    let segs: Vec<Segment<K>> = segments
         .iter()
         .copied()
         .filter(|s| {
@@ -211,7 +219,7 @@ pub fn arrange(segments: &[Segment], weld: f64) -> (Graph, Dropped) {
         .collect();
     let grid = SegmentGrid::new(&segs, weld);
     let mut welder = Welder::new(weld);
-    let mut pieces: Vec<GraphEdge> = Vec::new();
+    let mut pieces: Vec<GraphEdge<K>> = Vec::new();
     let mut stamp = vec![usize::MAX; segs.len()];
     for (i, s) in segs.iter().enumerate() {
         let d = s.b - s.a;
@@ -244,7 +252,7 @@ pub fn arrange(segments: &[Segment], weld: f64) -> (Graph, Dropped) {
         match by_ends.get(&key) {
             Some(&k) => {
                 dropped.duplicates += 1;
-                if rank(piece.assignment) < rank(graph.edges[k].assignment) {
+                if piece.assignment.rank() < graph.edges[k].assignment.rank() {
                     graph.edges[k] = piece;
                 }
             }
@@ -257,21 +265,11 @@ pub fn arrange(segments: &[Segment], weld: f64) -> (Graph, Dropped) {
     (graph, dropped)
 }
 
-/// Which of two coincident pieces stays: the lower rank.
-fn rank(a: Assignment) -> u8 {
-    match a {
-        Assignment::Border | Assignment::Cut => 0,
-        Assignment::Mountain | Assignment::Valley => 1,
-        Assignment::Unassigned => 2,
-        Assignment::Flat | Assignment::Join => 3,
-    }
-}
-
 /// Where two segments cross at a point inside both: each one's ends lie farther than `weld` from the other's line,
 /// on opposite sides (an end nearer than that is a T-junction or a shared end, found by the end-on-segment test;
 /// this also keeps two nearly collinear lines that share an end from "crossing" at a rounding-noise point).
 /// Returns the crossing's parameter on `s` and the point.
-fn proper_crossing(s: &Segment, o: &Segment, weld: f64) -> Option<(f64, DVec2)> {
+fn proper_crossing<K>(s: &Segment<K>, o: &Segment<K>, weld: f64) -> Option<(f64, DVec2)> {
     let (d, e) = (s.b - s.a, o.b - o.a);
     let (ld, le) = (d.length(), e.length());
     let (oa, ob) = (cross2(d, o.a - s.a) / ld, cross2(d, o.b - s.a) / ld);
@@ -420,8 +418,8 @@ impl Cycle {
     }
 }
 
-impl Graph {
-    fn midpoint(&self, e: &GraphEdge) -> DVec2 {
+impl<K: LineKind> Graph<K> {
+    fn midpoint(&self, e: &GraphEdge<K>) -> DVec2 {
         (self.points[e.ends[0]] + self.points[e.ends[1]]) / 2.0
     }
 
@@ -430,9 +428,9 @@ impl Graph {
     }
 
     /// Keeps the edges for which `keep` holds; returns how many went.
-    fn retain_edges(&mut self, keep: impl Fn(&Graph, &GraphEdge) -> bool) -> usize {
+    fn retain_edges(&mut self, keep: impl Fn(&Graph<K>, &GraphEdge<K>) -> bool) -> usize {
         let before = self.edges.len();
-        let kept: Vec<GraphEdge> = self.edges.iter().copied().filter(|e| keep(self, e)).collect();
+        let kept: Vec<GraphEdge<K>> = self.edges.iter().copied().filter(|e| keep(self, e)).collect();
         self.edges = kept;
         before - self.edges.len()
     }
@@ -489,7 +487,7 @@ impl Graph {
         }
         let mut bordered = vec![false; self.points.len()];
         for e in &self.edges {
-            if e.assignment == Assignment::Border {
+            if e.assignment == K::BORDER {
                 let r = find(&mut parent, e.ends[0]);
                 bordered[r] = true;
             }
@@ -551,8 +549,8 @@ impl Graph {
 
     /// Splits pieces at welded points that lie on them but are not their ends (a crossing that welded onto a
     /// point of a third segment), so no T-junction is left.
-    fn split_at_touching_points(&self, pieces: &mut Vec<GraphEdge>, weld: f64) {
-        let boxes: Vec<Segment> = pieces
+    fn split_at_touching_points(&self, pieces: &mut Vec<GraphEdge<K>>, weld: f64) {
+        let boxes: Vec<Segment<K>> = pieces
             .iter()
             .map(|p| Segment {
                 a: self.points[p.ends[0]],
@@ -587,7 +585,7 @@ impl Graph {
     }
 }
 
-impl PlanarSheet {
+impl<K: LineKind> PlanarSheet<K> {
     /// Drops points no edge uses and renumbers the rest in order.
     fn compact(&mut self) {
         let mut new_index = vec![usize::MAX; self.points.len()];
@@ -656,7 +654,7 @@ struct SegmentGrid {
 }
 
 impl SegmentGrid {
-    fn new(segs: &[Segment], weld: f64) -> Self {
+    fn new<K>(segs: &[Segment<K>], weld: f64) -> Self {
         let (lo, hi) =
             segs.iter().fold((DVec2::MAX, DVec2::MIN), |(lo, hi), s| (lo.min(s.a.min(s.b)), hi.max(s.a.max(s.b))));
         let side = ((segs.len() as f64).sqrt().ceil() as usize).clamp(1, 128);
@@ -683,7 +681,7 @@ impl SegmentGrid {
     }
 
     /// The other segments that share a cell with segment `i` (each once; `stamp` is scratch space).
-    fn near(&self, i: usize, segs: &[Segment], stamp: &mut [usize]) -> Vec<usize> {
+    fn near<K>(&self, i: usize, segs: &[Segment<K>], stamp: &mut [usize]) -> Vec<usize> {
         let span = self.spans[i];
         let mut out = Vec::new();
         for x in span[0]..=span[2] {

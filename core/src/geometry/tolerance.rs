@@ -40,3 +40,12 @@ pub const APPROACH_ANGLE: f64 = 1e-3;
 /// A flap whose turned-back centre lies within this (times the sheet size) of a layer's plane came from no side
 /// that can be told; the fold's direction (toward the viewer or away) decides.
 pub const APPROACH_EPS: f64 = 1e-9;
+
+/// Points of an imported crease pattern closer than this (times the sheet size) are one vertex, and a point this
+/// close to a segment splits it. Files from ORIPA and Oriedita carry rounding noise near 1e-16 of their size; real
+/// features are far above 1e-6.
+pub const IMPORT_WELD_EPS: f64 = 1e-8;
+
+/// A face corner whose turn is below this (times the sheet size squared) is straight: it is left out when a
+/// non-convex face is split into convex pieces, and put back on the piece's side afterwards.
+pub const STRAIGHT_TURN_EPS: f64 = 1e-12;

@@ -1,0 +1,16 @@
+//! Floor 1: plane and space geometry over glam's f64 types, one module per algorithm, each taking its tolerance
+//! explicitly. Knows nothing of meshes or paper.
+
+pub mod arrangement;
+mod convex;
+mod crossing;
+mod face_map;
+mod lines;
+mod polygon;
+pub mod tolerance;
+
+pub use convex::convex_pieces;
+pub use crossing::segments_touch;
+pub use face_map::FaceMap;
+pub use lines::{cross2, line_distance3, segment_distance};
+pub use polygon::{in_convex, signed_area, widest_triangle};
