@@ -5,9 +5,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::CreaseError;
 use crate::geometry::tolerance::{MIN_STROKE, PLANE_EPS, WELD_EPS};
-use crate::ids::{EdgeId, FaceId, VertexId};
 use crate::mesh::Mesh;
-use crate::pick::pick_top;
+use crate::mesh::pick::pick_top;
+use crate::mesh::{EdgeId, FaceId, VertexId};
 
 /// Which stacked layers an operation reaches.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]

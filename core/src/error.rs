@@ -2,6 +2,8 @@
 
 use thiserror::Error;
 
+use crate::mesh::MeshError;
+
 /// Why a `paper` spec describes no sheet.
 #[derive(Debug, Error, PartialEq)]
 pub enum PaperError {
@@ -70,27 +72,6 @@ pub enum FoldError {
          that paper first"
     )]
     PassesThrough(f64),
-}
-
-/// A broken mesh invariant, found by [`crate::Mesh::validate`].
-#[derive(Debug, Error, PartialEq)]
-pub enum MeshError {
-    #[error("face {0} has fewer than three corners")]
-    TooFewCorners(u32),
-    #[error("face {0} is not convex and counter-clockwise in sheet space")]
-    NotConvex(u32),
-    #[error("side {1}-{2} of face {0} is not an edge of the mesh")]
-    MissingEdge(u32, u32, u32),
-    #[error("edge {0} is used by {1} faces on one side")]
-    EdgeOveruse(u32, usize),
-    #[error("edge {0} is a {1} but has {2} faces")]
-    EdgeFaceCount(u32, &'static str, usize),
-    #[error("border edge {0} does not lie on the sheet outline (a T-junction or a hole)")]
-    BorderOffOutline(u32),
-    #[error("face areas add up to {0}, the sheet has {1}")]
-    AreaMismatch(f64, f64),
-    #[error("vertex {0} has a position that is not finite")]
-    NotFinite(u32),
 }
 
 /// A solver run that went wrong and was rolled back.

@@ -8,10 +8,10 @@ use crate::crease::Layers;
 use crate::error::FoldError;
 use crate::geometry::tolerance::{APPROACH_ANGLE, APPROACH_EPS, AXIS_EPS};
 use crate::geometry::{cross2, line_distance3, segment_distance};
-use crate::ids::{EdgeId, FaceId, VertexId};
 use crate::layers::{Landing, stacking, upper_side};
+use crate::mesh::pick::{Hit, faces_under};
+use crate::mesh::{EdgeId, FaceId, VertexId};
 use crate::mesh::{EdgeKind, Mesh};
-use crate::pick::{Hit, faces_under};
 
 /// A fold ready to run: the axis, the faces that turn and the direction that is "toward the viewer".
 #[derive(Clone, Debug, PartialEq)]

@@ -25,7 +25,7 @@ use glam::{DVec2, DVec3};
 
 use crate::geometry::tolerance::{COPLANAR_NORMAL_EPS, STACK_EPS};
 use crate::geometry::{cross2, signed_area};
-use crate::ids::FaceId;
+use crate::mesh::FaceId;
 use crate::mesh::Mesh;
 
 /// Overlaps smaller than this (times the sheet area) are faces touching along an edge, not layers.

@@ -42,25 +42,21 @@ pub mod error;
 pub mod fold;
 pub mod fold_file;
 pub mod geometry;
-pub mod ids;
 pub mod import;
 pub mod layers;
 pub mod mesh;
 pub mod model;
 pub mod op;
 pub mod paper;
-pub mod pick;
 pub mod script;
 pub mod solver;
-mod validate;
 
 pub use crease::{CutReport, Layers};
 pub use document::Document;
-pub use error::{
-    CreaseError, FoldError, FoldFormatError, ImportError, MeshError, OpError, PaperError, ScriptError, SolverError,
+pub use error::{CreaseError, FoldError, FoldFormatError, ImportError, OpError, PaperError, ScriptError, SolverError};
+pub use mesh::{
+    Assignment, Edge, EdgeFold, EdgeId, EdgeKind, Face, FaceId, Mesh, MeshError, Vertex, VertexId, edge_folds,
 };
-pub use ids::{EdgeId, FaceId, VertexId};
-pub use mesh::{Edge, EdgeKind, Face, Mesh, Vertex};
 pub use model::{Model, OpReport, Pin};
 pub use op::{Op, TurnAxis};
 pub use paper::{Color, PaperShape, PaperSize, PaperSpec, PlannedCrease, PlannedFold};
@@ -77,4 +73,12 @@ pub mod geom {
 #[doc(hidden)]
 pub mod tolerance {
     pub use crate::geometry::tolerance::*;
+}
+#[doc(hidden)]
+pub mod ids {
+    pub use crate::mesh::ids::*;
+}
+#[doc(hidden)]
+pub mod pick {
+    pub use crate::mesh::pick::*;
 }

@@ -10,11 +10,11 @@ use crate::error::{FoldError, OpError};
 use crate::fold::{FoldPlan, Rotation, flips, landing, plan_fold, rotate};
 use crate::geometry::in_convex;
 use crate::geometry::tolerance::{PIN_PICK_RADIUS, WELD_EPS};
-use crate::ids::FaceId;
 use crate::layers::{Stacking, restack, stacking};
+use crate::mesh::FaceId;
 use crate::mesh::Mesh;
+use crate::mesh::pick::pick_top;
 use crate::op::{Op, TurnAxis};
-use crate::pick::pick_top;
 use crate::solver::{DragTarget, SolverMode, SolverParams, settle, settle_in};
 
 /// A finger holding the paper: the material point under it and the face around it keep their place.

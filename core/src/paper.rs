@@ -3,11 +3,11 @@
 use glam::DVec2;
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-use crate::crease_pattern::Assignment;
 use crate::error::PaperError;
 use crate::geometry::arrangement::{self, ArrangeError, Segment};
 use crate::geometry::tolerance::IMPORT_WELD_EPS;
 use crate::geometry::{cross2, segments_touch, signed_area};
+use crate::mesh::Assignment;
 use crate::mesh::Mesh;
 
 /// The `paper` object of a fold script.

@@ -4,8 +4,8 @@
 
 use glam::DVec3;
 
-use crate::ids::FaceId;
 use crate::layers::stacking;
+use crate::mesh::FaceId;
 use crate::mesh::Mesh;
 
 /// Per vertex, the faces of its stacks and the side (±1, along that face's normal) the order puts it on.

@@ -19,8 +19,8 @@ use super::segments::crossed;
 use crate::error::FoldError;
 use crate::fold::{FoldPlan, Rotation};
 use crate::geometry::tolerance::{APPROACH_ANGLE, APPROACH_EPS, STACK_EPS};
-use crate::ids::FaceId;
 use crate::layers::{polygon_normal, stacking};
+use crate::mesh::FaceId;
 use crate::mesh::Mesh;
 
 /// The turn is checked at this angular increment (radians): fine enough that a flap cannot step over a face.

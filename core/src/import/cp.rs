@@ -6,8 +6,8 @@
 use glam::DVec2;
 
 use super::{Parsed, RawLine};
-use crate::crease_pattern::Assignment;
 use crate::error::{ImportError, Origin};
+use crate::mesh::Assignment;
 
 const SHAPE: &str = "`type x1 y1 x2 y2`";
 

@@ -18,10 +18,11 @@ mod opx;
 use glam::DVec2;
 use serde_json::Value;
 
-use crate::crease_pattern::{Assignment, CreasePattern};
+use crate::crease_pattern::CreasePattern;
 use crate::error::{ImportError, Origin, PaperError};
 use crate::geometry::arrangement::{self, ArrangeError, Dropped, Segment, SheetEdgeKind};
 use crate::geometry::tolerance::IMPORT_WELD_EPS;
+use crate::mesh::Assignment;
 use crate::paper::{PaperShape, PaperSpec, PlannedCrease};
 
 /// The kinds of text a document opens from, told apart by content.

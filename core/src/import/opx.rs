@@ -8,8 +8,8 @@
 use glam::DVec2;
 
 use super::{Parsed, RawLine};
-use crate::crease_pattern::Assignment;
 use crate::error::{ImportError, Origin};
+use crate::mesh::Assignment;
 
 /// The class of one crease-pattern line in an .opx file.
 const LINE_CLASS: &str = "oripa.OriLineProxy";

@@ -20,7 +20,7 @@ use serde::{Deserialize, Serialize};
 use crate::contact::{CONTACT_IDLE_REACH, Contact};
 use crate::error::SolverError;
 use crate::geometry::widest_triangle;
-use crate::ids::FaceId;
+use crate::mesh::FaceId;
 use crate::mesh::Mesh;
 
 /// Which solver runs a document.

@@ -11,8 +11,7 @@
 //! from it when it sees the underside, so layers never z-fight even at zero thickness; only the depth moves.
 
 use glam::{DVec2, DVec3, Vec3};
-use kamiori_core::fold_file::{EdgeFold, edge_folds};
-use kamiori_core::{Color, EdgeKind, FaceId, Mesh, Model, PaperSpec, layers};
+use kamiori_core::{Assignment, Color, EdgeFold, EdgeKind, FaceId, Mesh, Model, PaperSpec, edge_folds, layers};
 
 /// Depth gap between adjacent layers of one plane, in sheet sizes. Large enough for a 32-bit depth buffer to
 /// resolve at any framing the camera allows; small against any real separation of the paper.
@@ -161,7 +160,7 @@ fn scene_edges(
         let kind = match (edge.kind, folds[id.index()].assignment) {
             (EdgeKind::Facet, _) => continue,
             (EdgeKind::Border, _) => LineKind::Border,
-            (EdgeKind::Crease, 'M' | 'V') => LineKind::FoldedCrease,
+            (EdgeKind::Crease, Assignment::Mountain | Assignment::Valley) => LineKind::FoldedCrease,
             (EdgeKind::Crease, _) => LineKind::FlatCrease,
         };
         let ends = edge.ends.map(|v| mesh.vertex(v).world);

@@ -2,10 +2,11 @@
 
 use glam::{DVec2, DVec3};
 
+use super::Mesh;
+use super::ids::FaceId;
+
 use crate::geometry::tolerance::{EDGE_ON_AREA_EPS, STACK_EPS, WELD_EPS};
 use crate::geometry::{FaceMap, in_convex, signed_area};
-use crate::ids::FaceId;
-use crate::mesh::Mesh;
 
 /// A face under a picked point, and the material point of the face that lies there.
 #[derive(Clone, Copy, Debug, PartialEq)]

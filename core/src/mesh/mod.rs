@@ -1,13 +1,23 @@
-//! The folded sheet as a mesh: vertices with a sheet point and a world position, edges, convex faces.
+//! Floor 2: the folded sheet as a mesh: vertices with a sheet point and a world position, edges with their
+//! assignment, convex faces; its invariants, picks, and what every edge is now.
+
+mod assignment;
+mod edge_folds;
+pub mod ids;
+pub mod pick;
+mod validate;
 
 use std::collections::HashMap;
 
 use glam::{DVec2, DVec3};
 
-use crate::crease_pattern::Assignment;
+pub use assignment::Assignment;
+pub use edge_folds::{EdgeFold, edge_folds, pattern_folds, positions_in, stacks_in};
+pub use ids::{EdgeId, FaceId, VertexId};
+pub use validate::MeshError;
+
 use crate::geometry::arrangement::{PlanarSheet, SheetEdgeKind};
 use crate::geometry::{FaceMap, convex_pieces, signed_area};
-use crate::ids::{EdgeId, FaceId, VertexId};
 
 /// A material point of the paper.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -1,10 +1,32 @@
 //! The mesh invariants, checked in tests and debug builds after every operation.
 
-use crate::error::MeshError;
+use thiserror::Error;
+
+use super::ids::EdgeId;
+use super::{EdgeKind, Mesh};
 use crate::geometry::tolerance::{AREA_EPS, CONVEX_EPS, WELD_EPS};
 use crate::geometry::{cross2, segment_distance, signed_area};
-use crate::ids::EdgeId;
-use crate::mesh::{EdgeKind, Mesh};
+
+/// A broken mesh invariant, found by [`Mesh::validate`].
+#[derive(Debug, Error, PartialEq)]
+pub enum MeshError {
+    #[error("face {0} has fewer than three corners")]
+    TooFewCorners(u32),
+    #[error("face {0} is not convex and counter-clockwise in sheet space")]
+    NotConvex(u32),
+    #[error("side {1}-{2} of face {0} is not an edge of the mesh")]
+    MissingEdge(u32, u32, u32),
+    #[error("edge {0} is used by {1} faces on one side")]
+    EdgeOveruse(u32, usize),
+    #[error("edge {0} is a {1} but has {2} faces")]
+    EdgeFaceCount(u32, &'static str, usize),
+    #[error("border edge {0} does not lie on the sheet outline (a T-junction or a hole)")]
+    BorderOffOutline(u32),
+    #[error("face areas add up to {0}, the sheet has {1}")]
+    AreaMismatch(f64, f64),
+    #[error("vertex {0} has a position that is not finite")]
+    NotFinite(u32),
+}
 
 impl Mesh {
     /// Checks that faces are convex and counter-clockwise, every face side is an edge, edges conform (a border edge
