@@ -2,12 +2,23 @@
 
 use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
+use thiserror::Error;
 
-use crate::error::CreaseError;
 use crate::geometry::tolerance::{MIN_STROKE, PLANE_EPS, WELD_EPS};
 use crate::mesh::Mesh;
 use crate::mesh::pick::pick_top;
 use crate::mesh::{EdgeId, FaceId, VertexId};
+
+/// Why a crease stroke was refused.
+#[derive(Debug, Error, PartialEq)]
+pub enum CreaseError {
+    #[error("the stroke has zero length")]
+    ZeroLength,
+    #[error("the stroke from ({0:.4}, {1:.4}) to ({2:.4}, {3:.4}) crosses no paper")]
+    MissesPaper(f64, f64, f64, f64),
+    #[error("stroke points must be finite numbers")]
+    NotFinite,
+}
 
 /// Which stacked layers an operation reaches.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]

@@ -1,11 +1,10 @@
 //! The document: the paper, the solver choice, the model, and the history of ops that made it (undo, redo,
 //! the fold script).
 
-use crate::error::{OpError, PaperError, ScriptError};
-use crate::model::{Model, OpContext, OpReport};
+use crate::model::{Model, OpContext, OpError, OpReport};
 use crate::op::Op;
-use crate::paper::PaperSpec;
-use crate::script::{Script, ScriptStep};
+use crate::paper::{PaperError, PaperSpec};
+use crate::script::{Script, ScriptError, ScriptStep};
 use crate::solver::{SolverMode, SolverParams};
 
 /// Default paper thickness, in sheet sizes (DESIGN.md section 2).

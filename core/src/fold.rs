@@ -3,15 +3,47 @@
 use std::collections::BTreeSet;
 
 use glam::{DVec2, DVec3};
+use thiserror::Error;
 
 use crate::crease::Layers;
-use crate::error::FoldError;
 use crate::geometry::tolerance::{APPROACH_ANGLE, APPROACH_EPS, AXIS_EPS};
 use crate::geometry::{cross2, line_distance3, segment_distance};
 use crate::layers::{Landing, stacking, upper_side};
 use crate::mesh::pick::{Hit, faces_under};
 use crate::mesh::{EdgeId, FaceId, VertexId};
 use crate::mesh::{EdgeKind, Mesh};
+
+/// Why a fold was refused.
+#[derive(Debug, Error, PartialEq)]
+pub enum FoldError {
+    #[error("there is no paper under ({0:.4}, {1:.4})")]
+    NothingUnder(f64, f64),
+    #[error("the touched face has no crease to fold about")]
+    NoCrease,
+    #[error("no crease of the paper under the touch lies on the named axis")]
+    AxisNotACrease,
+    #[error("the axis does not divide the paper: folding about it would tear the sheet")]
+    WouldTear,
+    #[error("the fold would move pinned paper; unpin it first")]
+    MovesPinned,
+    #[error("the fold angle must be a finite number of degrees")]
+    BadAngle,
+    #[error(
+        "the top flap is joined to the layers under it beyond the axis: it cannot turn alone without tearing them; \
+         crease those layers along the axis too, or fold with `layers: all`"
+    )]
+    FlapBound,
+    #[error(
+        "paper lies on the flap on the side it would turn to: the flap would pass through it; turn the other way, \
+         or fold those layers with it (`layers: all`)"
+    )]
+    LayerInTheWay,
+    #[error(
+        "at {0:.1}° of the turn the flap would pass through paper that does not move with it; fold less far, or move \
+         that paper first"
+    )]
+    PassesThrough(f64),
+}
 
 /// A fold ready to run: the axis, the faces that turn and the direction that is "toward the viewer".
 #[derive(Clone, Debug, PartialEq)]

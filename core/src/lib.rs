@@ -5,7 +5,7 @@
 //! the history of operations with undo and redo, fold scripts and FOLD output. No graphics, no I/O, no clock.
 //!
 //! ```
-//! use kamiori_core::{Document, Script, fold_file};
+//! use kamiori_core::{Document, Script, to_fold};
 //!
 //! let script = Script::parse(r#"{ "format": "kamiori-script", "version": 1,
 //!     "paper": { "shape": "square" },
@@ -16,7 +16,7 @@
 //! // The top edge now lies on the bottom edge.
 //! let top_left = doc.model().mesh.vertices().find(|(_, v)| v.sheet == glam::DVec2::new(0.0, 1.0)).unwrap().1;
 //! assert!((top_left.world - glam::DVec3::ZERO).length() < 1e-12);
-//! let fold = fold_file::to_fold(&doc);
+//! let fold = to_fold(&doc);
 //! assert_eq!(fold["edges_assignment"].as_array().unwrap().iter().filter(|a| *a == "V").count(), 1);
 //! ```
 //!
@@ -25,43 +25,64 @@
 //! the default top view; the flat sheet lies in z = 0 with (x, y) = (u, v), front up. Angles are degrees in ops
 //! and files, radians inside. A valley fold angle is positive, a mountain negative, relative to the front.
 //!
-//! ## The pipeline, module by module
-//! [`op::Op`] (the only way to change a document) -> [`document::Document::apply`] (on a copy; history, undo, redo,
-//! the fold script) -> [`model::Model::apply`] (one function per op) -> [`crease::cut`] / [`fold::plan_fold`] and
-//! [`fold::rotate`] / [`solver::settle`] (the `default` and `furuta2006` solvers) -> [`layers`] (stack order,
-//! thickness offsets, `faceOrders`) and [`contact`] (fold sweeps, the BVH projection) -> [`fold_file`] (FOLD out,
-//! our FOLD in, and opening any file) with [`import`] (.cp, .opx and foreign FOLD crease patterns as pre-creased
-//! sheets) and [`crease_pattern`] (2D lines from a mesh or any FOLD). [`mesh::Mesh`] holds the geometry,
-//! [`pick`] answers "what is under this point", [`tolerance`] names every tolerance.
+//! ## Layout: floors, each importing only from the floors below
+//! 1. [`geometry`]: plane and space geometry, one module per algorithm (lines, polygons, segment crossing,
+//!    convex splitting, the planar arrangement of segments, unfolding), and [`geometry::tolerance`], which names
+//!    every tolerance of the core.
+//! 2. [`mesh`]: the [`Mesh`] of convex faces, its ids, [`Assignment`], invariants, picks ([`mesh::pick`]) and what
+//!    every edge is now ([`edge_folds`]).
+//! 3. Operations on the mesh, each on the ones before it: [`layers`] (stack order, thickness offsets,
+//!    `faceOrders`), [`crease`] ([`cut`]), [`fold`] ([`plan_fold`], [`rotate`]), [`contact`] (fold sweeps, the BVH
+//!    projection), [`solver`] ([`settle`]: the `default` and `furuta2006` solvers).
+//! 4. [`op`] (the only way to change a document) and [`model`] ([`Model::apply`], one function per op).
+//! 5. [`paper`] (the sheet a document starts from), [`script`] (the history as a fold script) and [`document`]
+//!    ([`Document::apply`]: history, undo, redo).
+//! 6. [`io`]: opening any file ([`read_document`], told apart by [`sniff`]), FOLD out and in ([`io::fold`]), `.cp`
+//!    and `.opx`, crease patterns as 2D lines ([`CreasePattern`]).
+//!
+//! `core/tests/floors.rs` checks the order (run `cargo test -p kamiori-core --test floors`). Each error enum lives
+//! beside the code that raises it; all are re-exported here.
 
+// Floor 1: geometry
+pub mod geometry;
+// Floor 2: the mesh
+pub mod mesh;
+// Floor 3: operations on the mesh, bottom to top: layers, crease, fold, contact, solver
 pub mod contact;
 pub mod crease;
-pub mod crease_pattern;
-pub mod document;
-pub mod error;
 pub mod fold;
-pub mod fold_file;
-pub mod geometry;
-pub mod import;
 pub mod layers;
-pub mod mesh;
+pub mod solver;
+// Floor 4, bottom to top: op, model
 pub mod model;
 pub mod op;
+// Floor 5, bottom to top: paper, script, document
+pub mod document;
 pub mod paper;
 pub mod script;
-pub mod solver;
+// Floor 6: files
+pub mod io;
 
-pub use crease::{CutReport, Layers};
+pub use contact::{Contact, crosses};
+pub use crease::{CreaseError, CutReport, Layers, cut};
 pub use document::Document;
-pub use error::{CreaseError, FoldError, FoldFormatError, ImportError, OpError, PaperError, ScriptError, SolverError};
+pub use fold::{FoldError, FoldPlan, Rotation, plan_fold, rotate};
+pub use geometry::UnfoldError;
+pub use io::{
+    CreaseLine, CreasePattern, CreasePatternError, FoldFormatError, Format, ImportError, Imported, Origin, SCRIPT_KEY,
+    SheetBounds, import_cp, import_fold, import_opx, is_kamiori_json, read_document, read_document_with_notes, sniff,
+    to_fold,
+};
+pub use layers::{Stacking, face_orders, stacking};
+pub use mesh::pick::{Hit, pick_top};
 pub use mesh::{
     Assignment, Edge, EdgeFold, EdgeId, EdgeKind, Face, FaceId, Mesh, MeshError, Vertex, VertexId, edge_folds,
 };
-pub use model::{Model, OpReport, Pin};
+pub use model::{Model, OpContext, OpError, OpReport, Pin};
 pub use op::{Op, TurnAxis};
-pub use paper::{Color, PaperShape, PaperSize, PaperSpec, PlannedCrease, PlannedFold};
-pub use script::{Script, ScriptStep};
-pub use solver::{SolverMode, SolverParams};
+pub use paper::{Color, PaperError, PaperShape, PaperSize, PaperSpec, PlannedCrease, PlannedFold};
+pub use script::{Script, ScriptError, ScriptStep};
+pub use solver::{DragTarget, SolverError, SolverMode, SolverParams, settle};
 
 // Paths from before core was laid out in floors, kept so code written against them still compiles. New code
 // imports from the crate root (or the new module paths); code inside core must not use these (core/tests/floors.rs
@@ -81,4 +102,27 @@ pub mod ids {
 #[doc(hidden)]
 pub mod pick {
     pub use crate::mesh::pick::*;
+}
+#[doc(hidden)]
+pub mod error {
+    pub use crate::{
+        CreaseError, FoldError, FoldFormatError, ImportError, MeshError, OpError, Origin, PaperError, ScriptError,
+        SolverError,
+    };
+}
+#[doc(hidden)]
+pub mod fold_file {
+    pub use crate::io::{SCRIPT_KEY, is_kamiori_json, read_document, read_document_with_notes, to_fold};
+    pub use crate::mesh::{EdgeFold, edge_folds, pattern_folds, positions_in, stacks_in};
+}
+#[doc(hidden)]
+pub mod crease_pattern {
+    pub use crate::geometry::UnfoldError;
+    pub use crate::io::{CreaseLine, CreasePattern, CreasePatternError, SheetBounds};
+    pub use crate::mesh::Assignment;
+}
+#[doc(hidden)]
+pub mod import {
+    pub use crate::geometry::arrangement as planar;
+    pub use crate::io::{Format, Imported, RawLine, import_cp, import_fold, import_opx, sniff};
 }

@@ -3,19 +3,19 @@
 use std::collections::BTreeSet;
 
 use glam::{DVec2, DVec3};
+use thiserror::Error;
 
 use crate::contact::{Contact, check_sweep};
-use crate::crease::cut;
-use crate::error::{FoldError, OpError};
-use crate::fold::{FoldPlan, Rotation, flips, landing, plan_fold, rotate};
+use crate::crease::{CreaseError, cut};
+use crate::fold::{FoldError, FoldPlan, Rotation, flips, landing, plan_fold, rotate};
 use crate::geometry::in_convex;
 use crate::geometry::tolerance::{PIN_PICK_RADIUS, WELD_EPS};
 use crate::layers::{Stacking, restack, stacking};
 use crate::mesh::FaceId;
-use crate::mesh::Mesh;
 use crate::mesh::pick::pick_top;
+use crate::mesh::{Mesh, MeshError};
 use crate::op::{Op, TurnAxis};
-use crate::solver::{DragTarget, SolverMode, SolverParams, settle, settle_in};
+use crate::solver::{DragTarget, SolverError, SolverMode, SolverParams, settle, settle_in};
 
 /// A finger holding the paper: the material point under it and the face around it keep their place.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -335,4 +335,23 @@ fn finite2(p: [f64; 2], what: &'static str) -> Result<DVec2, OpError> {
 fn finite3(p: [f64; 3]) -> Result<DVec3, OpError> {
     let v = DVec3::from(p);
     if v.is_finite() { Ok(v) } else { Err(OpError::NotFinite("`to`")) }
+}
+
+/// Why an operation could not be applied. The document is unchanged.
+#[derive(Debug, Error, PartialEq)]
+pub enum OpError {
+    #[error(transparent)]
+    Crease(#[from] CreaseError),
+    #[error(transparent)]
+    Fold(#[from] FoldError),
+    #[error(transparent)]
+    Solver(#[from] SolverError),
+    #[error("there is no paper under ({0:.4}, {1:.4})")]
+    NothingUnder(f64, f64),
+    #[error("there is no pin near ({0:.4}, {1:.4})")]
+    NoPinThere(f64, f64),
+    #[error("{0} must be finite numbers")]
+    NotFinite(&'static str),
+    #[error("the operation broke the mesh ({0}); it was undone")]
+    Mesh(#[from] MeshError),
 }

@@ -2,13 +2,40 @@
 
 use glam::DVec2;
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
+use thiserror::Error;
 
-use crate::error::PaperError;
 use crate::geometry::arrangement::{self, ArrangeError, Segment};
 use crate::geometry::tolerance::IMPORT_WELD_EPS;
 use crate::geometry::{cross2, segments_touch, signed_area};
 use crate::mesh::Assignment;
 use crate::mesh::Mesh;
+
+/// Why a `paper` spec describes no sheet.
+#[derive(Debug, Error, PartialEq)]
+pub enum PaperError {
+    #[error("paper size {0} must be a positive finite number")]
+    BadSize(f64),
+    #[error("paper shape `{0}` needs `size` as {1}")]
+    SizeKind(&'static str, &'static str),
+    #[error("paper shape `polygon` needs `points`")]
+    MissingPoints,
+    #[error("paper points must be finite numbers")]
+    NotFinite,
+    #[error("the paper polygon has no area (fewer than 3 distinct corners, or all on a line)")]
+    NoArea,
+    #[error("the paper polygon is not simple: its sides {0} and {1} touch")]
+    SelfIntersecting(usize, usize),
+    #[error("paper creases[{0}]: its points must be finite numbers")]
+    CreaseNotFinite(usize),
+    #[error(
+        "paper creases[{0}]: it closes a loop inside a face that joins the rest at one point or by one line (a face with a hole)"
+    )]
+    CreaseFaceWithHole(usize),
+    #[error("paper creases: the sheet has no face")]
+    NoFace,
+    #[error("paper creases: lines meet so nearly at one point or along one line that a face has no area")]
+    CreasesDegenerate,
+}
 
 /// The `paper` object of a fold script.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -2,11 +2,31 @@
 
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
+use thiserror::Error;
 
-use crate::error::ScriptError;
+use crate::model::OpError;
 use crate::op::Op;
-use crate::paper::PaperSpec;
+use crate::paper::{PaperError, PaperSpec};
 use crate::solver::SolverMode;
+
+/// Why a fold script could not be read or replayed.
+#[derive(Debug, Error)]
+pub enum ScriptError {
+    #[error("not JSON: {0}")]
+    Json(String),
+    #[error("`format` must be \"kamiori-script\"")]
+    Format,
+    #[error("version {0} is not supported (this build reads version 1)")]
+    Version(u64),
+    #[error("{0}")]
+    Field(String),
+    #[error("paper: {0}")]
+    Paper(#[from] PaperError),
+    #[error("step {step} op {op}: {message}")]
+    BadOp { step: usize, op: usize, message: String },
+    #[error("step {step} op {op} ({name}): {source}")]
+    Failed { step: usize, op: usize, name: &'static str, source: OpError },
+}
 
 /// The `format` every fold script carries.
 pub const SCRIPT_FORMAT: &str = "kamiori-script";

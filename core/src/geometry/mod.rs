@@ -8,9 +8,11 @@ mod face_map;
 mod lines;
 mod polygon;
 pub mod tolerance;
+mod unfold;
 
 pub use convex::convex_pieces;
 pub use crossing::segments_touch;
 pub use face_map::FaceMap;
 pub use lines::{cross2, line_distance3, segment_distance};
 pub use polygon::{in_convex, signed_area, widest_triangle};
+pub use unfold::{UnfoldError, unfold};

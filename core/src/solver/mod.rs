@@ -16,12 +16,19 @@ pub use rigid::{RigidParams, RigidSolver};
 
 use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
+use thiserror::Error;
 
 use crate::contact::{CONTACT_IDLE_REACH, Contact};
-use crate::error::SolverError;
 use crate::geometry::widest_triangle;
 use crate::mesh::FaceId;
 use crate::mesh::Mesh;
+
+/// A solver run that went wrong and was rolled back.
+#[derive(Debug, Error, PartialEq)]
+pub enum SolverError {
+    #[error("the solver diverged (NaN or blow-up after {0} iterations); the paper was put back as it was")]
+    Diverged(usize),
+}
 
 /// Which solver runs a document.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]

@@ -7,8 +7,7 @@
 
 use glam::DVec2;
 
-use super::{Parsed, RawLine};
-use crate::error::{ImportError, Origin};
+use super::import::{ImportError, Imported, Origin, Parsed, RawLine, YAxis, finish};
 use crate::mesh::Assignment;
 
 /// The class of one crease-pattern line in an .opx file.
@@ -201,6 +200,11 @@ fn attribute<'a>(inner: &'a str, name: &str) -> Option<&'a str> {
         search = after;
     }
     None
+}
+
+/// Reads an ORIPA `.opx` file.
+pub fn import_opx(text: &str) -> Result<Imported, ImportError> {
+    finish(parse(text)?, YAxis::Down)
 }
 
 #[cfg(test)]

@@ -4,7 +4,8 @@ use glam::DVec2;
 
 use super::*;
 use crate::Document;
-use crate::mesh::EdgeKind;
+use crate::mesh::{Assignment, EdgeKind};
+use crate::paper::PaperSpec;
 
 fn cp(text: &str) -> Imported {
     import_cp(text).unwrap_or_else(|e| panic!("imports: {e}"))
@@ -148,7 +149,7 @@ fn reimporting_the_saved_creases_changes_nothing() {
     let paper = cp(&square("2 0 0 1 1\n3 0 1 1 0\n2 0 0.5 1 0.5\n")).paper;
     let first = Document::new(paper.clone()).expect("builds");
     let text = serde_json::to_string(&paper).expect("json");
-    let again: crate::PaperSpec = serde_json::from_str(&text).expect("parses");
+    let again: PaperSpec = serde_json::from_str(&text).expect("parses");
     let second = Document::new(again).expect("builds");
     assert_eq!(counts(&first), counts(&second));
     assert_eq!(first.model().mesh.world_positions(), second.model().mesh.world_positions());
@@ -183,7 +184,7 @@ mod never_panics {
         })]
         #[test]
         fn any_text_opens_or_is_refused_in_one_line(text in "[0-9 .eE+-]{0,40}(\n[0-9a-z <>/=\"{}.-]{0,40}){0,6}") {
-            if let Err(e) = crate::fold_file::read_document(&text) {
+            if let Err(e) = crate::io::read_document(&text) {
                 prop_assert_eq!(e.to_string().lines().count(), 1);
             }
         }

@@ -1,18 +1,13 @@
-//! Crease patterns as plain 2D data, from a Kamiori mesh or from any FOLD crease pattern.
+//! Crease patterns as plain 2D data, from a Kamiori mesh or (see [`crate::io::fold`]) from any FOLD crease pattern.
 //!
 //! A [`CreasePattern`] is a list of segments in sheet space (u, v; v up), each with its FOLD assignment. It is
 //! what the 2D exporters draw; it knows nothing about pictures.
 
-mod fold_json;
-mod unfold;
-
 use glam::DVec2;
 use thiserror::Error;
 
-pub use crate::mesh::Assignment;
-use crate::mesh::{Mesh, pattern_folds};
-
-pub use unfold::UnfoldError;
+use crate::geometry::UnfoldError;
+use crate::mesh::{Assignment, Mesh, pattern_folds};
 
 /// One segment of a crease pattern, in sheet space.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -96,17 +91,6 @@ impl CreasePattern {
         Self { lines }
     }
 
-    /// The crease pattern of any FOLD object (spec 1.0 to 1.2).
-    ///
-    /// The drawn frame is the key frame when it is a crease pattern (2D `vertices_coords`, or 3D ones with z = 0
-    /// everywhere, and not classed `foldedForm` only), else the first of `file_frames` that is one (inherited
-    /// keys resolved through `frame_parent`). A folded form (3D, or classed `foldedForm`) with `faces_vertices`
-    /// is unfolded face by face into its sheet, rotated so its longest border edge is axis-aligned. A missing
-    /// `edges_assignment` makes every edge `U`, or `M`/`V` where `edges_foldAngle` gives a sign.
-    pub fn from_fold_json(value: &serde_json::Value) -> Result<Self, CreasePatternError> {
-        fold_json::read(value)
-    }
-
     /// The box around every line's ends; `None` without lines or with a non-finite point.
     pub fn bounds(&self) -> Option<SheetBounds> {
         let mut points = self.lines.iter().flat_map(|l| [l.a, l.b]);
@@ -124,6 +108,7 @@ impl CreasePattern {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::mesh::Assignment;
     use crate::{Document, Script};
     use serde_json::json;
 

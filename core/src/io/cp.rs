@@ -5,8 +5,7 @@
 
 use glam::DVec2;
 
-use super::{Parsed, RawLine};
-use crate::error::{ImportError, Origin};
+use super::import::{ImportError, Imported, Origin, Parsed, RawLine, YAxis, finish};
 use crate::mesh::Assignment;
 
 const SHAPE: &str = "`type x1 y1 x2 y2`";
@@ -80,6 +79,11 @@ pub(super) fn shorten(line: &str) -> String {
         s.push('…');
     }
     s
+}
+
+/// Reads a `.cp` file.
+pub fn import_cp(text: &str) -> Result<Imported, ImportError> {
+    finish(parse(text)?, YAxis::Down)
 }
 
 #[cfg(test)]

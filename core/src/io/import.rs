@@ -12,39 +12,15 @@
 //! - **Planarising** ([`arrangement`]): split at crossings and T-junctions, weld at [`IMPORT_WELD_EPS`], drop
 //!   duplicates, pieces outside the outline, dangling ends and loose loops, each counted in the notes.
 
-mod cp;
-mod opx;
-
 use glam::DVec2;
-use serde_json::Value;
+use thiserror::Error;
 
-use crate::crease_pattern::CreasePattern;
-use crate::error::{ImportError, Origin, PaperError};
+use super::crease_pattern::CreasePatternError;
 use crate::geometry::arrangement::{self, ArrangeError, Dropped, Segment, SheetEdgeKind};
 use crate::geometry::tolerance::IMPORT_WELD_EPS;
+use crate::geometry::{cross2, segment_distance};
 use crate::mesh::Assignment;
-use crate::paper::{PaperShape, PaperSpec, PlannedCrease};
-
-/// The kinds of text a document opens from, told apart by content.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Format {
-    /// JSON: a fold script, a Kamiori FOLD file, or a foreign FOLD crease pattern.
-    Json,
-    /// XML: ORIPA's `.opx`.
-    Opx,
-    /// Anything else is tried as lines of `type x1 y1 x2 y2` (`.cp`).
-    Cp,
-}
-
-/// Tells the format by the first character that is not white space (or a byte-order mark): `{` or `[` is JSON,
-/// `<` is XML, anything else is read as `.cp`.
-pub fn sniff(text: &str) -> Format {
-    match text.trim_start_matches(['\u{feff}', ' ', '\t', '\r', '\n']).chars().next() {
-        Some('{' | '[') => Format::Json,
-        Some('<') => Format::Opx,
-        _ => Format::Cp,
-    }
-}
+use crate::paper::{PaperError, PaperShape, PaperSpec, PlannedCrease};
 
 /// One line of a crease-pattern file, in the file's own coordinates.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -57,9 +33,9 @@ pub struct RawLine {
 
 /// The lines a parser read, and what it left out.
 #[derive(Clone, Debug, Default, PartialEq)]
-struct Parsed {
-    lines: Vec<RawLine>,
-    notes: Vec<String>,
+pub(super) struct Parsed {
+    pub(super) lines: Vec<RawLine>,
+    pub(super) notes: Vec<String>,
 }
 
 /// A crease pattern turned into paper: the spec that builds the pre-creased sheet, and notes on what was left out.
@@ -69,47 +45,15 @@ pub struct Imported {
     pub notes: Vec<String>,
 }
 
-/// Reads a `.cp` file.
-pub fn import_cp(text: &str) -> Result<Imported, ImportError> {
-    finish(cp::parse(text)?, YAxis::Down)
-}
-
-/// Reads an ORIPA `.opx` file.
-pub fn import_opx(text: &str) -> Result<Imported, ImportError> {
-    finish(opx::parse(text)?, YAxis::Down)
-}
-
-/// Reads any FOLD object that [`CreasePattern::from_fold_json`] draws (a folded form is unfolded first).
-pub fn import_fold(value: &Value) -> Result<Imported, ImportError> {
-    let pattern = CreasePattern::from_fold_json(value).map_err(ImportError::Fold)?;
-    let mut parsed = Parsed::default();
-    let mut joins = 0;
-    for (i, line) in pattern.lines.iter().enumerate() {
-        let assignment = match line.assignment {
-            Assignment::Join => {
-                joins += 1;
-                continue;
-            }
-            Assignment::Cut => Assignment::Border,
-            a => a,
-        };
-        parsed.lines.push(RawLine { a: line.a, b: line.b, assignment, at: Origin::Edge(i) });
-    }
-    if joins > 0 {
-        parsed.notes.push(format!("{joins} join edge(s) (J) were left out"));
-    }
-    finish(parsed, YAxis::Up)
-}
-
 /// Which way the file's y axis points on its own tool's screen.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum YAxis {
+pub(super) enum YAxis {
     Up,
     Down,
 }
 
 /// Normalises the lines, finds the outline and planarises the creases on it.
-fn finish(parsed: Parsed, y: YAxis) -> Result<Imported, ImportError> {
+pub(super) fn finish(parsed: Parsed, y: YAxis) -> Result<Imported, ImportError> {
     let Parsed { lines, mut notes } = parsed;
     if lines.is_empty() {
         return Err(ImportError::NoLines);
@@ -209,7 +153,7 @@ fn arrange_error(e: ArrangeError, lines: &[RawLine]) -> ImportError {
 /// Whether a border segment lies along the outline (both ends and its middle within `eps` of it).
 fn on_outline(outline: &[DVec2], s: &Segment<Assignment>, eps: f64) -> bool {
     let n = outline.len();
-    let near = |p: DVec2| (0..n).any(|i| crate::geometry::segment_distance(p, outline[i], outline[(i + 1) % n]) <= eps);
+    let near = |p: DVec2| (0..n).any(|i| segment_distance(p, outline[i], outline[(i + 1) % n]) <= eps);
     near(s.a) && near(s.b) && near((s.a + s.b) / 2.0)
 }
 
@@ -242,7 +186,7 @@ fn convex_hull(mut points: Vec<DVec2>) -> Vec<DVec2> {
             if pass == 0 { Box::new(points.iter()) } else { Box::new(points.iter().rev()) };
         for &p in iter {
             while hull.len() >= start + 2
-                && crate::geometry::cross2(hull[hull.len() - 1] - hull[hull.len() - 2], p - hull[hull.len() - 1]) <= 0.0
+                && cross2(hull[hull.len() - 1] - hull[hull.len() - 2], p - hull[hull.len() - 1]) <= 0.0
             {
                 hull.pop();
             }
@@ -253,5 +197,55 @@ fn convex_hull(mut points: Vec<DVec2>) -> Vec<DVec2> {
     hull
 }
 
-#[cfg(test)]
-mod tests;
+/// Where in a crease-pattern file a line came from: its text line (.cp, .opx), or its FOLD edge.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Origin {
+    /// A line of the file's text, from 1.
+    Line(usize),
+    /// `edges_vertices[i]` of a FOLD file, from 0.
+    Edge(usize),
+}
+
+impl std::fmt::Display for Origin {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Origin::Line(n) => write!(f, "line {n}"),
+            Origin::Edge(i) => write!(f, "`edges_vertices[{i}]`"),
+        }
+    }
+}
+
+/// Why a crease pattern (.cp, .opx, a FOLD crease pattern without `kamiori:script`) could not become a sheet.
+#[derive(Debug, Error, PartialEq)]
+pub enum ImportError {
+    #[error("not a fold script, a FOLD file or a crease pattern (.cp, .opx): {0}")]
+    Unrecognised(String),
+    #[error("{at}: {what}")]
+    BadLine { at: Origin, what: String },
+    #[error("{0}")]
+    Opx(String),
+    #[error("a FOLD file without `kamiori:script` opens as a crease pattern, and this one cannot be read as one: {0}")]
+    Fold(CreasePatternError),
+    #[error("it has no crease-pattern lines (only auxiliary ones, or none)")]
+    NoLines,
+    #[error("every line has zero length")]
+    AllZeroLength,
+    #[error("its lines span no area (they all lie on one line)")]
+    NoArea,
+    #[error("{at}: the border does not close a sheet: this border line ends in the open")]
+    OpenBorder { at: Origin },
+    #[error("the border lines do not close a sheet")]
+    BorderNotClosed,
+    #[error(
+        "{at}: this line closes a loop inside a face that joins the rest at one point or by one line (a face with a hole)"
+    )]
+    FaceWithHole { at: Origin },
+    #[error("its outline is not a sheet: {0}")]
+    Outline(PaperError),
+    #[error(
+        "{}lines meet so nearly at one point or along one line that a face has no area; \
+         move them apart or join them in the drawing tool",
+        near.map(|at| format!("{at}: ")).unwrap_or_default()
+    )]
+    Degenerate { near: Option<Origin> },
+}

@@ -3,11 +3,25 @@
 use glam::{DVec2, DVec3};
 use serde_json::{Map, Value};
 
-use super::unfold::{UnfoldError, unfold};
-use super::{Assignment, CreaseLine, CreasePattern, CreasePatternError};
+use crate::geometry::{UnfoldError, unfold};
+use crate::io::crease_pattern::{CreaseLine, CreasePattern, CreasePatternError};
+use crate::mesh::Assignment;
 
 /// A 3D vertex whose |z| is at most this (times the model's extent) lies in the plane z = 0.
 pub const FLAT_Z_EPS: f64 = 1e-9;
+
+impl CreasePattern {
+    /// The crease pattern of any FOLD object (spec 1.0 to 1.2).
+    ///
+    /// The drawn frame is the key frame when it is a crease pattern (2D `vertices_coords`, or 3D ones with z = 0
+    /// everywhere, and not classed `foldedForm` only), else the first of `file_frames` that is one (inherited
+    /// keys resolved through `frame_parent`). A folded form (3D, or classed `foldedForm`) with `faces_vertices`
+    /// is unfolded face by face into its sheet, rotated so its longest border edge is axis-aligned. A missing
+    /// `edges_assignment` makes every edge `U`, or `M`/`V` where `edges_foldAngle` gives a sign.
+    pub fn from_fold_json(value: &serde_json::Value) -> Result<Self, CreasePatternError> {
+        read(value)
+    }
+}
 
 /// The arrays of one frame that a crease pattern needs.
 struct FrameData {
@@ -62,7 +76,7 @@ impl<'a> Frames<'a> {
 }
 
 /// See [`CreasePattern::from_fold_json`].
-pub(super) fn read(value: &Value) -> Result<CreasePattern, CreasePatternError> {
+fn read(value: &Value) -> Result<CreasePattern, CreasePatternError> {
     let frames = Frames::new(value.as_object().ok_or(CreasePatternError::NotAnObject)?);
     let key = parse_frame(&frames, 0)?;
     if !frames.is_folded_form(0) && is_flat(&key.coords) {

@@ -1,0 +1,94 @@
+//! Floor 6: files. Opening a document from any text we read, told apart by content ([`sniff`]): fold scripts,
+//! FOLD files (Kamiori's own and other tools'), ORIPA / Oriedita `.cp` and `.opx` crease patterns; writing FOLD;
+//! crease patterns as plain 2D lines for the exporters.
+
+pub mod cp;
+pub mod crease_pattern;
+pub mod fold;
+pub mod import;
+pub mod opx;
+
+use serde_json::Value;
+use thiserror::Error;
+
+pub use cp::import_cp;
+pub use crease_pattern::{CreaseLine, CreasePattern, CreasePatternError, SheetBounds};
+pub use fold::{SCRIPT_KEY, import_fold, to_fold};
+pub use import::{ImportError, Imported, Origin, RawLine};
+pub use opx::import_opx;
+
+use crate::document::Document;
+use crate::paper::PaperError;
+use crate::script::{SCRIPT_FORMAT, Script, ScriptError};
+
+/// Why a FOLD file could not be read.
+#[derive(Debug, Error)]
+pub enum FoldFormatError {
+    #[error("not JSON: {0}")]
+    Json(String),
+    #[error("its `kamiori:script`: {0}")]
+    Script(#[from] ScriptError),
+    #[error(transparent)]
+    Import(#[from] ImportError),
+}
+
+/// The kinds of text a document opens from, told apart by content.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    /// JSON: a fold script, a Kamiori FOLD file, or a foreign FOLD crease pattern.
+    Json,
+    /// XML: ORIPA's `.opx`.
+    Opx,
+    /// Anything else is tried as lines of `type x1 y1 x2 y2` (`.cp`).
+    Cp,
+}
+
+/// Tells the format by the first character that is not white space (or a byte-order mark): `{` or `[` is JSON,
+/// `<` is XML, anything else is read as `.cp`.
+pub fn sniff(text: &str) -> Format {
+    match text.trim_start_matches(['\u{feff}', ' ', '\t', '\r', '\n']).chars().next() {
+        Some('{' | '[') => Format::Json,
+        Some('<') => Format::Opx,
+        _ => Format::Cp,
+    }
+}
+
+/// Opens a document from a file's text, telling the format by content ([`sniff`]): JSON is a fold script,
+/// a FOLD file Kamiori wrote (its script is replayed) or any other FOLD crease pattern; XML is ORIPA's `.opx`;
+/// anything else is tried as a `.cp`. Crease patterns open as a flat sheet that carries their creases.
+pub fn read_document(text: &str) -> Result<Document, FoldFormatError> {
+    read_document_with_notes(text).map(|(doc, _)| doc)
+}
+
+/// [`read_document`], with the notes of a crease-pattern import (what was left out, how the outline was found).
+pub fn read_document_with_notes(text: &str) -> Result<(Document, Vec<String>), FoldFormatError> {
+    let imported = match sniff(text) {
+        Format::Json => {
+            let value: Value = serde_json::from_str(text).map_err(|e| FoldFormatError::Json(e.to_string()))?;
+            if value.get("format").and_then(Value::as_str) == Some(SCRIPT_FORMAT) {
+                return Ok((Document::from_script(&Script::from_value(&value)?)?, Vec::new()));
+            }
+            if let Some(embedded) = value.get(SCRIPT_KEY) {
+                return Ok((Document::from_script(&Script::from_value(embedded)?)?, Vec::new()));
+            }
+            fold::import_fold(&value)?
+        }
+        Format::Opx => opx::import_opx(text)?,
+        Format::Cp => cp::import_cp(text)?,
+    };
+    Ok((Document::new(imported.paper)?, imported.notes))
+}
+
+/// Whether a parsed JSON value is a fold script or a FOLD file Kamiori wrote (rather than a foreign FOLD file).
+pub fn is_kamiori_json(value: &Value) -> bool {
+    value.get("format").and_then(Value::as_str) == Some(SCRIPT_FORMAT) || value.get(SCRIPT_KEY).is_some()
+}
+
+impl From<PaperError> for FoldFormatError {
+    fn from(e: PaperError) -> Self {
+        FoldFormatError::Script(ScriptError::Paper(e))
+    }
+}
+
+#[cfg(test)]
+mod tests;
