@@ -37,7 +37,7 @@
 //! 4. [`op`] (the only way to change a document) and [`model`] ([`Model::apply`], one function per op).
 //! 5. [`paper`] (the sheet a document starts from), [`script`] (the history as a fold script) and [`document`]
 //!    ([`Document::apply`]: history, undo, redo).
-//! 6. [`io`]: opening any file ([`read_document`], told apart by [`sniff`]), FOLD out and in ([`io::fold`]), `.cp`
+//! 6. [`io`]: file formats, text in and text out (core reads no files): opening any file ([`read_document`], told apart by [`sniff`]), FOLD out and in ([`io::fold`]), `.cp`
 //!    and `.opx`, crease patterns as 2D lines ([`CreasePattern`]).
 //!
 //! `core/tests/floors.rs` checks the order (run `cargo test -p kamiori-core --test floors`). Each error enum lives

@@ -16,8 +16,7 @@ use glam::DVec3;
 
 use super::bvh::{Aabb, Bvh};
 use super::segments::crossed;
-use crate::error::FoldError;
-use crate::fold::{FoldPlan, Rotation};
+use crate::fold::{FoldError, FoldPlan, Rotation};
 use crate::geometry::tolerance::{APPROACH_ANGLE, APPROACH_EPS, STACK_EPS};
 use crate::layers::{polygon_normal, stacking};
 use crate::mesh::FaceId;

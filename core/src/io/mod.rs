@@ -1,4 +1,4 @@
-//! Floor 6: files. Opening a document from any text we read, told apart by content ([`sniff`]): fold scripts,
+//! Floor 6: file formats, text in and text out. Opening a document from any text we read, told apart by content ([`sniff`]): fold scripts,
 //! FOLD files (Kamiori's own and other tools'), ORIPA / Oriedita `.cp` and `.opx` crease patterns; writing FOLD;
 //! crease patterns as plain 2D lines for the exporters.
 
