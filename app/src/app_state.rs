@@ -3,8 +3,7 @@
 //! frame reads what to draw (`display_model`, `overlays`). No OS, no clock: times come with the events.
 
 use glam::{DVec2, DVec3};
-use kamiori_core::model::OpContext;
-use kamiori_core::{Document, Layers, Model, Op, PaperSpec, SolverMode};
+use kamiori_core::{Document, Layers, Model, Op, OpContext, PaperSpec, SolverMode};
 use kamiori_render::gpu::{Circle, Overlays};
 
 use crate::camera_control::{NamedView, ViewCamera};

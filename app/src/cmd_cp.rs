@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use kamiori_core::crease_pattern::CreasePattern;
+use kamiori_core::CreasePattern;
 use kamiori_core::import::{self, sniff};
 use kamiori_core::{Document, fold_file};
 use kamiori_render::cp::{CpOptions, CpRenderError, CpStyle, render_png, render_svg};
@@ -83,8 +83,7 @@ fn pattern_at_step(doc: &Document, step: Option<usize>) -> Result<CreasePattern,
 #[cfg(test)]
 mod tests {
     use super::*;
-    use kamiori_core::Script;
-    use kamiori_core::crease_pattern::Assignment;
+    use kamiori_core::{Assignment, Script};
 
     fn two_step_doc() -> Document {
         let script = Script::parse(

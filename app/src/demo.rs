@@ -2,8 +2,7 @@
 //! [`FOLD_ANIM_S`] (the core's plan, rotated on a copy of the model), every other op after a short pause.
 //! Time comes in as an argument: the player reads no clock.
 
-use kamiori_core::fold::{FoldPlan, plan_fold, rotate};
-use kamiori_core::{Document, Model, Op, Script};
+use kamiori_core::{Document, FoldPlan, Model, Op, Script, plan_fold, rotate};
 
 /// How long one fold takes on screen, in seconds.
 pub const FOLD_ANIM_S: f64 = 0.5;

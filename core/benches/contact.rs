@@ -14,8 +14,7 @@ use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use glam::DVec3;
-use kamiori_core::contact::Contact;
-use kamiori_core::{Document, Layers, Mesh, Op, PaperSpec};
+use kamiori_core::{Contact, Document, Layers, Mesh, Op, PaperSpec};
 
 /// A unit sheet creased into an n×n grid (plus lines at `extra`, both ways), then folded in half `folds` times
 /// (alternating axes): 2^folds layers. The folds need crease lines at 1/2 and 1/4: n a multiple of 4.

@@ -6,7 +6,7 @@ use std::hint::black_box;
 use std::path::{Path, PathBuf};
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use kamiori_core::fold_file::read_document;
+use kamiori_core::read_document;
 
 /// The file in ../shared/corpus, else in the project's MIT fixtures; `None` when neither has it.
 fn corpus_file(entry: &str) -> Option<PathBuf> {

@@ -6,10 +6,9 @@ use std::hint::black_box;
 
 use criterion::{BatchSize, BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use glam::{DVec2, DVec3};
-use kamiori_core::crease::cut;
-use kamiori_core::model::OpContext;
 use kamiori_core::solver::{FurutaParams, FurutaSolver, RigidParams, RigidSolver};
 use kamiori_core::{Document, Layers, Mesh, Op, PaperSpec};
+use kamiori_core::{OpContext, cut};
 
 /// A unit sheet creased into an n×n grid of square faces.
 fn grid(n: usize) -> Document {

@@ -4,8 +4,7 @@
 mod common;
 
 use common::*;
-use kamiori_core::contact::crosses;
-use kamiori_core::{Document, Layers, Op};
+use kamiori_core::{Document, Layers, Op, crosses};
 
 /// Every pair of faces that share no vertex and cross each other.
 fn crossings(doc: &Document) -> Vec<(usize, usize)> {

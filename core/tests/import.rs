@@ -7,9 +7,9 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use glam::DVec2;
-use kamiori_core::crease_pattern::{Assignment, CreasePattern};
-use kamiori_core::fold_file::{edge_folds, read_document, read_document_with_notes};
-use kamiori_core::{Document, EdgeKind, Layers, Op};
+use kamiori_core::{
+    Assignment, CreasePattern, Document, EdgeKind, Layers, Op, edge_folds, read_document, read_document_with_notes,
+};
 
 /// The shared corpus beside this checkout, else the MIT files copied into the project's fixtures.
 fn corpus() -> (PathBuf, bool) {
@@ -283,7 +283,7 @@ fn foreign_fold_crease_patterns_open_through_the_importer() {
 #[test]
 fn key_frame_of_an_imported_sheet_shows_the_planned_folds() {
     let doc = open("cp/oe-square.cp");
-    let fold = kamiori_core::fold_file::to_fold(&doc);
+    let fold = kamiori_core::to_fold(&doc);
     let letters: String =
         fold["edges_assignment"].as_array().expect("list").iter().filter_map(|a| a.as_str()).collect();
     assert_eq!(letters.matches('M').count(), 1);

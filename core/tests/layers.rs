@@ -15,7 +15,7 @@ fn face_at(doc: &Document, sheet: [f64; 2]) -> FaceId {
         .find(|&f| {
             let pts = mesh.face_sheet(f);
             let n = pts.len();
-            (0..n).all(|i| kamiori_core::geom::cross2(pts[(i + 1) % n] - pts[i], p - pts[i]) >= 0.0)
+            (0..n).all(|i| kamiori_core::geometry::cross2(pts[(i + 1) % n] - pts[i], p - pts[i]) >= 0.0)
         })
         .unwrap_or_else(|| panic!("no face at sheet {sheet:?}"))
 }
@@ -44,7 +44,7 @@ fn letter_fold_has_three_layers_bottom_third_on_top_each_one_thickness_apart() {
     assert!(z(middle).abs() < 1e-12, "the middle third stays on the table");
     assert!((z(top) - t).abs() < 1e-12, "the top third lies one thickness up: {}", z(top));
     assert!((z(bottom) - 2.0 * t).abs() < 1e-12, "the bottom third lies on top: {}", z(bottom));
-    let hit = kamiori_core::pick::pick_top(&doc.model().mesh, DVec2::new(0.3, 0.5)).expect("paper");
+    let hit = kamiori_core::pick_top(&doc.model().mesh, DVec2::new(0.3, 0.5)).expect("paper");
     assert_eq!(hit.face, bottom, "seen from above, the bottom third is on top");
 }
 
@@ -67,7 +67,7 @@ fn folding_in_half_twice_gives_four_layers_in_the_order_paper_gives() {
         let z = lifted_z(&doc, &offsets, f);
         assert!((z - k as f64 * t).abs() < 1e-12, "quarter at sheet {sheet:?} should be layer {k}, lies at {z}");
     }
-    let top = kamiori_core::pick::pick_top(&doc.model().mesh, DVec2::new(0.25, 0.25)).expect("paper");
+    let top = kamiori_core::pick_top(&doc.model().mesh, DVec2::new(0.25, 0.25)).expect("paper");
     assert_eq!(top.face, face_at(&doc, [0.75, 0.25]));
 }
 
@@ -91,7 +91,7 @@ fn a_flap_landing_on_one_layer_sits_one_thickness_up_though_a_higher_rank_lies_e
 #[test]
 fn fold_frames_carry_face_orders_that_agree_with_the_lifted_layers() {
     let doc = letter_fold();
-    let fold = kamiori_core::fold_file::to_fold(&doc);
+    let fold = kamiori_core::to_fold(&doc);
     let orders = fold["file_frames"][2]["faceOrders"].as_array().expect("orders").clone();
     assert_eq!(orders.len(), 6);
     let offsets = doc.layer_offsets();
@@ -293,7 +293,7 @@ fn a_flap_folded_back_and_forth_many_times_never_crosses_another() {
 
 mod random {
     use super::*;
-    use kamiori_core::contact::crosses;
+    use kamiori_core::crosses;
     use proptest::prelude::*;
     use proptest::test_runner::RngSeed;
 

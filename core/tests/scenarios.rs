@@ -43,7 +43,7 @@ fn fold_and_unfold_leaves_a_flat_crease_and_a_flat_sheet() {
 fn a_negative_angle_is_a_mountain_fold_and_the_flap_goes_underneath() {
     let doc = square_with(&[crease([0.0, 0.5], [1.0, 0.5]), fold([0.5, 0.9], -180.0)]);
     assert_eq!(crease_counts(&doc), (1, 0, 0));
-    let top = kamiori_core::pick::pick_top(&doc.model().mesh, glam::DVec2::new(0.5, 0.25)).expect("paper");
+    let top = kamiori_core::pick_top(&doc.model().mesh, glam::DVec2::new(0.5, 0.25)).expect("paper");
     assert!(top.sheet.y < 0.5, "seen from above the unfolded bottom half is on top, got sheet {:?}", top.sheet);
 }
 
@@ -104,7 +104,7 @@ fn a_half_way_fold_lifts_the_far_corner_by_its_distance_to_the_axis() {
     let doc = square_with(&[crease([0.0, 0.25], [1.0, 0.25]), fold([0.5, 0.9], 90.0)]);
     let corner = world_at(&doc, [0.0, 1.0]);
     assert!((corner - DVec3::new(0.0, 0.25, 0.75)).length() < EXACT, "got {corner}");
-    let fold = kamiori_core::fold_file::to_fold(&doc);
+    let fold = kamiori_core::to_fold(&doc);
     let angles: Vec<f64> =
         fold["edges_foldAngle"].as_array().expect("angles").iter().filter_map(|a| a.as_f64()).collect();
     assert!(angles.iter().any(|a| (a - 90.0).abs() < 1e-9), "{angles:?}");
@@ -248,7 +248,7 @@ fn undo_and_redo_walk_the_history() {
 #[test]
 fn each_frame_of_the_fold_file_holds_its_step() {
     let doc = square_with(&[crease([0.0, 0.5], [1.0, 0.5]), fold([0.5, 0.9], 90.0), crease([0.5, 0.0], [0.5, 0.5])]);
-    let fold = kamiori_core::fold_file::to_fold(&doc);
+    let fold = kamiori_core::to_fold(&doc);
     let frames = fold["file_frames"].as_array().expect("frames");
     assert_eq!(frames.len(), 3);
     let letters = |f: &serde_json::Value| {
@@ -275,8 +275,8 @@ fn each_frame_of_the_fold_file_holds_its_step() {
 #[test]
 fn a_saved_fold_file_reopens_to_the_same_state() {
     let doc = square_with(&[crease([0.0, 0.5], [1.0, 0.5]), fold([0.5, 0.9], 120.0), crease([0.2, 0.0], [0.2, 1.0])]);
-    let text = serde_json::to_string(&kamiori_core::fold_file::to_fold(&doc)).expect("json");
-    let reopened = kamiori_core::fold_file::read_document(&text).expect("reopens");
+    let text = serde_json::to_string(&kamiori_core::to_fold(&doc)).expect("json");
+    let reopened = kamiori_core::read_document(&text).expect("reopens");
     assert_eq!(reopened.model().mesh.world_positions(), doc.model().mesh.world_positions());
     assert_eq!(reopened.script(), doc.script());
 }
@@ -285,8 +285,8 @@ fn a_saved_fold_file_reopens_to_the_same_state() {
 fn the_same_script_gives_the_same_bytes() {
     let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../assets/scripts/fold-in-half.json"))
         .expect("sample");
-    let once = serde_json::to_string(&kamiori_core::fold_file::to_fold(&replay(&text))).expect("json");
-    let again = serde_json::to_string(&kamiori_core::fold_file::to_fold(&replay(&text))).expect("json");
+    let once = serde_json::to_string(&kamiori_core::to_fold(&replay(&text))).expect("json");
+    let again = serde_json::to_string(&kamiori_core::to_fold(&replay(&text))).expect("json");
     assert_eq!(once, again);
 }
 
@@ -307,7 +307,7 @@ fn a_stroke_over_a_standing_flap_cuts_it_too() {
 #[test]
 fn fold_frames_order_the_layers_they_stack() {
     let doc = square_with(&[crease([0.0, 0.5], [1.0, 0.5]), fold([0.5, 0.9], 180.0)]);
-    let fold = kamiori_core::fold_file::to_fold(&doc);
+    let fold = kamiori_core::to_fold(&doc);
     let orders = fold["file_frames"][1]["faceOrders"].as_array().expect("orders").clone();
     assert_eq!(orders.len(), 2, "{orders:?}");
     // The flap lies on the base's front (normal) side, and the base on the flap's normal side too (it faces down).
@@ -318,9 +318,9 @@ fn fold_frames_order_the_layers_they_stack() {
         &std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../assets/scripts/letter-fold.json"))
             .expect("sample"),
     );
-    let fold = kamiori_core::fold_file::to_fold(&letter);
+    let fold = kamiori_core::to_fold(&letter);
     let last = &fold["file_frames"][2]["faceOrders"];
     assert_eq!(last.as_array().map(Vec::len), Some(6), "three layers, every pair both ways: {last}");
-    let flat = kamiori_core::fold_file::to_fold(&square_with(&[crease([0.0, 0.5], [1.0, 0.5])]));
+    let flat = kamiori_core::to_fold(&square_with(&[crease([0.0, 0.5], [1.0, 0.5])]));
     assert_eq!(flat["file_frames"][0]["faceOrders"].as_array().map(Vec::len), Some(0), "side by side is not stacked");
 }

@@ -5,7 +5,7 @@ use std::hint::black_box;
 use std::path::Path;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use kamiori_core::crease_pattern::CreasePattern;
+use kamiori_core::CreasePattern;
 use kamiori_render::cp::{CpOptions, CpStyle, render_pixmap, render_png, render_svg};
 
 /// The image side of every case, in pixels.

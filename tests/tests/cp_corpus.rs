@@ -8,8 +8,7 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use kamiori_core::crease_pattern::{Assignment, CreasePattern, CreasePatternError};
-use kamiori_core::fold_file;
+use kamiori_core::{Assignment, CreasePattern, CreasePatternError, read_document, to_fold};
 use kamiori_render::cp::{CpOptions, CpStyle, render_pixmap, render_svg};
 use serde_json::Value;
 
@@ -221,7 +220,7 @@ fn kamiori_scripts_in_assets_draw() {
     for entry in std::fs::read_dir(&dir).expect("assets/scripts").flatten() {
         let path = entry.path();
         let text = std::fs::read_to_string(&path).expect("reads");
-        let doc = fold_file::read_document(&text).unwrap_or_else(|e| panic!("{}: {e}", name(&path)));
+        let doc = read_document(&text).unwrap_or_else(|e| panic!("{}: {e}", name(&path)));
         for s in 0..doc.steps().len() {
             let cp = CreasePattern::from_mesh(&doc.model_after_step(s).mesh);
             assert!(cp.count(Assignment::Border) >= 3, "{} step {}", name(&path), s + 1);
@@ -235,9 +234,9 @@ fn kamiori_scripts_in_assets_draw() {
 #[test]
 fn kamiori_fold_output_reads_back_as_the_same_pattern() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/scripts/fold-in-quarters.json");
-    let doc = fold_file::read_document(&std::fs::read_to_string(&path).expect("reads")).expect("replays");
+    let doc = read_document(&std::fs::read_to_string(&path).expect("reads")).expect("replays");
     let from_mesh = CreasePattern::from_mesh(&doc.model().mesh);
-    let from_fold = CreasePattern::from_fold_json(&fold_file::to_fold(&doc)).expect("draws");
+    let from_fold = CreasePattern::from_fold_json(&to_fold(&doc)).expect("draws");
     assert_eq!(from_fold.lines.len(), from_mesh.lines.len());
     for (f, m) in from_fold.lines.iter().zip(&from_mesh.lines) {
         assert_eq!((f.a, f.b, f.assignment), (m.a, m.b, m.assignment));

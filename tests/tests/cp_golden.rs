@@ -7,8 +7,7 @@
 use std::path::{Path, PathBuf};
 
 use glam::DVec2;
-use kamiori_core::crease_pattern::{Assignment, CreaseLine, CreasePattern};
-use kamiori_core::fold_file;
+use kamiori_core::{Assignment, CreaseLine, CreasePattern, read_document};
 use kamiori_render::cp::{CpOptions, CpStyle, Pixmap, render_pixmap, render_png, render_svg};
 
 // ---------------------------------------------------------------------------------------------------------------
@@ -98,7 +97,7 @@ fn png(cp: &CreasePattern, size_px: u32, style: CpStyle, transparent: bool) -> V
 fn script_pattern(file: &str, step: Option<usize>) -> CreasePattern {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/scripts").join(file);
     let text = std::fs::read_to_string(&path).expect("script reads");
-    let doc = fold_file::read_document(&text).expect("script replays");
+    let doc = read_document(&text).expect("script replays");
     let model = match step {
         Some(s) => doc.model_after_step(s - 1),
         None => doc.model(),

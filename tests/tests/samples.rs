@@ -1,6 +1,6 @@
 //! Every sample script in assets/ replays, writes FOLD, and that FOLD reopens to the same state.
 
-use kamiori_core::{Document, Script, fold_file};
+use kamiori_core::{Document, Script, read_document, to_fold};
 
 #[test]
 fn every_sample_script_replays_and_round_trips_through_fold() {
@@ -16,8 +16,8 @@ fn every_sample_script_replays_and_round_trips_through_fold() {
         let doc = Document::from_script(&script).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         doc.model().mesh.validate().unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         assert!(doc.model().mesh.rigidity_error() < 1e-9, "{}: faces stay rigid", path.display());
-        let fold = serde_json::to_string(&fold_file::to_fold(&doc)).expect("json");
-        let reopened = fold_file::read_document(&fold).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let fold = serde_json::to_string(&to_fold(&doc)).expect("json");
+        let reopened = read_document(&fold).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         assert_eq!(reopened.model().mesh.world_positions(), doc.model().mesh.world_positions(), "{}", path.display());
         seen += 1;
     }

@@ -6,8 +6,7 @@
 //! stroke drawn in an orbited view creases along the top-view projection of where it touched the paper.
 
 use glam::DVec3;
-use kamiori_core::crease::cut;
-use kamiori_core::{Model, Op};
+use kamiori_core::{Model, Op, cut};
 
 use super::snap::{SnapKind, Snapped, snap_end, snap_start};
 use super::{CommitKind, Preview, ToolCommand, ToolContext, xy};

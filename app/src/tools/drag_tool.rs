@@ -6,9 +6,7 @@
 //! end on the document and goes only as far as the paper allows.
 
 use glam::{DVec2, DVec3};
-use kamiori_core::pick::pick_top;
-use kamiori_core::solver::{DragTarget, SolverParams, settle};
-use kamiori_core::{Model, Op};
+use kamiori_core::{DragTarget, Model, Op, SolverParams, pick_top, settle};
 
 use super::{CommitKind, Preview, ToolCommand, ToolContext, xy};
 use crate::input::gesture::TAP_SLOP_PX;
@@ -151,8 +149,7 @@ mod tests {
     use crate::input::PointerKind;
     use crate::tools::HeldPin;
     use crate::view::{ScreenView, TopView};
-    use kamiori_core::model::OpContext;
-    use kamiori_core::{Document, Layers, PaperSpec};
+    use kamiori_core::{Document, Layers, OpContext, PaperSpec};
 
     fn context<'a>(doc: &'a Document, view: &'a TopView, held: &'a [HeldPin]) -> ToolContext<'a> {
         let ops = OpContext { mode: doc.solver(), params: doc.params(), step: 0, thickness: doc.thickness() };

@@ -7,9 +7,7 @@ use std::collections::BTreeSet;
 use std::f64::consts::PI;
 
 use glam::{DVec2, DVec3};
-use kamiori_core::fold::{FoldPlan, plan_fold, rotate};
-use kamiori_core::pick::pick_top;
-use kamiori_core::{EdgeKind, FaceId, Model, Op};
+use kamiori_core::{EdgeKind, FaceId, FoldPlan, Model, Op, pick_top, plan_fold, rotate};
 
 use super::snap::SNAP_RADIUS_PX;
 use super::{CommitKind, GuideCircle, Preview, ToolCommand, ToolContext, screen_distance_to_segment, xy};

@@ -9,8 +9,7 @@ pub mod pin_tool;
 pub mod snap;
 
 use glam::{DVec2, DVec3};
-use kamiori_core::model::OpContext;
-use kamiori_core::{FaceId, Layers, Model, Op};
+use kamiori_core::{FaceId, Layers, Model, Op, OpContext};
 
 use crate::view::ScreenView;
 

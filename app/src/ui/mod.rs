@@ -7,8 +7,9 @@ pub mod panels;
 use std::path::{Path, PathBuf};
 
 use egui::{Button, RichText, Vec2};
-use kamiori_core::crease_pattern::CreasePattern;
-use kamiori_core::{Color, Document, Layers, Op, PaperShape, PaperSize, PaperSpec, SolverMode, TurnAxis, fold_file};
+use kamiori_core::{
+    Color, CreasePattern, Document, Layers, Op, PaperShape, PaperSize, PaperSpec, SolverMode, TurnAxis, fold_file,
+};
 use kamiori_render::cp::{CpOptions, render_png, render_svg};
 
 use crate::app_state::AppState;

@@ -2,7 +2,7 @@
 #![allow(dead_code)]
 
 use glam::{DVec2, DVec3};
-use kamiori_core::{Document, EdgeKind, Mesh, Op, PaperSpec, Script, fold_file};
+use kamiori_core::{Document, EdgeKind, Mesh, Op, PaperSpec, Script, to_fold};
 
 /// Replays a script given as JSON text, panicking with the error if it fails.
 pub fn replay(json: &str) -> Document {
@@ -59,7 +59,7 @@ pub fn planarity_error(mesh: &Mesh) -> f64 {
 
 /// Assignment letters of the final crease pattern, per edge.
 pub fn assignments(doc: &Document) -> Vec<char> {
-    let fold = fold_file::to_fold(doc);
+    let fold = to_fold(doc);
     fold["edges_assignment"]
         .as_array()
         .expect("assignments")

@@ -1,7 +1,7 @@
 //! Where sheet space lands in the picture: scale, margin, centring, and the y flip (sheet v up, pixels down).
 
 use glam::DVec2;
-use kamiori_core::crease_pattern::{CreasePattern, SheetBounds};
+use kamiori_core::{CreasePattern, SheetBounds};
 
 use super::{CpOptions, CpRenderError, MAX_SIZE_PX, MIN_SIZE_PX};
 

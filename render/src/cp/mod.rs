@@ -66,7 +66,7 @@ pub enum CpRenderError {
 mod tests {
     use super::*;
     use glam::DVec2;
-    use kamiori_core::crease_pattern::{Assignment, CreaseLine, CreasePattern};
+    use kamiori_core::{Assignment, CreaseLine, CreasePattern};
 
     fn pattern(a: DVec2, b: DVec2) -> CreasePattern {
         CreasePattern { lines: vec![CreaseLine { a, b, assignment: Assignment::Valley, fold_angle_deg: None }] }

@@ -1,6 +1,6 @@
 //! Crease patterns drawn with tiny-skia: antialiased strokes, one path per assignment.
 
-use kamiori_core::crease_pattern::{Assignment, CreasePattern};
+use kamiori_core::{Assignment, CreasePattern};
 use tiny_skia::{Color, LineCap, Paint, PathBuilder, Pixmap, Stroke, StrokeDash, Transform};
 
 use super::layout::{Layout, MIN_CREASE_WIDTH_PX};

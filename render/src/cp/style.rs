@@ -2,7 +2,7 @@
 
 use std::str::FromStr;
 
-use kamiori_core::crease_pattern::Assignment;
+use kamiori_core::Assignment;
 use thiserror::Error;
 
 /// `colors`: solid lines coloured by assignment. `diagram`: the same colours with Yoshizawa-Randlett line

@@ -6,7 +6,7 @@
 
 use std::fmt::Write;
 
-use kamiori_core::crease_pattern::{Assignment, CreaseLine, CreasePattern};
+use kamiori_core::{Assignment, CreaseLine, CreasePattern};
 
 use super::layout::Layout;
 use super::style::{CpStyle, DRAW_ORDER, line_style, svg_color};
