@@ -86,6 +86,15 @@ pub fn cut(mesh: &mut Mesh, from: DVec2, to: DVec2, layers: Layers, step: usize)
     Ok(report)
 }
 
+/// Splits each of `faces` along the whole line through `from` and `to` (top view), recording the creases as made
+/// in `step`; faces the line does not cross are left as they are. Returns the new crease edges.
+pub(crate) fn split_faces_along(mesh: &mut Mesh, faces: &[FaceId], from: DVec2, to: DVec2, step: usize) -> Vec<EdgeId> {
+    let Ok(plane) = StrokePlane::new(from, to, mesh.size()) else {
+        return Vec::new();
+    };
+    faces.iter().filter_map(|&f| split_face_by_plane(mesh, f, &plane, step).map(|(_, crease)| crease)).collect()
+}
+
 /// A face that the stroke's plane crosses within the stroke, and the top-view middle of that crossing.
 struct Chord {
     face: FaceId,

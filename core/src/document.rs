@@ -52,6 +52,7 @@ impl Document {
     /// Replays a script. The error names the step and op (from 1) that failed.
     pub fn from_script(script: &Script) -> Result<Self, ScriptError> {
         let mut doc = Self::new(script.paper.clone())?;
+        doc.script.version = script.version;
         doc.script.solver = script.solver;
         doc.script.thickness = script.thickness;
         for (s, step) in script.steps.iter().enumerate() {
@@ -147,6 +148,7 @@ impl Document {
         if cfg!(debug_assertions) {
             next.mesh.validate()?;
         }
+        self.script.version = self.script.version.max(op.version());
         let before = std::mem::replace(&mut self.model, next);
         self.applied.push(Applied { step, before });
         self.script.steps[step].ops.push(op);

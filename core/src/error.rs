@@ -117,6 +117,8 @@ pub enum OpError {
     NotFinite(&'static str),
     #[error("the operation broke the mesh ({0}); it was undone")]
     Mesh(#[from] MeshError),
+    #[error(transparent)]
+    Named(#[from] crate::named::NamedFoldError),
 }
 
 /// Why a fold script could not be read or replayed.
@@ -126,7 +128,7 @@ pub enum ScriptError {
     Json(String),
     #[error("`format` must be \"kamiori-script\"")]
     Format,
-    #[error("version {0} is not supported (this build reads version 1)")]
+    #[error("version {0} is not supported (this build reads versions 1 and 2)")]
     Version(u64),
     #[error("{0}")]
     Field(String),

@@ -47,6 +47,7 @@ pub mod import;
 pub mod layers;
 pub mod mesh;
 pub mod model;
+pub mod named;
 pub mod op;
 pub mod paper;
 pub mod pick;
@@ -63,6 +64,7 @@ pub use error::{
 pub use ids::{EdgeId, FaceId, VertexId};
 pub use mesh::{Edge, EdgeKind, Face, Mesh, Vertex};
 pub use model::{Model, OpReport, Pin};
+pub use named::{FlapLayers, NamedFoldError, NamedLayers, ReverseKind, SinkKind};
 pub use op::{Op, TurnAxis};
 pub use paper::{Color, PaperShape, PaperSize, PaperSpec, PlannedCrease, PlannedFold};
 pub use script::{Script, ScriptStep};

@@ -12,6 +12,7 @@ use crate::geom::in_convex;
 use crate::ids::FaceId;
 use crate::layers::{Stacking, restack, stacking};
 use crate::mesh::Mesh;
+use crate::named::{NamedFold, fold_named};
 use crate::op::{Op, TurnAxis};
 use crate::pick::pick_top;
 use crate::solver::{DragTarget, SolverMode, SolverParams, settle, settle_in};
@@ -139,6 +140,13 @@ impl Model {
             }
             Op::Drag { at, to } => self.drag(finite2(at, "`at`")?, finite3(to)?, cx)?,
             Op::Settle { steps } => self.settle(steps.unwrap_or(cx.params.max_settle_steps), cx)?,
+            _ => {
+                let fold = named_fold(op)?;
+                let pins: Vec<DVec2> = self.pins.iter().map(|p| p.sheet).collect();
+                fold_named(&mut self.mesh, &pins, &fold, cx.step)?;
+                self.velocities.iter_mut().for_each(|v| *v = DVec3::ZERO);
+                OpReport::default()
+            }
         };
         self.velocities.resize(self.mesh.vertex_count(), DVec3::ZERO);
         self.refresh_pins();
@@ -325,6 +333,42 @@ impl Model {
             }
         }
     }
+}
+
+/// The named fold an op of version 2 asks for, its points checked to be finite.
+fn named_fold(op: &Op) -> Result<NamedFold, OpError> {
+    let line = |from: [f64; 2], to: [f64; 2]| -> Result<[DVec2; 2], OpError> {
+        Ok([finite2(from, "`from`")?, finite2(to, "`to`")?])
+    };
+    let at = |p: [f64; 2]| finite2(p, "`at`");
+    Ok(match *op {
+        Op::Valley { from, to, at: a, layers } => {
+            NamedFold::Valley { line: line(from, to)?, at: at(a)?, layers, mountain: false }
+        }
+        Op::Mountain { from, to, at: a, layers } => {
+            NamedFold::Valley { line: line(from, to)?, at: at(a)?, layers, mountain: true }
+        }
+        Op::Reverse { from, to, at: a, kind } => NamedFold::Reverse { line: line(from, to)?, at: at(a)?, kind },
+        Op::Squash { at: a, from, to } => {
+            let [from, to] = line(from, to)?;
+            NamedFold::Squash { at: at(a)?, from, to }
+        }
+        Op::Petal { at: a, from, to } => {
+            let [from, to] = line(from, to)?;
+            NamedFold::Petal { at: at(a)?, from, to }
+        }
+        Op::Sink { from, to, at: a, kind } => NamedFold::Sink { line: line(from, to)?, at: at(a)?, kind },
+        Op::RabbitEar { at: a, corner, toward } => NamedFold::RabbitEar {
+            at: at(a)?,
+            corner: finite2(corner, "`corner`")?,
+            toward: finite2(toward, "`toward`")?,
+        },
+        Op::Crimp { from, to, at: a, width, kind } => {
+            NamedFold::Crimp { line: line(from, to)?, at: at(a)?, width, kind }
+        }
+        Op::Pleat { from, to, at: a, width } => NamedFold::Pleat { line: line(from, to)?, at: at(a)?, width },
+        _ => return Err(OpError::NotFinite("a named fold's points")),
+    })
 }
 
 fn finite2(p: [f64; 2], what: &'static str) -> Result<DVec2, OpError> {

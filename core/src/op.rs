@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::crease::Layers;
+use crate::named::{FlapLayers, ReverseKind, SinkKind};
 
 /// One operation of a fold script. Points are world (x, y) in the default top view; angles in degrees.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -46,6 +47,57 @@ pub enum Op {
         #[serde(default, skip_serializing_if = "Option::is_none")]
         steps: Option<usize>,
     },
+    // ---- Version 2: named folds on a flat model (DESIGN.md section 3b) ----
+    /// Crease along the line and fold the flap on `at`'s side over it, toward the viewer.
+    Valley {
+        from: [f64; 2],
+        to: [f64; 2],
+        at: [f64; 2],
+        #[serde(default, skip_serializing_if = "is_flap")]
+        layers: FlapLayers,
+    },
+    /// As `valley`, behind.
+    Mountain {
+        from: [f64; 2],
+        to: [f64; 2],
+        at: [f64; 2],
+        #[serde(default, skip_serializing_if = "is_flap")]
+        layers: FlapLayers,
+    },
+    /// Reverse fold: the flap's part on `at`'s side turns back over the line, inside or outside its own layers.
+    Reverse {
+        from: [f64; 2],
+        to: [f64; 2],
+        at: [f64; 2],
+        #[serde(default)]
+        kind: ReverseKind,
+    },
+    /// Squash the pocket under `at`: its spine from `from` lands on the ray from `from` through `to`.
+    Squash { at: [f64; 2], from: [f64; 2], to: [f64; 2] },
+    /// Petal fold: the flap's corner nearest `at` swings up over the line `from`-`to`, its sides folding in.
+    Petal { at: [f64; 2], from: [f64; 2], to: [f64; 2] },
+    /// Sink the point on `at`'s side of the line into the model.
+    Sink {
+        from: [f64; 2],
+        to: [f64; 2],
+        at: [f64; 2],
+        #[serde(default)]
+        kind: SinkKind,
+    },
+    /// Rabbit ear: the triangular flap under `at` folds its two sides at `corner` together along their bisectors;
+    /// the new point lies flat toward `toward`.
+    RabbitEar { at: [f64; 2], corner: [f64; 2], toward: [f64; 2] },
+    /// Crimp: two reverse folds `width` apart (the line, and its parallel toward `at`).
+    Crimp {
+        from: [f64; 2],
+        to: [f64; 2],
+        at: [f64; 2],
+        width: f64,
+        #[serde(default)]
+        kind: ReverseKind,
+    },
+    /// Pleat: valley on the line, mountain on its parallel `width` toward `at` (a zig-zag).
+    Pleat { from: [f64; 2], to: [f64; 2], at: [f64; 2], width: f64 },
 }
 
 /// The screen axis a turn-over flips about.
@@ -72,6 +124,31 @@ impl Op {
             Op::UnpinAll => "unpin_all",
             Op::Drag { .. } => "drag",
             Op::Settle { .. } => "settle",
+            Op::Valley { .. } => "valley",
+            Op::Mountain { .. } => "mountain",
+            Op::Reverse { .. } => "reverse",
+            Op::Squash { .. } => "squash",
+            Op::Petal { .. } => "petal",
+            Op::Sink { .. } => "sink",
+            Op::RabbitEar { .. } => "rabbit_ear",
+            Op::Crimp { .. } => "crimp",
+            Op::Pleat { .. } => "pleat",
+        }
+    }
+
+    /// The first fold-script version that has this op.
+    pub fn version(&self) -> u64 {
+        match self {
+            Op::Crease { .. }
+            | Op::Fold { .. }
+            | Op::TurnOver { .. }
+            | Op::RotateModel { .. }
+            | Op::Pin { .. }
+            | Op::Unpin { .. }
+            | Op::UnpinAll
+            | Op::Drag { .. }
+            | Op::Settle { .. } => 1,
+            _ => 2,
         }
     }
 }
@@ -87,6 +164,9 @@ fn is_all(l: &Layers) -> bool {
 }
 fn is_top(l: &Layers) -> bool {
     *l == Layers::Top
+}
+fn is_flap(l: &FlapLayers) -> bool {
+    *l == FlapLayers::FLAP
 }
 fn is_false(b: &bool) -> bool {
     !*b

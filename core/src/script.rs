@@ -10,8 +10,10 @@ use crate::solver::SolverMode;
 
 /// The `format` every fold script carries.
 pub const SCRIPT_FORMAT: &str = "kamiori-script";
-/// The script version this build reads and writes.
-pub const SCRIPT_VERSION: u64 = 1;
+/// The newest script version this build reads and writes (version 2 adds the named folds of DESIGN.md
+/// section 3b). A script keeps the version it was read with; a document moves to version 2 when a named fold is
+/// added to it.
+pub const SCRIPT_VERSION: u64 = 2;
 
 /// A whole fold script.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -39,14 +41,7 @@ const TOP_LEVEL_KEYS: [&str; 6] = ["format", "version", "paper", "solver", "thic
 impl Script {
     /// An empty script for a sheet.
     pub fn new(paper: PaperSpec) -> Self {
-        Self {
-            format: SCRIPT_FORMAT.into(),
-            version: SCRIPT_VERSION,
-            paper,
-            solver: None,
-            thickness: None,
-            steps: Vec::new(),
-        }
+        Self { format: SCRIPT_FORMAT.into(), version: 1, paper, solver: None, thickness: None, steps: Vec::new() }
     }
 
     /// Reads a script from JSON text. Step and op numbers in errors count from 1.
@@ -61,13 +56,13 @@ impl Script {
         if obj.get("format").and_then(Value::as_str) != Some(SCRIPT_FORMAT) {
             return Err(ScriptError::Format);
         }
-        match obj.get("version").and_then(Value::as_u64) {
-            Some(SCRIPT_VERSION) => {}
+        let version = match obj.get("version").and_then(Value::as_u64) {
+            Some(v @ 1..=SCRIPT_VERSION) => v,
             Some(v) => return Err(ScriptError::Version(v)),
             None => {
                 return Err(ScriptError::Field("`version` must be a whole number".into()));
             }
-        }
+        };
         if let Some(key) = obj.keys().find(|k| !TOP_LEVEL_KEYS.contains(&k.as_str())) {
             return Err(ScriptError::Field(format!("unknown key `{key}`")));
         }
@@ -91,8 +86,22 @@ impl Script {
         };
         let steps = obj.get("steps").ok_or_else(|| ScriptError::Field("missing `steps`".into()))?;
         let steps = steps.as_array().ok_or_else(|| ScriptError::Field("`steps` must be an array".into()))?;
-        let steps = steps.iter().enumerate().map(|(i, s)| parse_step(i + 1, s)).collect::<Result<_, _>>()?;
-        Ok(Self { format: SCRIPT_FORMAT.into(), version: SCRIPT_VERSION, paper, solver, thickness, steps })
+        let steps: Vec<ScriptStep> =
+            steps.iter().enumerate().map(|(i, s)| parse_step(i + 1, s)).collect::<Result<_, _>>()?;
+        for (s, step) in steps.iter().enumerate() {
+            if let Some((o, op)) = step.ops.iter().enumerate().find(|(_, op)| op.version() > version) {
+                return Err(ScriptError::BadOp {
+                    step: s + 1,
+                    op: o + 1,
+                    message: format!(
+                        "`{}` needs \"version\": {} (this script says {version})",
+                        op.name(),
+                        op.version()
+                    ),
+                });
+            }
+        }
+        Ok(Self { format: SCRIPT_FORMAT.into(), version, paper, solver, thickness, steps })
     }
 
     /// The script as pretty JSON text.

@@ -1,0 +1,91 @@
+//! The layer order a named fold leaves: pairs that did not move keep their order, the fold's own hinges get the
+//! order its kind says, and the rest follow the kind's preference where the paper allows it.
+
+use std::collections::{BTreeMap, BTreeSet};
+
+use crate::ids::FaceId;
+use crate::layers::stacking;
+use crate::mesh::Mesh;
+use crate::named::NamedFoldError;
+use crate::named::flat_view::{FlatView, key};
+
+/// How the faces that moved keep their order among themselves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Within {
+    /// One rigid flip of them all: every pair's world order reverses (a valley or mountain fold).
+    Reversed,
+    /// Each pair keeps its world order unless the solver must change it (reverse folds tuck layers between).
+    Kept,
+}
+
+/// What a fold asks of the layer order after its faces have moved.
+pub struct OrderRequest<'a> {
+    /// The order before the fold, read on the cut mesh where it lay.
+    pub before: &'a FlatView,
+    /// Per face: whether it moved.
+    pub moved: &'a [bool],
+    pub within: Within,
+    /// Pairs `(f, g, f_above_g)` the fold's kind decides (its hinges).
+    pub fixed: Vec<(FaceId, FaceId, bool)>,
+    /// The value to try first for a pair no rule fixes: whether the first face should lie above the second.
+    pub prefer: &'a dyn Fn(FaceId, FaceId) -> bool,
+}
+
+/// Finds the order for the mesh's new positions and writes it as the faces' stack ranks.
+pub fn relayer(mesh: &mut Mesh, request: &OrderRequest) -> Result<(), NamedFoldError> {
+    let positions = mesh.world_positions();
+    let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
+    let pairs: Vec<(FaceId, FaceId)> =
+        stacking(mesh, &positions, &stacks).pairs.into_iter().map(|(a, b)| key(a, b)).collect();
+    let fixed: BTreeMap<(FaceId, FaceId), bool> =
+        request.fixed.iter().map(|&(f, g, up)| (key(f, g), if f < g { up } else { !up })).collect();
+    let mut above = BTreeMap::new();
+    for &(f, g) in &pairs {
+        let moved = (request.moved[f.index()], request.moved[g.index()]);
+        let value = match (fixed.get(&(f, g)), moved) {
+            (Some(&v), _) => v,
+            (None, (false, false)) => request.before.is_above(f, g).unwrap_or_else(|| (request.prefer)(f, g)),
+            (None, (true, true)) => match (request.within, request.before.is_above(f, g)) {
+                (Within::Reversed, Some(v)) => !v,
+                (Within::Kept, Some(v)) => v,
+                (_, None) => (request.prefer)(f, g),
+            },
+            (None, _) => (request.prefer)(f, g),
+        };
+        above.insert((f, g), value);
+    }
+    let ranks = ranks_from_pairs(mesh.face_count(), &above, &stacks)
+        .ok_or_else(|| NamedFoldError::NoLayerOrder("the layers would have to lie in a cycle".into()))?;
+    for f in mesh.face_ids() {
+        mesh.set_stack(f, ranks[f.index()]);
+    }
+    Ok(())
+}
+
+/// A rank per face (higher = nearer the viewer) that agrees with every pair of `above`, or `None` when the pairs
+/// contain a cycle. Ties go by the old rank, then by id, so faces no pair orders keep their place.
+pub fn ranks_from_pairs(faces: usize, above: &BTreeMap<(FaceId, FaceId), bool>, old: &[i64]) -> Option<Vec<i64>> {
+    // Edges lower -> upper; Kahn's algorithm from the bottom, lowest old rank first.
+    let mut ups: Vec<Vec<usize>> = vec![Vec::new(); faces];
+    let mut below_count = vec![0usize; faces];
+    for (&(f, g), &f_above) in above {
+        let (lo, hi) = if f_above { (g.index(), f.index()) } else { (f.index(), g.index()) };
+        ups[lo].push(hi);
+        below_count[hi] += 1;
+    }
+    let mut ready: BTreeSet<(i64, usize)> = (0..faces).filter(|&f| below_count[f] == 0).map(|f| (old[f], f)).collect();
+    let mut rank = vec![0i64; faces];
+    let mut next = 0i64;
+    while let Some(&(r, f)) = ready.iter().next() {
+        ready.remove(&(r, f));
+        rank[f] = next;
+        next += 1;
+        for &h in &ups[f] {
+            below_count[h] -= 1;
+            if below_count[h] == 0 {
+                ready.insert((old[h], h));
+            }
+        }
+    }
+    (next as usize == faces).then_some(rank)
+}

@@ -1,0 +1,118 @@
+//! Named folds (script version 2): each op on layered models, with the flat state checked as paper allows it.
+
+mod common;
+
+use common::{check_flat_foldability, isometry_error, replay};
+use kamiori_core::{Document, Op, Script, ScriptError, fold_file};
+
+/// A version-2 script of these steps (each `(title, ops JSON)`).
+fn script(steps: &[(&str, &str)]) -> String {
+    let steps: Vec<String> =
+        steps.iter().map(|(title, ops)| format!(r#"{{ "title": "{title}", "ops": [ {ops} ] }}"#)).collect();
+    format!(
+        r#"{{ "format": "kamiori-script", "version": 2, "paper": {{ "shape": "square" }}, "steps": [ {} ] }}"#,
+        steps.join(",")
+    )
+}
+
+/// Every vertex in z = 0, every edge its sheet length, Maekawa and Kawasaki at every folded vertex.
+fn assert_flat_state(doc: &Document) {
+    let mesh = &doc.model().mesh;
+    assert!(mesh.vertices().all(|(_, v)| v.world.z.abs() < 1e-9), "the model lies flat");
+    assert!(isometry_error(mesh) < 1e-9, "isometry error {}", isometry_error(mesh));
+    mesh.validate().expect("valid mesh");
+    check_flat_foldability(doc);
+}
+
+fn stacks(doc: &Document) -> usize {
+    let stacking = doc.model().stacking();
+    stacking.layer.iter().copied().max().unwrap_or(0) as usize + 1
+}
+
+const DIAGONAL: &str = r#"{ "op": "valley", "from": [0, 0], "to": [1, 1], "at": [0.2, 0.8], "layers": "all" }"#;
+const HALF_AGAIN: &str = r#"{ "op": "valley", "from": [1, 0], "to": [0.5, 0.5], "at": [0.9, 0.5], "layers": "all" }"#;
+
+#[test]
+fn a_valley_fold_of_a_square_in_half_lands_on_top() {
+    let doc = replay(&script(&[("Valley fold in half", DIAGONAL)]));
+    assert_flat_state(&doc);
+    let corner = common::world_at(&doc, [0.0, 1.0]);
+    assert!((corner.truncate() - glam::DVec2::new(1.0, 0.0)).length() < 1e-12);
+    assert_eq!(stacks(&doc), 2);
+    // The folded half is the upper face at the touch.
+    let top = kamiori_core::pick::pick_top(&doc.model().mesh, glam::DVec2::new(0.7, 0.2)).expect("paper");
+    assert!(top.sheet.y > top.sheet.x, "the half that moved lies on top");
+}
+
+#[test]
+fn a_mountain_fold_goes_behind() {
+    let ops = r#"{ "op": "mountain", "from": [0, 0], "to": [1, 1], "at": [0.2, 0.8] }"#;
+    let doc = replay(&script(&[("Mountain fold in half", ops)]));
+    assert_flat_state(&doc);
+    let top = kamiori_core::pick::pick_top(&doc.model().mesh, glam::DVec2::new(0.7, 0.2)).expect("paper");
+    assert!(top.sheet.y < top.sheet.x, "the half that stayed lies on top");
+    let (m, v, _) = common::crease_counts(&doc);
+    assert_eq!((m, v), (1, 0));
+}
+
+#[test]
+fn folding_in_half_twice_makes_four_layers() {
+    let doc = replay(&script(&[("Fold in half", DIAGONAL), ("And again", HALF_AGAIN)]));
+    assert_flat_state(&doc);
+    assert_eq!(stacks(&doc), 4);
+}
+
+#[test]
+fn the_flap_of_a_folded_triangle_folds_with_the_layer_it_is_joined_to() {
+    // After the diagonal fold, both layers are joined along the diagonal; a fold of the corner near it takes both.
+    let corner = r#"{ "op": "valley", "from": [0.3, 0.3], "to": [0.65, 0], "at": [0.2, 0.1] }"#;
+    let doc = replay(&script(&[("Fold in half", DIAGONAL), ("Fold the corner", corner)]));
+    assert_flat_state(&doc);
+    let sheet_corner = common::world_at(&doc, [0.0, 0.0]);
+    assert!(sheet_corner.truncate().length() > 0.1, "the bottom layer's corner moved too");
+}
+
+#[test]
+fn an_inside_reverse_fold_tucks_the_point_between_the_layers() {
+    let reverse = r#"{ "op": "reverse", "from": [0.5, 0.0], "to": [0.5, 0.5], "at": [0.8, 0.1], "kind": "inside" }"#;
+    let doc = replay(&script(&[("Fold in half", DIAGONAL), ("Reverse fold the point", reverse)]));
+    assert_flat_state(&doc);
+    // The point (sheet corner (1, 0) and, beneath it, (0, 1)) now lies left of the line, between the halves.
+    let p = common::world_at(&doc, [1.0, 0.0]);
+    assert!((p.truncate() - glam::DVec2::new(0.0, 0.0)).length() < 1e-9, "{p}");
+    let (m, v, _) = common::crease_counts(&doc);
+    assert_eq!(m + v, 4, "the diagonal (cut in two by the line) and the reverse crease in both layers fold");
+}
+
+#[test]
+fn a_version_1_script_may_not_use_named_folds() {
+    let text = script(&[("Valley", DIAGONAL)]).replace(r#""version": 2"#, r#""version": 1"#);
+    match Script::parse(&text) {
+        Err(ScriptError::BadOp { step: 1, op: 1, message }) => assert!(message.contains("version"), "{message}"),
+        other => panic!("expected a refusal, got {other:?}"),
+    }
+}
+
+#[test]
+fn a_refused_named_fold_leaves_the_document_as_it_was() {
+    let mut doc = replay(&script(&[("Fold in half", DIAGONAL)]));
+    let before = fold_file::to_fold(&doc).to_string();
+    let cases = [
+        // `at` on the line.
+        Op::Valley { from: [0.0, 0.5], to: [1.0, 0.5], at: [0.5, 0.5], layers: Default::default() },
+        // No paper under `at`.
+        Op::Valley { from: [0.0, 0.5], to: [1.0, 0.5], at: [0.1, 0.9], layers: Default::default() },
+        // The line misses the flap.
+        Op::Valley { from: [2.0, 0.0], to: [2.0, 1.0], at: [0.5, 0.2], layers: Default::default() },
+    ];
+    for op in cases {
+        let err = doc.apply(op.clone()).expect_err(&format!("{op:?} refused"));
+        assert!(!err.to_string().is_empty());
+        assert_eq!(fold_file::to_fold(&doc).to_string(), before, "{op:?} changed the document");
+    }
+    // A single layer cannot be reverse folded.
+    let mut sheet = replay(&script(&[]));
+    let op = Op::Reverse { from: [0.9, 0.0], to: [0.9, 1.0], at: [0.95, 0.5], kind: Default::default() };
+    let err = sheet.apply(op).expect_err("a single layer is refused");
+    assert!(err.to_string().contains("two or more layers"), "{err}");
+}
