@@ -49,7 +49,8 @@ pub fn fold_named(mesh: &mut Mesh, pins: &[DVec2], fold: &NamedFold, step: usize
         }
         NamedFold::Pleat { line, at, width } => pleat(mesh, pins, line, at, width, step),
         NamedFold::Crimp { line, at, width, kind } => crimp(mesh, pins, line, at, width, kind, step),
-        NamedFold::Squash { .. } | NamedFold::Petal { .. } | NamedFold::Sink { .. } | NamedFold::RabbitEar { .. } => {
+        NamedFold::Squash { at, from, to } => crate::named::squash::squash(mesh, pins, at, from, to, step),
+        NamedFold::Petal { .. } | NamedFold::Sink { .. } | NamedFold::RabbitEar { .. } => {
             Err(NamedFoldError::NotThisFold("this named fold is not built yet".into()))
         }
     }
@@ -104,6 +105,11 @@ fn prepare(
     Ok(Prepared { line, cut, before, moved })
 }
 
+/// One group (0) of the faces that moved.
+fn groups_of(moved: &[bool]) -> Vec<Option<usize>> {
+    moved.iter().map(|&m| m.then_some(0)).collect()
+}
+
 /// Mirrors the moving faces' vertices across the line.
 fn reflect_moving(mesh: &mut Mesh, line: &FoldLine, moved: &[bool]) {
     let mut seen = vec![false; mesh.vertex_count()];
@@ -136,7 +142,9 @@ fn valley(
     let fixed = p.cut.hinges.iter().map(|&(m, r)| (m, r, up)).collect();
     let moved = &p.moved;
     let prefer = |f: FaceId, g: FaceId| if moved[f.index()] && !moved[g.index()] { up } else { !up };
-    relayer(mesh, &OrderRequest { before: &p.before, moved, within: Within::Reversed, fixed, prefer: &prefer })?;
+    let group = groups_of(moved);
+    let within = [Within::Reversed];
+    relayer(mesh, &OrderRequest { before: &p.before, group: &group, within: &within, fixed, prefer: &prefer })?;
     Ok(p.cut.moving)
 }
 
@@ -218,7 +226,9 @@ fn reverse(
         let side = partner[m.index()].and_then(|h| before.is_above(h, r)).unwrap_or(true);
         side != flip
     };
-    relayer(mesh, &OrderRequest { before, moved, within: Within::Kept, fixed, prefer: &prefer })?;
+    let group = groups_of(moved);
+    let within = [Within::Kept];
+    relayer(mesh, &OrderRequest { before, group: &group, within: &within, fixed, prefer: &prefer })?;
     Ok(p.cut.moving)
 }
 

@@ -13,7 +13,10 @@ mod flap;
 pub mod flat_view;
 mod kinds;
 pub mod line;
+mod motion;
 mod order;
+mod petal;
+mod squash;
 
 use serde::{Deserialize, Serialize};
 

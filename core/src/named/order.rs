@@ -22,9 +22,10 @@ pub enum Within {
 pub struct OrderRequest<'a> {
     /// The order before the fold, read on the cut mesh where it lay.
     pub before: &'a FlatView,
-    /// Per face: whether it moved.
-    pub moved: &'a [bool],
-    pub within: Within,
+    /// Per face: the group of faces it moved with (one rigid motion each), `None` for faces that stayed.
+    pub group: &'a [Option<usize>],
+    /// Per group: how its faces keep their order among themselves.
+    pub within: &'a [Within],
     /// Pairs `(f, g, f_above_g)` the fold's kind decides (its hinges).
     pub fixed: Vec<(FaceId, FaceId, bool)>,
     /// The value to try first for a pair no rule fixes: whether the first face should lie above the second.
@@ -41,16 +42,16 @@ pub fn relayer(mesh: &mut Mesh, request: &OrderRequest) -> Result<(), NamedFoldE
         request.fixed.iter().map(|&(f, g, up)| (key(f, g), if f < g { up } else { !up })).collect();
     let mut above = BTreeMap::new();
     for &(f, g) in &pairs {
-        let moved = (request.moved[f.index()], request.moved[g.index()]);
-        let value = match (fixed.get(&(f, g)), moved) {
-            (Some(&v), _) => v,
-            (None, (false, false)) => request.before.is_above(f, g).unwrap_or_else(|| (request.prefer)(f, g)),
-            (None, (true, true)) => match (request.within, request.before.is_above(f, g)) {
-                (Within::Reversed, Some(v)) => !v,
-                (Within::Kept, Some(v)) => v,
-                (_, None) => (request.prefer)(f, g),
+        let groups = (request.group[f.index()], request.group[g.index()]);
+        let before = request.before.is_above(f, g);
+        let value = match (fixed.get(&(f, g)), groups, before) {
+            (Some(&v), _, _) => v,
+            (None, (None, None), Some(v)) => v,
+            (None, (Some(a), Some(b)), Some(v)) if a == b => match request.within.get(a) {
+                Some(Within::Reversed) => !v,
+                _ => v,
             },
-            (None, _) => (request.prefer)(f, g),
+            _ => (request.prefer)(f, g),
         };
         above.insert((f, g), value);
     }
