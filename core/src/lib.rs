@@ -39,6 +39,7 @@ pub mod crease;
 pub mod crease_pattern;
 pub mod document;
 pub mod error;
+pub mod flat;
 pub mod fold;
 pub mod fold_file;
 pub mod geom;

@@ -1,0 +1,497 @@
+//! Layer constraints of a flat state (LAYERS.md §2) and their lookup tables (§3).
+//!
+//! A pair variable holds 0 (unknown), 1 (its lower-numbered face lies above) or 2 (below). A constraint names up to
+//! six face pairs; its table maps every partial assignment of them (3^k states) to conflict, satisfied, open, or
+//! the values it implies, so propagation is one lookup.
+
+use std::collections::HashSet;
+use std::sync::OnceLock;
+
+use super::arrangement::Arrangement;
+use super::{FlatInput, LayerError, Mv};
+
+/// The four kinds of constraint.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Kind {
+    /// Folded creases A-B and C-D on one segment, all four faces on one side: no interleaving.
+    /// Pairs (A,B) (C,D) (C,B) (A,D) (A,C) (B,D).
+    TacoTaco = 0,
+    /// Faces A, B on one side of C (a crease over C, a crease beside C's tortilla, or an unfolded edge A-B
+    /// across C): (A > C) = (B > C). Pairs (A,C) (B,C).
+    TacoTortilla = 1,
+    /// Unfolded edges A-B and C-D on one segment, A and C on one side: (A > C) = (B > D). Pairs (A,C) (B,D).
+    TortillaTortilla = 2,
+    /// A, B, C share a cell: no 3-cycle. Pairs (A,B) (B,C) (C,A).
+    Transitivity = 3,
+}
+
+impl Kind {
+    /// The face pairs of a constraint on `faces`, in table order.
+    pub fn pairs(self, f: [usize; 4]) -> ([(usize, usize); 6], usize) {
+        let [a, b, c, d] = f;
+        let z = (0, 0);
+        match self {
+            Kind::TacoTaco => ([(a, b), (c, d), (c, b), (a, d), (a, c), (b, d)], 6),
+            Kind::TacoTortilla => ([(a, c), (b, c), z, z, z, z], 2),
+            Kind::TortillaTortilla => ([(a, c), (b, d), z, z, z, z], 2),
+            Kind::Transitivity => ([(a, b), (b, c), (c, a), z, z, z], 3),
+        }
+    }
+
+    /// The number of faces it names.
+    pub fn arity(self) -> usize {
+        match self {
+            Kind::TacoTaco | Kind::TortillaTortilla => 4,
+            Kind::TacoTortilla | Kind::Transitivity => 3,
+        }
+    }
+
+    /// Whether a full assignment (bit j: the first face of pair j lies above) is allowed.
+    fn valid(self, bits: u32) -> bool {
+        let b = |j: u32| bits >> j & 1 == 1;
+        match self {
+            Kind::TacoTaco => taco_taco_valid().contains(&bits),
+            Kind::TacoTortilla | Kind::TortillaTortilla => b(0) == b(1),
+            Kind::Transitivity => !(b(0) == b(1) && b(1) == b(2)),
+        }
+    }
+}
+
+/// The 16 allowed assignments of a taco-taco: the stackings of A, B, C, D where C and D are both between A and
+/// B or both outside.
+fn taco_taco_valid() -> &'static Vec<u32> {
+    static VALID: OnceLock<Vec<u32>> = OnceLock::new();
+    VALID.get_or_init(|| {
+        let mut valid = Vec::new();
+        // Heights of A, B, C, D: every permutation of 0..4.
+        for p in 0..256u32 {
+            let h = [p & 3, p >> 2 & 3, p >> 4 & 3, p >> 6 & 3];
+            let mut sorted = h;
+            sorted.sort_unstable();
+            if sorted != [0, 1, 2, 3] {
+                continue;
+            }
+            let between = |x: u32| (h[0] > x) != (h[1] > x);
+            if between(h[2]) != between(h[3]) {
+                continue;
+            }
+            let pairs = [(0, 1), (2, 3), (2, 1), (0, 3), (0, 2), (1, 3)];
+            let bits = pairs.iter().enumerate().fold(0, |acc, (j, &(x, y))| acc | (u32::from(h[x] > h[y]) << j));
+            valid.push(bits);
+        }
+        valid.sort_unstable();
+        valid
+    })
+}
+
+/// What a partial assignment of a constraint's pairs means.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Entry {
+    /// No completion is allowed.
+    Conflict,
+    /// Some completions are allowed, some not, and no unknown is forced.
+    Open,
+    /// Every completion is allowed: the constraint says nothing more.
+    Satisfied,
+    /// These unknowns are forced: `implied[start..end]` as (slot, value).
+    Implied(u16, u16),
+}
+
+/// One table per kind: an entry per base-3 state (digit j = pair j's value).
+pub struct Table {
+    pub slots: usize,
+    pub entries: Vec<Entry>,
+    pub implied: Vec<(u8, u8)>,
+}
+
+impl Table {
+    fn build(kind: Kind) -> Self {
+        let slots = kind.pairs([0, 1, 2, 3]).1;
+        let states = 3usize.pow(slots as u32);
+        let mut entries = Vec::with_capacity(states);
+        let mut implied = Vec::new();
+        for state in 0..states {
+            let digits: Vec<u32> = (0..slots).map(|j| (state / 3usize.pow(j as u32) % 3) as u32).collect();
+            // The allowed completions, as bit masks (bit j set: value 1).
+            let unknown: Vec<usize> = (0..slots).filter(|&j| digits[j] == 0).collect();
+            let fixed = (0..slots).fold(0u32, |acc, j| acc | (u32::from(digits[j] == 1) << j));
+            let mut allowed = Vec::new();
+            for m in 0..1u32 << unknown.len() {
+                let bits = unknown.iter().enumerate().fold(fixed, |acc, (i, &j)| acc | ((m >> i & 1) << j));
+                if kind.valid(bits) {
+                    allowed.push(bits);
+                }
+            }
+            let entry = if allowed.is_empty() {
+                Entry::Conflict
+            } else if allowed.len() == 1 << unknown.len() {
+                Entry::Satisfied
+            } else {
+                let start = implied.len();
+                for &j in &unknown {
+                    let ones = allowed.iter().filter(|&&b| b >> j & 1 == 1).count();
+                    if ones == allowed.len() {
+                        implied.push((j as u8, 1));
+                    } else if ones == 0 {
+                        implied.push((j as u8, 2));
+                    }
+                }
+                if implied.len() > start { Entry::Implied(start as u16, implied.len() as u16) } else { Entry::Open }
+            };
+            entries.push(entry);
+        }
+        Table { slots, entries, implied }
+    }
+}
+
+/// The tables of the four kinds, built once.
+pub fn tables() -> &'static [Table; 4] {
+    static TABLES: OnceLock<[Table; 4]> = OnceLock::new();
+    TABLES.get_or_init(|| {
+        [Kind::TacoTaco, Kind::TacoTortilla, Kind::TortillaTortilla, Kind::Transitivity].map(Table::build)
+    })
+}
+
+/// A pair slot of a constraint: the pair's index, and whether the constraint names it as (higher, lower) face.
+pub type Slot = (u32, bool);
+
+/// Every constraint of a flat state, indexed by pair.
+#[derive(Clone, Debug, Default)]
+pub struct System {
+    pub kinds: Vec<Kind>,
+    /// The faces each constraint names (unused places repeat the last).
+    pub faces: Vec<[usize; 4]>,
+    /// Each constraint's pair slots; `slots[c][..tables()[kind].slots]` are used.
+    pub slots: Vec<[Slot; 6]>,
+    /// Constraints touching each pair: `by_pair[pair_start[p]..pair_start[p + 1]]`.
+    pub pair_start: Vec<u32>,
+    pub by_pair: Vec<u32>,
+    /// Seeds: (pair, value, crease-pattern edge) from the M/V creases.
+    pub seeds: Vec<(usize, u8, usize)>,
+    /// Counts per kind, and the triples pruned as implied.
+    pub counts: [usize; 4],
+    pub pruned_triples: usize,
+}
+
+/// A crease-pattern edge on a segment: a taco (both faces on one side) or a tortilla (left face, right face).
+#[derive(Clone, Copy)]
+enum Piece {
+    Taco(usize, usize, i8),
+    Tortilla(usize, usize),
+}
+
+impl System {
+    /// Generates every constraint and seed of `input` over the overlaps of `arrangement`.
+    pub fn build(input: &FlatInput, arrangement: &Arrangement) -> Result<Self, LayerError> {
+        let mut raw: Vec<(Kind, [usize; 4])> = Vec::new();
+        edge_constraints(input, arrangement, &mut raw);
+        raw.sort_unstable();
+        raw.dedup();
+        let triples = transitivity(arrangement, &raw);
+        let mut system = System::default();
+        let total_triples = triples.len();
+        let kept = prune_triples(input.faces.len(), &raw, triples);
+        system.pruned_triples = total_triples - kept.len();
+        raw.extend(kept.into_iter().map(|t| (Kind::Transitivity, [t[0], t[1], t[2], t[2]])));
+        for (kind, faces) in raw {
+            system.push(arrangement, kind, faces);
+        }
+        system.index_pairs(arrangement.pairs.len());
+        system.seeds = seeds(input, arrangement)?;
+        Ok(system)
+    }
+
+    fn push(&mut self, arrangement: &Arrangement, kind: Kind, faces: [usize; 4]) {
+        let (pairs, k) = kind.pairs(faces);
+        let mut slots = [(0u32, false); 6];
+        for j in 0..k {
+            let (f, g) = pairs[j];
+            // A pair that does not overlap means the constraint came from a sliver: it constrains nothing real.
+            let Some((p, rev)) = arrangement.pair_index.get(f, g) else { return };
+            slots[j] = (p as u32, rev);
+        }
+        self.kinds.push(kind);
+        self.faces.push(faces);
+        self.slots.push(slots);
+        self.counts[kind as usize] += 1;
+    }
+
+    fn index_pairs(&mut self, n_pairs: usize) {
+        let t = tables();
+        let mut count = vec![0u32; n_pairs + 1];
+        for (c, kind) in self.kinds.iter().enumerate() {
+            for &(p, _) in &self.slots[c][..t[*kind as usize].slots] {
+                count[p as usize + 1] += 1;
+            }
+        }
+        for p in 0..n_pairs {
+            count[p + 1] += count[p];
+        }
+        let mut fill = count.clone();
+        self.by_pair = vec![0; count[n_pairs] as usize];
+        for (c, kind) in self.kinds.iter().enumerate() {
+            for &(p, _) in &self.slots[c][..t[*kind as usize].slots] {
+                self.by_pair[fill[p as usize] as usize] = c as u32;
+                fill[p as usize] += 1;
+            }
+        }
+        self.pair_start = count;
+    }
+
+    /// The constraints touching pair p.
+    #[inline]
+    pub fn constraints_of(&self, p: usize) -> &[u32] {
+        &self.by_pair[self.pair_start[p] as usize..self.pair_start[p + 1] as usize]
+    }
+}
+
+/// Canonical form of a constraint, so that repeats from several segments merge.
+fn canonical(kind: Kind, f: [usize; 4]) -> (Kind, [usize; 4]) {
+    let [a, b, c, d] = f;
+    let sorted2 = |x: usize, y: usize| if x < y { (x, y) } else { (y, x) };
+    match kind {
+        Kind::TacoTaco => {
+            let (p, q) = (sorted2(a, b), sorted2(c, d));
+            let (p, q) = if p <= q { (p, q) } else { (q, p) };
+            (kind, [p.0, p.1, q.0, q.1])
+        }
+        Kind::TacoTortilla => {
+            let (x, y) = sorted2(a, b);
+            (kind, [x, y, c, c])
+        }
+        Kind::TortillaTortilla => {
+            // (A,C) with (B,D): swap the edges or the sides, the meaning stays.
+            let variants = [[a, b, c, d], [c, d, a, b], [b, a, d, c], [d, c, b, a]];
+            (kind, variants.into_iter().min().unwrap_or(f))
+        }
+        Kind::Transitivity => {
+            let mut t = [a, b, c];
+            t.sort_unstable();
+            (kind, [t[0], t[1], t[2], t[2]])
+        }
+    }
+}
+
+/// Taco-taco, taco-tortilla and tortilla-tortilla from each segment: pairs of crease-pattern edges on it
+/// (edge × edge), and edges with a face crossing the segment (edge × face).
+fn edge_constraints(input: &FlatInput, arrangement: &Arrangement, out: &mut Vec<(Kind, [usize; 4])>) {
+    let mut pieces: Vec<Piece> = Vec::new();
+    let mut crossing: Vec<usize> = Vec::new();
+    for (s, seg) in arrangement.segments.iter().enumerate() {
+        pieces.clear();
+        for &e in &seg.edges {
+            if let [Some(f), Some(g)] = input.edges[e].faces {
+                let (sf, sg) = (arrangement.side(s, f), arrangement.side(s, g));
+                pieces.push(if sf == sg {
+                    Piece::Taco(f, g, sf)
+                } else if sf > 0 {
+                    Piece::Tortilla(f, g)
+                } else {
+                    Piece::Tortilla(g, f)
+                });
+            }
+        }
+        for (i, &p) in pieces.iter().enumerate() {
+            for &q in &pieces[i + 1..] {
+                if let Some(c) = edge_pair(p, q) {
+                    out.push(canonical(c.0, c.1));
+                }
+            }
+        }
+        // Faces covering both sides cross this segment.
+        let [l, r] = seg.cells;
+        crossing.clear();
+        intersect(&arrangement.cells[l].faces, &arrangement.cells[r].faces, &mut crossing);
+        for &c in &crossing {
+            for &p in &pieces {
+                let (a, b) = match p {
+                    Piece::Taco(a, b, _) | Piece::Tortilla(a, b) => (a, b),
+                };
+                out.push(canonical(Kind::TacoTortilla, [a, b, c, c]));
+            }
+        }
+    }
+}
+
+fn edge_pair(p: Piece, q: Piece) -> Option<(Kind, [usize; 4])> {
+    match (p, q) {
+        (Piece::Taco(a, b, s), Piece::Taco(c, d, t)) => (s == t).then_some((Kind::TacoTaco, [a, b, c, d])),
+        (Piece::Taco(a, b, s), Piece::Tortilla(l, r)) | (Piece::Tortilla(l, r), Piece::Taco(a, b, s)) => {
+            let x = if s > 0 { l } else { r };
+            Some((Kind::TacoTortilla, [a, b, x, x]))
+        }
+        (Piece::Tortilla(a, b), Piece::Tortilla(c, d)) => Some((Kind::TortillaTortilla, [a, b, c, d])),
+    }
+}
+
+fn intersect(a: &[usize], b: &[usize], out: &mut Vec<usize>) {
+    let (mut i, mut j) = (0, 0);
+    while i < a.len() && j < b.len() {
+        match a[i].cmp(&b[j]) {
+            std::cmp::Ordering::Less => i += 1,
+            std::cmp::Ordering::Greater => j += 1,
+            std::cmp::Ordering::Equal => {
+                out.push(a[i]);
+                i += 1;
+                j += 1;
+            }
+        }
+    }
+}
+
+/// Every triple of faces sharing a cell of positive area, sorted and without repeats. Each cell contributes only
+/// the triples holding a face its nearest positive ancestor (in the walk from the outside) lacks: the others are
+/// that ancestor's.
+fn transitivity(arrangement: &Arrangement, raw: &[(Kind, [usize; 4])]) -> Vec<[usize; 3]> {
+    let _ = raw;
+    let cells = &arrangement.cells;
+    let ancestors = positive_ancestors(arrangement);
+    let mut triples: Vec<[usize; 3]> = Vec::new();
+    let mut fresh = vec![false; 0];
+    for (c, cell) in cells.iter().enumerate() {
+        if !arrangement.has_area(c) || cell.faces.len() < 3 {
+            continue;
+        }
+        let parent: &[usize] = ancestors[c].map_or(&[], |a| &cells[a].faces);
+        fresh.clear();
+        fresh.extend(cell.faces.iter().map(|f| parent.binary_search(f).is_err()));
+        let faces = &cell.faces;
+        for i in 0..faces.len() {
+            for j in i + 1..faces.len() {
+                for k in j + 1..faces.len() {
+                    if fresh[i] || fresh[j] || fresh[k] {
+                        triples.push([faces[i], faces[j], faces[k]]);
+                    }
+                }
+            }
+        }
+    }
+    triples.sort_unstable();
+    triples.dedup();
+    triples
+}
+
+/// For each cell, the nearest cell of positive area on its way from the outside (`None`: the outside itself).
+fn positive_ancestors(arrangement: &Arrangement) -> Vec<Option<usize>> {
+    let cells = &arrangement.cells;
+    let n = cells.len();
+    let mut neighbours: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for seg in &arrangement.segments {
+        let [l, r] = seg.cells;
+        if l != r {
+            neighbours[l].push(r);
+            neighbours[r].push(l);
+        }
+    }
+    let mut ancestor: Vec<Option<usize>> = vec![None; n];
+    let mut seen = vec![false; n];
+    let mut queue: Vec<usize> = (0..n).filter(|&c| cells[c].area < 0.0).collect();
+    for &c in &queue {
+        seen[c] = true;
+    }
+    let mut head = 0;
+    while head < queue.len() {
+        let c = queue[head];
+        head += 1;
+        let passed = if cells[c].area < 0.0 {
+            None
+        } else if arrangement.has_area(c) {
+            Some(c)
+        } else {
+            ancestor[c]
+        };
+        for &d in &neighbours[c] {
+            if !seen[d] {
+                seen[d] = true;
+                ancestor[d] = passed;
+                queue.push(d);
+            }
+        }
+    }
+    ancestor
+}
+
+/// Drops the triples another constraint already keeps acyclic: all three inside one taco-taco, or two of them held
+/// on one side of the third by a chain of taco-tortillas (Flat-Folder's reduction).
+fn prune_triples(n_faces: usize, raw: &[(Kind, [usize; 4])], triples: Vec<[usize; 3]>) -> Vec<[usize; 3]> {
+    // Side classes: for each tortilla face c, union-find over the faces held on one side of it.
+    let mut by_tortilla: Vec<(usize, usize, usize)> =
+        raw.iter().filter(|(k, _)| *k == Kind::TacoTortilla).map(|(_, f)| (f[2], f[0], f[1])).collect();
+    by_tortilla.sort_unstable();
+    let mut classes: Vec<Vec<(usize, usize)>> = vec![Vec::new(); n_faces];
+    let mut parent: Vec<usize> = Vec::new();
+    let mut start = 0;
+    while start < by_tortilla.len() {
+        let c = by_tortilla[start].0;
+        let mut end = start;
+        while end < by_tortilla.len() && by_tortilla[end].0 == c {
+            end += 1;
+        }
+        let mut members: Vec<usize> = by_tortilla[start..end].iter().flat_map(|t| [t.1, t.2]).collect();
+        members.sort_unstable();
+        members.dedup();
+        parent.clear();
+        parent.extend(0..members.len());
+        for t in &by_tortilla[start..end] {
+            let (Ok(x), Ok(y)) = (members.binary_search(&t.1), members.binary_search(&t.2)) else { continue };
+            let (rx, ry) = (find(&mut parent, x), find(&mut parent, y));
+            parent[rx] = ry;
+        }
+        classes[c] = (0..members.len()).map(|i| (members[i], find(&mut parent, i))).collect();
+        start = end;
+    }
+    let class = |c: usize, f: usize| -> Option<usize> {
+        let list = &classes[c];
+        list.binary_search_by_key(&f, |&(m, _)| m).ok().map(|i| list[i].1)
+    };
+    let same_side = |c: usize, a: usize, b: usize| matches!((class(c, a), class(c, b)), (Some(x), Some(y)) if x == y);
+    let mut in_taco: HashSet<[usize; 3]> = HashSet::new();
+    for (kind, f) in raw {
+        if *kind == Kind::TacoTaco {
+            for skip in 0..4 {
+                let mut t: Vec<usize> = (0..4).filter(|&i| i != skip).map(|i| f[i]).collect();
+                t.sort_unstable();
+                in_taco.insert([t[0], t[1], t[2]]);
+            }
+        }
+    }
+    triples
+        .into_iter()
+        .filter(|&[a, b, c]| {
+            !(same_side(a, b, c) || same_side(b, a, c) || same_side(c, a, b) || in_taco.contains(&[a, b, c]))
+        })
+        .collect()
+}
+
+fn find(parent: &mut [usize], mut x: usize) -> usize {
+    while parent[x] != x {
+        parent[x] = parent[parent[x]];
+        x = parent[x];
+    }
+    x
+}
+
+/// Each M/V crease fixes its pair: valley, the face whose front is up lies below.
+fn seeds(input: &FlatInput, arrangement: &Arrangement) -> Result<Vec<(usize, u8, usize)>, LayerError> {
+    let mut out = Vec::new();
+    for (e, edge) in input.edges.iter().enumerate() {
+        let (Some(mv), [Some(f), Some(g)], true) = (edge.assignment, edge.faces, edge.folded) else { continue };
+        if input.flipped[f] == input.flipped[g] {
+            return Err(LayerError::new(
+                vec![f, g],
+                format!("crease {e} is folded but faces {f} and {g} face the same way"),
+            ));
+        }
+        let Some((p, rev)) = arrangement.pair_index.get(f, g) else {
+            return Err(LayerError::new(vec![f, g], format!("the faces of crease {e} do not overlap when folded")));
+        };
+        let f_above = match mv {
+            Mv::Valley => input.flipped[f],
+            Mv::Mountain => !input.flipped[f],
+        };
+        // Value 1: the pair's lower-numbered face lies above.
+        let low_above = f_above != rev;
+        out.push((p, if low_above { 1 } else { 2 }, e));
+    }
+    Ok(out)
+}
