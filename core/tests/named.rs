@@ -74,12 +74,17 @@ fn the_flap_of_a_folded_triangle_folds_with_the_layer_it_is_joined_to() {
 
 #[test]
 fn an_inside_reverse_fold_tucks_the_point_between_the_layers() {
-    let reverse = r#"{ "op": "reverse", "from": [0.5, 0.0], "to": [0.5, 0.5], "at": [0.8, 0.1], "kind": "inside" }"#;
+    // The triangle's sharp corner at (0, 0), two layers joined along the diagonal, turns in along x = 0.3.
+    let reverse = r#"{ "op": "reverse", "from": [0.3, 0.0], "to": [0.3, 0.3], "at": [0.1, 0.05], "kind": "inside" }"#;
     let doc = replay(&script(&[("Fold in half", DIAGONAL), ("Reverse fold the point", reverse)]));
     assert_flat_state(&doc);
-    // The point (sheet corner (1, 0) and, beneath it, (0, 1)) now lies left of the line, between the halves.
-    let p = common::world_at(&doc, [1.0, 0.0]);
-    assert!((p.truncate() - glam::DVec2::new(0.0, 0.0)).length() < 1e-9, "{p}");
+    let p = common::world_at(&doc, [0.0, 0.0]);
+    assert!((p.truncate() - glam::DVec2::new(0.6, 0.0)).length() < 1e-9, "{p}");
+    // Between the halves: at the point's new place the layers read top half, tip, tip, bottom half.
+    let under = kamiori_core::pick::faces_under(&doc.model().mesh, glam::DVec2::new(0.45, 0.05));
+    assert_eq!(under.len(), 4);
+    let from_top_half = |h: &kamiori_core::pick::Hit| h.sheet.y > h.sheet.x;
+    assert!(from_top_half(&under[0]) && !from_top_half(&under[3]), "the halves stay outside");
     let (m, v, _) = common::crease_counts(&doc);
     assert_eq!(m + v, 4, "the diagonal (cut in two by the line) and the reverse crease in both layers fold");
 }
@@ -115,4 +120,53 @@ fn a_refused_named_fold_leaves_the_document_as_it_was() {
     let op = Op::Reverse { from: [0.9, 0.0], to: [0.9, 1.0], at: [0.95, 0.5], kind: Default::default() };
     let err = sheet.apply(op).expect_err("a single layer is refused");
     assert!(err.to_string().contains("two or more layers"), "{err}");
+}
+
+#[test]
+fn an_outside_reverse_fold_wraps_the_point_round_the_layers() {
+    // The corner at (0, 0) turns up over the diagonal (the two layers' spine) along a line sloping down to the
+    // right, so its layers go round the outside of the staying ones.
+    let reverse =
+        r#"{ "op": "reverse", "from": [0.3, 0.3], "to": [0.8196, 0.0], "at": [0.1, 0.02], "kind": "outside" }"#;
+    let doc = replay(&script(&[("Fold in half", DIAGONAL), ("Outside reverse fold", reverse)]));
+    assert_flat_state(&doc);
+    let tip = common::world_at(&doc, [0.0, 0.0]);
+    assert!(tip.y > tip.x, "the point swung over the diagonal: {tip}");
+}
+
+#[test]
+fn an_outside_reverse_fold_that_would_pass_through_the_spine_is_refused() {
+    // Turned back along x = 0.3 the point's spine would lie inside the staying layers: only inside works.
+    let mut doc = replay(&script(&[("Fold in half", DIAGONAL)]));
+    let before = fold_file::to_fold(&doc).to_string();
+    let op =
+        Op::Reverse { from: [0.3, 0.0], to: [0.3, 0.3], at: [0.1, 0.05], kind: kamiori_core::ReverseKind::Outside };
+    let err = doc.apply(op).expect_err("refused");
+    assert!(err.to_string().contains("layer order"), "{err}");
+    assert_eq!(fold_file::to_fold(&doc).to_string(), before);
+}
+
+/// The sample scripts of the bases replay, and their final states are flat-foldable.
+fn sample(name: &str) -> Document {
+    let path = format!("{}/../assets/scripts/{name}", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    replay(&text)
+}
+
+#[test]
+fn the_preliminary_base_folds_by_two_squashes() {
+    let doc = sample("preliminary-base.json");
+    assert_flat_state(&doc);
+    let (m, v, f) = common::crease_counts(&doc);
+    // Both midlines one way, one diagonal the other, the other diagonal flat (the front and back flaps' middles).
+    assert_eq!((m.min(v), m.max(v), f), (2, 4, 2), "M {m} V {v} F {f}");
+    assert_eq!(stacks(&doc), 4);
+}
+
+#[test]
+fn the_waterbomb_base_folds_by_two_squashes() {
+    let doc = sample("waterbomb-base.json");
+    assert_flat_state(&doc);
+    let (m, v, f) = common::crease_counts(&doc);
+    assert_eq!((m.min(v), m.max(v), f), (2, 4, 2), "M {m} V {v} F {f}");
 }

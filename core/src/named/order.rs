@@ -3,8 +3,8 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
+use crate::flat::{FlatEdge, FlatInput, SolveOptions, check, overlapping_pairs, solve};
 use crate::ids::FaceId;
-use crate::layers::stacking;
 use crate::mesh::Mesh;
 use crate::named::NamedFoldError;
 use crate::named::flat_view::{FlatView, key};
@@ -32,35 +32,66 @@ pub struct OrderRequest<'a> {
     pub prefer: &'a dyn Fn(FaceId, FaceId) -> bool,
 }
 
-/// Finds the order for the mesh's new positions and writes it as the faces' stack ranks.
+/// Finds the order for the mesh's new positions with the flat-state layer solver ([`crate::flat`]), checks it,
+/// and writes it as the faces' stack ranks.
 pub fn relayer(mesh: &mut Mesh, request: &OrderRequest) -> Result<(), NamedFoldError> {
-    let positions = mesh.world_positions();
-    let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
-    let pairs: Vec<(FaceId, FaceId)> =
-        stacking(mesh, &positions, &stacks).pairs.into_iter().map(|(a, b)| key(a, b)).collect();
-    let fixed: BTreeMap<(FaceId, FaceId), bool> =
+    let input = flat_input(mesh);
+    let fixed_by_kind: BTreeMap<(FaceId, FaceId), bool> =
         request.fixed.iter().map(|&(f, g, up)| (key(f, g), if f < g { up } else { !up })).collect();
-    let mut above = BTreeMap::new();
-    for &(f, g) in &pairs {
-        let groups = (request.group[f.index()], request.group[g.index()]);
+    let mut fixed: Vec<(usize, usize, bool)> = Vec::new();
+    for (a, b) in overlapping_pairs(&input) {
+        let (f, g) = (FaceId::from_index(a), FaceId::from_index(b));
+        let groups = (request.group[a], request.group[b]);
         let before = request.before.is_above(f, g);
-        let value = match (fixed.get(&(f, g)), groups, before) {
-            (Some(&v), _, _) => v,
-            (None, (None, None), Some(v)) => v,
-            (None, (Some(a), Some(b)), Some(v)) if a == b => match request.within.get(a) {
-                Some(Within::Reversed) => !v,
-                _ => v,
+        let value = match (fixed_by_kind.get(&key(f, g)), groups, before) {
+            (Some(&v), _, _) => Some(if f < g { v } else { !v }),
+            (None, (None, None), Some(v)) => Some(v),
+            (None, (Some(x), Some(y)), Some(v)) if x == y => match request.within.get(x) {
+                Some(Within::Reversed) => Some(!v),
+                _ => Some(v),
             },
-            _ => (request.prefer)(f, g),
+            _ => None,
         };
-        above.insert((f, g), value);
+        if let Some(v) = value {
+            fixed.push((a, b, v));
+        }
     }
-    let ranks = ranks_from_pairs(mesh.face_count(), &above, &stacks)
-        .ok_or_else(|| NamedFoldError::NoLayerOrder("the layers would have to lie in a cycle".into()))?;
+    let prefer = |a: usize, b: usize| Some((request.prefer)(FaceId::from_index(a), FaceId::from_index(b)));
+    let options = SolveOptions { fixed: &fixed, prefer: &prefer, max_states: 1 };
+    let solution = solve(&input, &options).map_err(|e| NamedFoldError::NoLayerOrder(e.to_string()))?;
+    check(&input, &solution.order).map_err(|e| NamedFoldError::NoLayerOrder(e.to_string()))?;
+    let above: BTreeMap<(FaceId, FaceId), bool> =
+        solution.order.pairs().map(|(f, g, up)| ((FaceId::from_index(f), FaceId::from_index(g)), up)).collect();
+    let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
+    let ranks = ranks_from_pairs(mesh.face_count(), &above, &stacks).ok_or_else(|| {
+        NamedFoldError::NoLayerOrder("the layers lie in a cycle, which this version cannot keep".into())
+    })?;
     for f in mesh.face_ids() {
         mesh.set_stack(f, ranks[f.index()]);
     }
     Ok(())
+}
+
+/// The mesh as the layer solver reads it: top-view positions, faces, which faces are flipped, and every edge
+/// (folded where its two faces face opposite ways), with no assignment fixed.
+pub fn flat_input(mesh: &Mesh) -> FlatInput {
+    let sides = mesh.edge_faces();
+    let flipped: Vec<bool> = mesh.face_ids().map(|f| mesh.face_normal(f).z < 0.0).collect();
+    let edges = mesh
+        .edges()
+        .map(|(e, edge)| {
+            let s = sides[e.index()];
+            let faces = [s.left.map(FaceId::index), s.right.map(FaceId::index)];
+            let folded = matches!(faces, [Some(a), Some(b)] if flipped[a] != flipped[b]);
+            FlatEdge { ends: edge.ends.map(|v| v.index()), faces, folded, assignment: None }
+        })
+        .collect();
+    FlatInput {
+        vertices: mesh.vertices().map(|(_, v)| v.world.truncate()).collect(),
+        faces: mesh.faces().map(|(_, f)| f.vertices.iter().map(|v| v.index()).collect()).collect(),
+        flipped,
+        edges,
+    }
 }
 
 /// A rank per face (higher = nearer the viewer) that agrees with every pair of `above`, or `None` when the pairs
