@@ -31,9 +31,11 @@
 //!    every tolerance of the core.
 //! 2. [`mesh`]: the [`Mesh`] of convex faces, its ids, [`Assignment`], invariants, picks ([`mesh::pick`]) and what
 //!    every edge is now ([`edge_folds`]).
-//! 3. Operations on the mesh, each on the ones before it: [`layers`] (stack order, thickness offsets,
-//!    `faceOrders`), [`crease`] ([`cut`]), [`fold`] ([`plan_fold`], [`rotate`]), [`contact`] (fold sweeps, the BVH
-//!    projection), [`solver`] ([`settle`]: the `default` and `furuta2006` solvers).
+//! 3. Operations on the mesh, each on the ones before it: [`flat`] (flat-folded states: placement, the layer
+//!    solver and its independent checker), [`layers`] (stack order, thickness offsets, `faceOrders`), [`crease`]
+//!    ([`cut`]), [`fold`] ([`plan_fold`], [`rotate`]), [`contact`] (fold sweeps, the BVH projection), [`solver`]
+//!    ([`settle`]: the `default` and `furuta2006` solvers), [`named`] (the named folds of script version 2 on a
+//!    flat model).
 //! 4. [`op`] (the only way to change a document) and [`model`] ([`Model::apply`], one function per op).
 //! 5. [`paper`] (the sheet a document starts from), [`script`] (the history as a fold script) and [`document`]
 //!    ([`Document::apply`]: history, undo, redo).
@@ -50,8 +52,10 @@ pub mod mesh;
 // Floor 3: operations on the mesh, bottom to top: layers, crease, fold, contact, solver
 pub mod contact;
 pub mod crease;
+pub mod flat;
 pub mod fold;
 pub mod layers;
+pub mod named;
 pub mod solver;
 // Floor 4, bottom to top: op, model
 pub mod model;
@@ -79,6 +83,7 @@ pub use mesh::{
     Assignment, Edge, EdgeFold, EdgeId, EdgeKind, Face, FaceId, Mesh, MeshError, Vertex, VertexId, edge_folds,
 };
 pub use model::{Model, OpContext, OpError, OpReport, Pin};
+pub use named::{FlapLayers, NamedFoldError, NamedLayers, ReverseKind, SinkKind};
 pub use op::{Op, TurnAxis};
 pub use paper::{Color, PaperError, PaperShape, PaperSize, PaperSpec, PlannedCrease, PlannedFold};
 pub use script::{Script, ScriptError, ScriptStep};

@@ -99,7 +99,7 @@ fn bad_scripts_say_what_and_where() {
     let cases = [
         ("{ not json", "not JSON"),
         (r#"{ "format": "other", "version": 1, "steps": [] }"#, "kamiori-script"),
-        (r#"{ "format": "kamiori-script", "version": 2, "steps": [] }"#, "version 2"),
+        (r#"{ "format": "kamiori-script", "version": 3, "steps": [] }"#, "version 3"),
         (r#"{ "format": "kamiori-script", "version": 1 }"#, "missing `steps`"),
         (r#"{ "format": "kamiori-script", "version": 1, "steps": [], "colour": 1 }"#, "unknown key `colour`"),
         (
