@@ -7,9 +7,10 @@ use super::{FlatInput, LayerError, LayerOrder, Mv};
 
 /// Collinearity and "crossing with positive length", as a fraction of the shortest folded edge.
 const CHECK_LINE_FRACTION: f64 = 1.0 / 1024.0;
-/// Overlap areas below this fraction of the squared shortest edge are touching, above ten times it overlapping
-/// (between the two, an order may or may not name the pair).
-const CHECK_AREA_FRACTION: f64 = 1.0e-6;
+/// An overlap smaller than this fraction of the squared shortest edge is no overlap: an order naming the pair is
+/// wrong. One larger than a strip as wide as the line tolerance along the longest edge must be ordered; between
+/// the two (slivers of a pattern drawn to a few digits) an order may name the pair or not.
+const CHECK_AREA_FRACTION: f64 = 1.0e-7;
 
 fn cross(a: DVec2, b: DVec2) -> f64 {
     a.x * b.y - a.y * b.x
@@ -89,14 +90,19 @@ impl Geometry {
             .iter()
             .map(|p| p.iter().fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), q| (lo.min(*q), hi.max(*q))))
             .collect();
-        let area = min_len * min_len * CHECK_AREA_FRACTION;
+        let max_len = input
+            .edges
+            .iter()
+            .map(|e| input.vertices[e.ends[0]].distance(input.vertices[e.ends[1]]))
+            .fold(0.0, f64::max);
+        let line_tol = min_len * CHECK_LINE_FRACTION;
         Ok(Self {
             polygons,
             centroids,
             boxes,
-            line_tol: min_len * CHECK_LINE_FRACTION,
-            area_lo: area * 0.1,
-            area_hi: area * 10.0,
+            line_tol,
+            area_lo: min_len * min_len * CHECK_AREA_FRACTION,
+            area_hi: line_tol * max_len,
         })
     }
 

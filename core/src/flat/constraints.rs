@@ -4,7 +4,6 @@
 //! six face pairs; its table maps every partial assignment of them (3^k states) to conflict, satisfied, open, or
 //! the values it implies, so propagation is one lookup.
 
-use std::collections::HashSet;
 use std::sync::OnceLock;
 
 use super::arrangement::Arrangement;
@@ -187,11 +186,8 @@ impl System {
         edge_constraints(input, arrangement, &mut raw);
         raw.sort_unstable();
         raw.dedup();
-        let triples = transitivity(arrangement, &raw);
-        let mut system = System::default();
-        let total_triples = triples.len();
-        let kept = prune_triples(input.faces.len(), &raw, triples);
-        system.pruned_triples = total_triples - kept.len();
+        let (kept, pruned) = transitivity(arrangement, &raw, input.faces.len());
+        let mut system = System { pruned_triples: pruned, ..System::default() };
         raw.extend(kept.into_iter().map(|t| (Kind::Transitivity, [t[0], t[1], t[2], t[2]])));
         for (kind, faces) in raw {
             system.push(arrangement, kind, faces);
@@ -339,36 +335,61 @@ fn intersect(a: &[usize], b: &[usize], out: &mut Vec<usize>) {
     }
 }
 
-/// Every triple of faces sharing a cell of positive area, sorted and without repeats. Each cell contributes only
-/// the triples holding a face its nearest positive ancestor (in the walk from the outside) lacks: the others are
-/// that ancestor's.
-fn transitivity(arrangement: &Arrangement, raw: &[(Kind, [usize; 4])]) -> Vec<[usize; 3]> {
-    let _ = raw;
+/// Every triple of faces sharing a cell of positive area, once each, minus those another constraint already keeps
+/// acyclic ([`Pruning`]); returns the kept triples and the number pruned. Each cell contributes only the triples
+/// holding a face its nearest positive ancestor (in the walk from the outside) lacks: the others are that
+/// ancestor's. A bit per (pair, third face) drops repeats without sorting.
+fn transitivity(arrangement: &Arrangement, raw: &[(Kind, [usize; 4])], n: usize) -> (Vec<[usize; 3]>, usize) {
+    let pruning = Pruning::new(n, raw);
     let cells = &arrangement.cells;
     let ancestors = positive_ancestors(arrangement);
-    let mut triples: Vec<[usize; 3]> = Vec::new();
-    let mut fresh = vec![false; 0];
+    let words = n.div_ceil(64);
+    let mut seen = vec![0u64; arrangement.pairs.len() * words];
+    let mut kept: Vec<[usize; 3]> = Vec::new();
+    let mut pruned = 0;
+    let mut fresh: Vec<bool> = Vec::new();
+    let mut fresh_at: Vec<usize> = Vec::new();
     for (c, cell) in cells.iter().enumerate() {
         if !arrangement.has_area(c) || cell.faces.len() < 3 {
             continue;
         }
         let parent: &[usize] = ancestors[c].map_or(&[], |a| &cells[a].faces);
-        fresh.clear();
-        fresh.extend(cell.faces.iter().map(|f| parent.binary_search(f).is_err()));
         let faces = &cell.faces;
+        fresh.clear();
+        fresh.extend(faces.iter().map(|f| parent.binary_search(f).is_err()));
+        fresh_at.clear();
+        fresh_at.extend((0..faces.len()).filter(|&i| fresh[i]));
+        let Some(&last_fresh) = fresh_at.last() else { continue };
         for i in 0..faces.len() {
             for j in i + 1..faces.len() {
-                for k in j + 1..faces.len() {
-                    if fresh[i] || fresh[j] || fresh[k] {
-                        triples.push([faces[i], faces[j], faces[k]]);
+                if !fresh[i] && !fresh[j] && last_fresh <= j {
+                    continue;
+                }
+                let (a, b) = (faces[i], faces[j]);
+                let Some((p, _)) = arrangement.pair_index.get(a, b) else { continue };
+                let row = &mut seen[p * words..(p + 1) * words];
+                let mut visit = |k: usize| {
+                    let c = faces[k];
+                    let (w, bit) = (c / 64, 1u64 << (c % 64));
+                    if row[w] & bit != 0 {
+                        return;
                     }
+                    row[w] |= bit;
+                    if pruning.implied(a, b, c) {
+                        pruned += 1;
+                    } else {
+                        kept.push([a, b, c]);
+                    }
+                };
+                if fresh[i] || fresh[j] {
+                    (j + 1..faces.len()).for_each(&mut visit);
+                } else {
+                    fresh_at.iter().filter(|&&k| k > j).for_each(|&k| visit(k));
                 }
             }
         }
     }
-    triples.sort_unstable();
-    triples.dedup();
-    triples
+    (kept, pruned)
 }
 
 /// For each cell, the nearest cell of positive area on its way from the outside (`None`: the outside itself).
@@ -411,56 +432,70 @@ fn positive_ancestors(arrangement: &Arrangement) -> Vec<Option<usize>> {
     ancestor
 }
 
-/// Drops the triples another constraint already keeps acyclic: all three inside one taco-taco, or two of them held
-/// on one side of the third by a chain of taco-tortillas (Flat-Folder's reduction).
-fn prune_triples(n_faces: usize, raw: &[(Kind, [usize; 4])], triples: Vec<[usize; 3]>) -> Vec<[usize; 3]> {
-    // Side classes: for each tortilla face c, union-find over the faces held on one side of it.
-    let mut by_tortilla: Vec<(usize, usize, usize)> =
-        raw.iter().filter(|(k, _)| *k == Kind::TacoTortilla).map(|(_, f)| (f[2], f[0], f[1])).collect();
-    by_tortilla.sort_unstable();
-    let mut classes: Vec<Vec<(usize, usize)>> = vec![Vec::new(); n_faces];
-    let mut parent: Vec<usize> = Vec::new();
-    let mut start = 0;
-    while start < by_tortilla.len() {
-        let c = by_tortilla[start].0;
-        let mut end = start;
-        while end < by_tortilla.len() && by_tortilla[end].0 == c {
-            end += 1;
-        }
-        let mut members: Vec<usize> = by_tortilla[start..end].iter().flat_map(|t| [t.1, t.2]).collect();
-        members.sort_unstable();
-        members.dedup();
-        parent.clear();
-        parent.extend(0..members.len());
-        for t in &by_tortilla[start..end] {
-            let (Ok(x), Ok(y)) = (members.binary_search(&t.1), members.binary_search(&t.2)) else { continue };
-            let (rx, ry) = (find(&mut parent, x), find(&mut parent, y));
-            parent[rx] = ry;
-        }
-        classes[c] = (0..members.len()).map(|i| (members[i], find(&mut parent, i))).collect();
-        start = end;
-    }
-    let class = |c: usize, f: usize| -> Option<usize> {
-        let list = &classes[c];
-        list.binary_search_by_key(&f, |&(m, _)| m).ok().map(|i| list[i].1)
-    };
-    let same_side = |c: usize, a: usize, b: usize| matches!((class(c, a), class(c, b)), (Some(x), Some(y)) if x == y);
-    let mut in_taco: HashSet<[usize; 3]> = HashSet::new();
-    for (kind, f) in raw {
-        if *kind == Kind::TacoTaco {
-            for skip in 0..4 {
-                let mut t: Vec<usize> = (0..4).filter(|&i| i != skip).map(|i| f[i]).collect();
-                t.sort_unstable();
-                in_taco.insert([t[0], t[1], t[2]]);
+/// Which triples another constraint already keeps acyclic: all three inside one taco-taco, or two of them held on
+/// one side of the third by a chain of taco-tortillas (Flat-Folder's reduction).
+struct Pruning {
+    n: usize,
+    /// `side_class[c * n + f]`: the class of faces held on one side of tortilla c that f belongs to.
+    side_class: Vec<u32>,
+    /// Sorted packed triples inside some taco-taco.
+    in_taco: Vec<u64>,
+}
+
+fn pack(mut t: [usize; 3]) -> u64 {
+    t.sort_unstable();
+    (t[0] as u64) << 42 | (t[1] as u64) << 21 | t[2] as u64
+}
+
+impl Pruning {
+    fn new(n: usize, raw: &[(Kind, [usize; 4])]) -> Self {
+        let mut by_tortilla: Vec<(usize, usize, usize)> =
+            raw.iter().filter(|(k, _)| *k == Kind::TacoTortilla).map(|(_, f)| (f[2], f[0], f[1])).collect();
+        by_tortilla.sort_unstable();
+        let mut side_class = vec![u32::MAX; n * n];
+        let mut parent: Vec<usize> = (0..n).collect();
+        let mut start = 0;
+        while start < by_tortilla.len() {
+            let c = by_tortilla[start].0;
+            let mut end = start;
+            while end < by_tortilla.len() && by_tortilla[end].0 == c {
+                end += 1;
             }
+            for &(_, x, y) in &by_tortilla[start..end] {
+                let (rx, ry) = (find(&mut parent, x), find(&mut parent, y));
+                parent[rx] = ry;
+            }
+            for &(_, x, y) in &by_tortilla[start..end] {
+                side_class[c * n + x] = find(&mut parent, x) as u32;
+                side_class[c * n + y] = find(&mut parent, y) as u32;
+            }
+            for &(_, x, y) in &by_tortilla[start..end] {
+                parent[x] = x;
+                parent[y] = y;
+            }
+            start = end;
         }
+        let mut in_taco: Vec<u64> = raw
+            .iter()
+            .filter(|(k, _)| *k == Kind::TacoTaco)
+            .flat_map(|(_, f)| (0..4).map(move |skip| pack([f[(skip + 1) % 4], f[(skip + 2) % 4], f[(skip + 3) % 4]])))
+            .collect();
+        in_taco.sort_unstable();
+        in_taco.dedup();
+        Self { n, side_class, in_taco }
     }
-    triples
-        .into_iter()
-        .filter(|&[a, b, c]| {
-            !(same_side(a, b, c) || same_side(b, a, c) || same_side(c, a, b) || in_taco.contains(&[a, b, c]))
-        })
-        .collect()
+
+    fn same_side(&self, c: usize, a: usize, b: usize) -> bool {
+        let (x, y) = (self.side_class[c * self.n + a], self.side_class[c * self.n + b]);
+        x != u32::MAX && x == y
+    }
+
+    fn implied(&self, a: usize, b: usize, c: usize) -> bool {
+        self.same_side(a, b, c)
+            || self.same_side(b, a, c)
+            || self.same_side(c, a, b)
+            || self.in_taco.binary_search(&pack([a, b, c])).is_ok()
+    }
 }
 
 fn find(parent: &mut [usize], mut x: usize) -> usize {

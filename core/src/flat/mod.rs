@@ -50,11 +50,12 @@ pub use check::check;
 pub use place::fold_flat;
 
 /// How far a folded point may be from another and still be the same point, as a fraction of the shortest folded
-/// edge. One tolerance for the whole arrangement (LAYERS.md §3 pitfalls): never decide overlap twice.
+/// edge. One tolerance for the whole arrangement (LAYERS.md §3 pitfalls): never decide overlap twice. Patterns
+/// drawn to seven digits (Flat-Folder's examples) need more than 1/4096; 1/256 merges real features of some.
 pub const SNAP_FRACTION: f64 = 1.0 / 1024.0;
 
-/// Below this fraction of the squared shortest edge a cell (or a clipped overlap) has no area: faces sharing
-/// only such a sliver touch, they do not overlap.
+/// Below this fraction of the squared shortest edge a cell has no area. Snapping already removes the slivers that
+/// imprecise coordinates make (a point near a segment splits it), so this only drops degenerate cells.
 pub const AREA_FRACTION: f64 = 1.0e-6;
 
 /// A crease-pattern edge of a flat-folded state.

@@ -8,8 +8,9 @@ use glam::{DMat2, DVec2};
 use super::{FlatEdge, FlatInput, LayerError, Mv};
 
 /// Two placements of one vertex farther apart than this fraction of the shortest sheet edge mean the crease
-/// pattern does not fold flat there (Kawasaki fails).
-pub const PLACE_FRACTION: f64 = 1.0e-6;
+/// pattern does not fold flat there (Kawasaki fails). A quarter of the arrangement's snapping distance: closer
+/// placements (patterns drawn to a few digits) snap to one point.
+pub const PLACE_FRACTION: f64 = super::SNAP_FRACTION / 4.0;
 
 /// What crossing an edge does to a face's placement.
 #[derive(Clone, Copy, PartialEq, Eq)]
