@@ -7,7 +7,7 @@ mod flat_cp;
 use std::path::Path;
 
 use flat_cp::{Cp, corpus_file, flat_input, read_cp};
-use kamiori_core::flat::{LayerOrder, SolveOptions, check, solve};
+use kamiori_core::flat::{Checker, LayerOrder, SolveOptions, check, enumerate, solve};
 
 /// The corpus models of LAYERS.md §5: (file, faces, overlapping pairs, states).
 const MODELS: [(&str, usize, usize, usize); 8] = [
@@ -66,18 +66,40 @@ fn the_checker_and_the_solver_agree_on_orders_with_one_pair_flipped() {
         let Some(path) = corpus_file(name) else { continue };
         let input = flat_input(&model_cp(name, &path));
         let solution = solve(&input, &SolveOptions::default()).expect("solves");
+        let checker = Checker::new(&input).expect("geometry");
         let pairs: Vec<(usize, usize, bool)> = solution.order.pairs().collect();
         let step = (pairs.len() / 40).max(1);
         for k in (0..pairs.len()).step_by(step) {
             let flipped: Vec<(usize, usize, bool)> =
                 pairs.iter().enumerate().map(|(i, &(f, g, a))| (f, g, if i == k { !a } else { a })).collect();
             let order = LayerOrder::from_pairs(flipped.iter().copied());
-            let checked = check(&input, &order);
+            let checked = checker.check(&order);
             let fixed = solve(&input, &SolveOptions { fixed: &flipped, ..SolveOptions::default() });
             assert_eq!(checked.is_ok(), fixed.is_ok(), "{name} pair {:?}: checker {checked:?}", pairs[k]);
             if states == 1 {
                 assert!(checked.is_err(), "{name}: a unique order with pair {:?} flipped passed", pairs[k]);
             }
         }
+    }
+}
+
+/// LAYERS.md §5: the checker runs on every state, and the states are distinct.
+#[test]
+fn every_state_of_the_corpus_models_passes_the_checker() {
+    for (name, _, _, states) in MODELS {
+        let Some(path) = corpus_file(name) else { continue };
+        let input = flat_input(&model_cp(name, &path));
+        let all = enumerate(&input, &SolveOptions::default(), 10_000).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!(all.len(), states, "{name}");
+        let first = solve(&input, &SolveOptions::default()).expect("solves").order;
+        assert_eq!(all[0], first, "{name}: the first state is solve's");
+        let checker = Checker::new(&input).expect("geometry");
+        for (i, order) in all.iter().enumerate() {
+            checker.check(order).unwrap_or_else(|e| panic!("{name} state {i}: {e}"));
+        }
+        let mut keys: Vec<Vec<bool>> = all.iter().map(|o| o.pairs().map(|(_, _, a)| a).collect()).collect();
+        keys.sort();
+        keys.dedup();
+        assert_eq!(keys.len(), states, "{name}: states repeat");
     }
 }

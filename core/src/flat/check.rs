@@ -111,6 +111,12 @@ impl Geometry {
         a0.x < b1.x && b0.x < a1.x && a0.y < b1.y && b0.y < a1.y
     }
 
+    fn boxes_meet_segment(&self, f: usize, p: DVec2, q: DVec2) -> bool {
+        let (a0, a1) = self.boxes[f];
+        let (b0, b1) = (p.min(q), p.max(q));
+        a0.x < b1.x && b0.x < a1.x && a0.y < b1.y && b0.y < a1.y
+    }
+
     fn overlap_area(&self, f: usize, g: usize) -> f64 {
         if !self.boxes_meet(f, g) {
             return 0.0;
@@ -153,46 +159,93 @@ impl Geometry {
 /// no cycle of three faces over one region; per pair of collinear edges, tacos nest like parentheses, no paper
 /// lies inside a taco it would have to cross, and crossing tortillas keep their order.
 pub fn check(input: &FlatInput, order: &LayerOrder) -> Result<(), LayerError> {
-    let geo = Geometry::new(input)?;
-    let n = input.faces.len();
-    let overlapping = check_pairs(&geo, n, order)?;
-    check_creases(input, order)?;
-    check_cycles(&geo, n, order, &overlapping)?;
-    check_edges(input, &geo, order)
+    Checker::new(input)?.check(order)
+}
+
+/// What two collinear interior edges, or an edge and a face crossing it, require of an order.
+#[derive(Clone, Copy, Debug)]
+enum Rule {
+    /// Faces (a, b) and (c, d) of two edges, each with the side of the first edge's line it lies on.
+    Edges([usize; 4], [bool; 4]),
+    /// Face c crosses the edge between a and b: it may not lie between them.
+    Crossing(usize, usize, usize),
+}
+
+/// The geometry of a flat state worked out once, to check any number of its layer orders ([`check`] is
+/// `Checker::new(input)?.check(order)`).
+pub struct Checker<'a> {
+    input: &'a FlatInput,
+    geo: Geometry,
+    /// Pairs f < g overlapping clearly (they must be ordered), per face both ways.
+    overlapping: Vec<Vec<usize>>,
+    /// Pairs f < g overlapping at all (they may be ordered), sorted.
+    touching: Vec<(usize, usize)>,
+    rules: Vec<Rule>,
+}
+
+impl<'a> Checker<'a> {
+    /// Clips every pair of folded faces and finds every pair of collinear edges and every edge a face crosses.
+    pub fn new(input: &'a FlatInput) -> Result<Self, LayerError> {
+        let geo = Geometry::new(input)?;
+        let n = input.faces.len();
+        let mut overlapping = vec![Vec::new(); n];
+        let mut touching = Vec::new();
+        for f in 0..n {
+            for g in f + 1..n {
+                let area = geo.overlap_area(f, g);
+                if area > geo.area_lo {
+                    touching.push((f, g));
+                }
+                if area > geo.area_hi {
+                    overlapping[f].push(g);
+                    overlapping[g].push(f);
+                }
+            }
+        }
+        let rules = edge_rules(input, &geo);
+        Ok(Self { input, geo, overlapping, touching, rules })
+    }
+
+    /// Checks one layer order of the state.
+    pub fn check(&self, order: &LayerOrder) -> Result<(), LayerError> {
+        let n = self.input.faces.len();
+        for (f, g, _) in order.pairs() {
+            if f >= n || g >= n {
+                return Err(LayerError::new(vec![], format!("the order names faces {f}, {g} of only {n}")));
+            }
+            if self.touching.binary_search(&(f, g)).is_err() {
+                return Err(LayerError::new(
+                    vec![f, g],
+                    format!("the order stacks faces {f} and {g}, which do not overlap"),
+                ));
+            }
+        }
+        for (f, list) in self.overlapping.iter().enumerate() {
+            if let Some(&g) = list.iter().find(|&&g| g > f && order.above(f, g).is_none()) {
+                return Err(missing(f, g));
+            }
+        }
+        check_creases(self.input, order)?;
+        check_cycles(&self.geo, n, order, &self.overlapping)?;
+        for rule in &self.rules {
+            match *rule {
+                Rule::Edges(faces, sides) => check_edge_pair(order, faces, sides)?,
+                Rule::Crossing(a, b, c) => {
+                    if between(order, a, b, c)? {
+                        return Err(LayerError::new(
+                            vec![a, b, c],
+                            format!("face {c} crosses the edge between faces {a} and {b} but lies between them"),
+                        ));
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
 }
 
 fn missing(f: usize, g: usize) -> LayerError {
     LayerError::new(vec![f, g], format!("faces {f} and {g} overlap but the order does not say which is above"))
-}
-
-/// Every pair the order names overlaps, and every overlapping pair is named. Returns each face's overlapping
-/// faces.
-fn check_pairs(geo: &Geometry, n: usize, order: &LayerOrder) -> Result<Vec<Vec<usize>>, LayerError> {
-    for (f, g, _) in order.pairs() {
-        if f >= n || g >= n {
-            return Err(LayerError::new(vec![], format!("the order names faces {f}, {g} of only {n}")));
-        }
-        if geo.overlap_area(f, g) <= geo.area_lo {
-            return Err(LayerError::new(
-                vec![f, g],
-                format!("the order stacks faces {f} and {g}, which do not overlap"),
-            ));
-        }
-    }
-    let mut overlapping = vec![Vec::new(); n];
-    for f in 0..n {
-        for g in f + 1..n {
-            let area = geo.overlap_area(f, g);
-            if area > geo.area_hi {
-                if order.above(f, g).is_none() {
-                    return Err(missing(f, g));
-                }
-                overlapping[f].push(g);
-                overlapping[g].push(f);
-            }
-        }
-    }
-    Ok(overlapping)
 }
 
 fn check_creases(input: &FlatInput, order: &LayerOrder) -> Result<(), LayerError> {
@@ -238,7 +291,7 @@ fn check_cycles(geo: &Geometry, n: usize, order: &LayerOrder, overlapping: &[Vec
     Ok(())
 }
 
-/// An interior edge in folded space: its faces sorted by side of the edge's own line.
+/// An interior edge in folded space: its faces and the side of the edge's own line each lies on.
 struct FoldedEdge {
     p: DVec2,
     q: DVec2,
@@ -258,16 +311,19 @@ fn folded_edges(input: &FlatInput, geo: &Geometry) -> Vec<FoldedEdge> {
         .collect()
 }
 
-/// Whether x lies between a and b in the order (None: a pair is not ordered).
+/// Whether x lies between a and b in the order (an error when a pair is not ordered).
 fn between(order: &LayerOrder, a: usize, b: usize, x: usize) -> Result<bool, LayerError> {
     let ax = order.above(a, x).ok_or_else(|| missing(a, x))?;
     let bx = order.above(b, x).ok_or_else(|| missing(b, x))?;
     Ok(ax != bx)
 }
 
-fn check_edges(input: &FlatInput, geo: &Geometry, order: &LayerOrder) -> Result<(), LayerError> {
+/// Every pair of interior edges overlapping along one line with positive length, and every face crossing an
+/// interior edge.
+fn edge_rules(input: &FlatInput, geo: &Geometry) -> Vec<Rule> {
     let edges = folded_edges(input, geo);
     let tol = geo.line_tol;
+    let mut rules = Vec::new();
     for (i, e) in edges.iter().enumerate() {
         let d = e.q - e.p;
         let len = d.length();
@@ -287,30 +343,23 @@ fn check_edges(input: &FlatInput, geo: &Geometry, order: &LayerOrder) -> Result<
             }
             // o's faces, by side of e's line.
             let o_sides = [geo.side(e.p, e.q, o.faces[0]), geo.side(e.p, e.q, o.faces[1])];
-            check_edge_pair(order, e.faces, e.sides, o.faces, o_sides)?;
+            let [a, b] = e.faces;
+            let [c, dd] = o.faces;
+            rules.push(Rule::Edges([a, b, c, dd], [e.sides[0], e.sides[1], o_sides[0], o_sides[1]]));
         }
         for c in 0..input.faces.len() {
-            if c == e.faces[0] || c == e.faces[1] || !geo.crosses(c, e.p, e.q) {
-                continue;
-            }
-            let [a, b] = e.faces;
-            if between(order, a, b, c)? {
-                return Err(LayerError::new(
-                    vec![a, b, c],
-                    format!("face {c} crosses the edge between faces {a} and {b} but lies between them"),
-                ));
+            if c != e.faces[0] && c != e.faces[1] && geo.boxes_meet_segment(c, e.p, e.q) && geo.crosses(c, e.p, e.q) {
+                rules.push(Rule::Crossing(e.faces[0], e.faces[1], c));
             }
         }
     }
-    Ok(())
+    rules
 }
 
 fn check_edge_pair(
     order: &LayerOrder,
-    [a, b]: [usize; 2],
-    [sa, sb]: [bool; 2],
-    [c, d]: [usize; 2],
-    [sc, sd]: [bool; 2],
+    [a, b, c, d]: [usize; 4],
+    [sa, sb, sc, sd]: [bool; 4],
 ) -> Result<(), LayerError> {
     let faces = vec![a, b, c, d];
     if a == c || a == d || b == c || b == d {

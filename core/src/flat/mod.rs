@@ -46,7 +46,7 @@ use std::fmt;
 
 use glam::DVec2;
 
-pub use check::check;
+pub use check::{Checker, check};
 pub use place::fold_flat;
 
 /// How far a folded point may be from another and still be the same point, as a fraction of the shortest folded
@@ -235,6 +235,7 @@ impl LayerOrder {
 }
 
 /// How [`solve`] searches.
+#[derive(Clone, Copy)]
 pub struct SolveOptions<'a> {
     /// (f, g, f above g) that must hold, as well as the M/V creases.
     pub fixed: &'a [(usize, usize, bool)],
@@ -280,7 +281,39 @@ pub fn solve(input: &FlatInput, options: &SolveOptions) -> Result<Solution, Laye
     validate_input(input)?;
     let arrangement = arrangement::Arrangement::build(input)?;
     let system = constraints::System::build(input, &arrangement)?;
-    search::solve_system(input, &arrangement, &system, options)
+    Ok(search::solve_system(&arrangement, &system, options, false)?.0)
+}
+
+/// Up to `limit` layer orders of a flat-folded state, the first being [`solve`]'s; the others combine the states
+/// of the independent components (the last component varying fastest).
+pub fn enumerate(input: &FlatInput, options: &SolveOptions, limit: usize) -> Result<Vec<LayerOrder>, LayerError> {
+    validate_input(input)?;
+    let arrangement = arrangement::Arrangement::build(input)?;
+    let system = constraints::System::build(input, &arrangement)?;
+    let options = SolveOptions { max_states: limit.max(1), ..*options };
+    let (solution, kept) = search::solve_system(&arrangement, &system, &options, true)?;
+    let Some(kept) = kept else { return Ok(vec![solution.order]) };
+    let mut out = Vec::new();
+    let mut choice = vec![0usize; kept.states.len()];
+    'all: while out.len() < limit.max(1) {
+        let mut order = solution.order.clone();
+        for (c, comp) in kept.pairs.iter().enumerate() {
+            for (&p, &v) in comp.iter().zip(&kept.states[c][choice[c]]) {
+                order.above[p] = v == 1;
+            }
+        }
+        out.push(order);
+        // The next combination, the last component fastest.
+        for c in (0..choice.len()).rev() {
+            choice[c] += 1;
+            if choice[c] < kept.states[c].len() {
+                continue 'all;
+            }
+            choice[c] = 0;
+        }
+        break;
+    }
+    Ok(out)
 }
 
 /// Refuses input whose indices are out of range, faces with fewer than three vertices, or non-finite points.

@@ -3,7 +3,7 @@
 
 use super::arrangement::Arrangement;
 use super::constraints::{Entry, System, tables};
-use super::{FlatInput, LayerError, LayerOrder, Solution, SolveOptions};
+use super::{LayerError, LayerOrder, Solution, SolveOptions};
 
 /// Why a pair holds its value.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -139,8 +139,15 @@ impl<'a> State<'a> {
         }
     }
 
-    /// Counts the states of one component (up to `max`), returning the count and the first state's values.
-    fn search(&mut self, comp: &[usize], preferred: &[u8], max: usize) -> (usize, Option<Vec<u8>>) {
+    /// Counts the states of one component (up to `max`), returning the count and the first state's values; with
+    /// `all`, every state found is kept there too.
+    fn search(
+        &mut self,
+        comp: &[usize],
+        preferred: &[u8],
+        max: usize,
+        mut all: Option<&mut Vec<Vec<u8>>>,
+    ) -> (usize, Option<Vec<u8>>) {
         struct Frame {
             at: usize,
             tried: u8,
@@ -157,8 +164,14 @@ impl<'a> State<'a> {
             }
             if cursor == comp.len() {
                 count += 1;
-                if first.is_none() {
-                    first = Some(comp.iter().map(|&p| self.values[p]).collect());
+                if first.is_none() || all.is_some() {
+                    let values: Vec<u8> = comp.iter().map(|&p| self.values[p]).collect();
+                    if let Some(all) = all.as_deref_mut() {
+                        all.push(values.clone());
+                    }
+                    if first.is_none() {
+                        first = Some(values);
+                    }
                 }
                 if count >= max {
                     break;
@@ -190,13 +203,20 @@ impl<'a> State<'a> {
     }
 }
 
-/// Seeds, propagation, components and search over a built system.
+/// Every state of each component (the first is the preferred one), with the pairs of each component.
+pub(crate) struct ComponentStates {
+    pub pairs: Vec<Vec<usize>>,
+    pub states: Vec<Vec<Vec<u8>>>,
+}
+
+/// Seeds, propagation, components and search over a built system; with `keep_all`, every state of each component
+/// found while counting is kept.
 pub(crate) fn solve_system(
-    input: &FlatInput,
     arrangement: &Arrangement,
     system: &System,
     options: &SolveOptions,
-) -> Result<Solution, LayerError> {
+    keep_all: bool,
+) -> Result<(Solution, Option<ComponentStates>), LayerError> {
     let pairs = &arrangement.pairs;
     let mut state = State::new(system, pairs);
     for &(p, v, e) in &system.seeds {
@@ -225,6 +245,7 @@ pub(crate) fn solve_system(
     let max = options.max_states.max(1);
     let mut states = 1usize;
     let mut component_states = Vec::with_capacity(components.len());
+    let mut kept: Vec<Vec<Vec<u8>>> = Vec::new();
     for comp in &components {
         let preferred: Vec<u8> = comp
             .iter()
@@ -234,7 +255,11 @@ pub(crate) fn solve_system(
             })
             .collect();
         state.conflict = None;
-        let (count, first) = state.search(comp, &preferred, max);
+        let mut all = keep_all.then(Vec::new);
+        let (count, first) = state.search(comp, &preferred, max, all.as_mut());
+        if let Some(all) = all {
+            kept.push(all);
+        }
         let Some(first) = first else {
             let faces =
                 state.conflict.take().unwrap_or_else(|| comp.iter().flat_map(|&p| [pairs[p].0, pairs[p].1]).collect());
@@ -246,9 +271,9 @@ pub(crate) fn solve_system(
         component_states.push(count);
         states = states.saturating_mul(count).min(max);
     }
-    let _ = input;
     let order = LayerOrder { pairs: pairs.clone(), above: state.values.iter().map(|&v| v == 1).collect() };
-    Ok(Solution { order, states, components: components.len(), component_states })
+    let solution = Solution { order, states, components: components.len(), component_states };
+    Ok((solution, keep_all.then_some(ComponentStates { pairs: components, states: kept })))
 }
 
 /// The unknown pairs after propagation, grouped by the constraints that still bind them.
