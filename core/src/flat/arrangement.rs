@@ -30,11 +30,47 @@ pub struct Cell {
     pub faces: Vec<usize>,
 }
 
-/// Index of the overlapping pairs, dense over face pairs.
+/// Above this many faces, tables over face pairs are hashed instead of dense (n² entries).
+pub const DENSE_FACES: usize = 4096;
+
+/// A u32 per face pair (f, g), dense up to [`DENSE_FACES`] faces, hashed beyond; `u32::MAX` when unset.
+#[derive(Clone, Debug, Default)]
+pub struct FaceTable {
+    n: usize,
+    dense: Vec<u32>,
+    sparse: HashMap<u64, u32>,
+}
+
+impl FaceTable {
+    pub fn new(n: usize) -> Self {
+        let dense = if n <= DENSE_FACES { vec![u32::MAX; n * n] } else { Vec::new() };
+        Self { n, dense, sparse: HashMap::new() }
+    }
+
+    #[inline]
+    pub fn get(&self, f: usize, g: usize) -> u32 {
+        if self.dense.is_empty() {
+            self.sparse.get(&((f as u64) << 32 | g as u64)).copied().unwrap_or(u32::MAX)
+        } else {
+            self.dense[f * self.n + g]
+        }
+    }
+
+    #[inline]
+    pub fn set(&mut self, f: usize, g: usize, value: u32) {
+        if self.dense.is_empty() {
+            self.sparse.insert((f as u64) << 32 | g as u64, value);
+        } else {
+            self.dense[f * self.n + g] = value;
+        }
+    }
+}
+
+/// Index of the overlapping pairs.
 #[derive(Clone, Debug, Default)]
 pub struct PairIndex {
     n: usize,
-    index: Vec<u32>,
+    index: FaceTable,
 }
 
 impl PairIndex {
@@ -45,7 +81,7 @@ impl PairIndex {
             return None;
         }
         let (a, b, rev) = if f < g { (f, g, false) } else { (g, f, true) };
-        let i = self.index[a * self.n + b];
+        let i = self.index.get(a, b);
         (i != u32::MAX).then_some((i as usize, rev))
     }
 }
@@ -453,14 +489,13 @@ fn symmetric_difference(set: &[usize], toggle: &[usize]) -> Vec<usize> {
 
 /// Every pair sharing a cell of positive area, sorted, and its dense index.
 fn overlap_pairs(n: usize, cells: &[Cell], min_area: f64) -> (Vec<(usize, usize)>, PairIndex) {
-    let mut index = vec![u32::MAX; n * n];
+    let mut index = FaceTable::new(n);
     let mut found: Vec<(usize, usize)> = Vec::new();
     for cell in cells.iter().filter(|c| c.area > min_area) {
         for (k, &f) in cell.faces.iter().enumerate() {
             for &g in &cell.faces[k + 1..] {
-                let slot = &mut index[f * n + g];
-                if *slot == u32::MAX {
-                    *slot = 0;
+                if index.get(f, g) == u32::MAX {
+                    index.set(f, g, 0);
                     found.push((f, g));
                 }
             }
@@ -468,7 +503,7 @@ fn overlap_pairs(n: usize, cells: &[Cell], min_area: f64) -> (Vec<(usize, usize)
     }
     found.sort_unstable();
     for (i, &(f, g)) in found.iter().enumerate() {
-        index[f * n + g] = i as u32;
+        index.set(f, g, i as u32);
     }
     (found, PairIndex { n, index })
 }

@@ -6,7 +6,9 @@
 
 use std::sync::OnceLock;
 
-use super::arrangement::Arrangement;
+use std::collections::HashSet;
+
+use super::arrangement::{Arrangement, FaceTable};
 use super::{FlatInput, LayerError, Mv};
 
 /// The four kinds of constraint.
@@ -343,8 +345,7 @@ fn transitivity(arrangement: &Arrangement, raw: &[(Kind, [usize; 4])], n: usize)
     let pruning = Pruning::new(n, raw);
     let cells = &arrangement.cells;
     let ancestors = positive_ancestors(arrangement);
-    let words = n.div_ceil(64);
-    let mut seen = vec![0u64; arrangement.pairs.len() * words];
+    let mut seen = Seen::new(arrangement.pairs.len(), n);
     let mut kept: Vec<[usize; 3]> = Vec::new();
     let mut pruned = 0;
     let mut fresh: Vec<bool> = Vec::new();
@@ -367,14 +368,11 @@ fn transitivity(arrangement: &Arrangement, raw: &[(Kind, [usize; 4])], n: usize)
                 }
                 let (a, b) = (faces[i], faces[j]);
                 let Some((p, _)) = arrangement.pair_index.get(a, b) else { continue };
-                let row = &mut seen[p * words..(p + 1) * words];
                 let mut visit = |k: usize| {
                     let c = faces[k];
-                    let (w, bit) = (c / 64, 1u64 << (c % 64));
-                    if row[w] & bit != 0 {
+                    if !seen.insert(p, c) {
                         return;
                     }
-                    row[w] |= bit;
                     if pruning.implied(a, b, c) {
                         pruned += 1;
                     } else {
@@ -390,6 +388,36 @@ fn transitivity(arrangement: &Arrangement, raw: &[(Kind, [usize; 4])], n: usize)
         }
     }
     (kept, pruned)
+}
+
+/// Which (pair, third face) triples were met: a bit each while that stays under 64 MiB, else a hash set.
+enum Seen {
+    Bits { words: usize, bits: Vec<u64> },
+    Hashed(HashSet<(usize, usize)>),
+}
+
+impl Seen {
+    fn new(pairs: usize, faces: usize) -> Self {
+        let words = faces.div_ceil(64);
+        match pairs.checked_mul(words) {
+            Some(total) if total <= 8 << 20 => Seen::Bits { words, bits: vec![0; total] },
+            _ => Seen::Hashed(HashSet::new()),
+        }
+    }
+
+    /// Marks (p, c); false when it was marked already.
+    #[inline]
+    fn insert(&mut self, p: usize, c: usize) -> bool {
+        match self {
+            Seen::Bits { words, bits } => {
+                let (w, bit) = (p * *words + c / 64, 1u64 << (c % 64));
+                let fresh = bits[w] & bit == 0;
+                bits[w] |= bit;
+                fresh
+            }
+            Seen::Hashed(set) => set.insert((p, c)),
+        }
+    }
 }
 
 /// For each cell, the nearest cell of positive area on its way from the outside (`None`: the outside itself).
@@ -435,9 +463,8 @@ fn positive_ancestors(arrangement: &Arrangement) -> Vec<Option<usize>> {
 /// Which triples another constraint already keeps acyclic: all three inside one taco-taco, or two of them held on
 /// one side of the third by a chain of taco-tortillas (Flat-Folder's reduction).
 struct Pruning {
-    n: usize,
-    /// `side_class[c * n + f]`: the class of faces held on one side of tortilla c that f belongs to.
-    side_class: Vec<u32>,
+    /// `side_class(c, f)`: the class of faces held on one side of tortilla c that f belongs to.
+    side_class: FaceTable,
     /// Sorted packed triples inside some taco-taco.
     in_taco: Vec<u64>,
 }
@@ -452,7 +479,7 @@ impl Pruning {
         let mut by_tortilla: Vec<(usize, usize, usize)> =
             raw.iter().filter(|(k, _)| *k == Kind::TacoTortilla).map(|(_, f)| (f[2], f[0], f[1])).collect();
         by_tortilla.sort_unstable();
-        let mut side_class = vec![u32::MAX; n * n];
+        let mut side_class = FaceTable::new(n);
         let mut parent: Vec<usize> = (0..n).collect();
         let mut start = 0;
         while start < by_tortilla.len() {
@@ -466,8 +493,9 @@ impl Pruning {
                 parent[rx] = ry;
             }
             for &(_, x, y) in &by_tortilla[start..end] {
-                side_class[c * n + x] = find(&mut parent, x) as u32;
-                side_class[c * n + y] = find(&mut parent, y) as u32;
+                let (cx, cy) = (find(&mut parent, x) as u32, find(&mut parent, y) as u32);
+                side_class.set(c, x, cx);
+                side_class.set(c, y, cy);
             }
             for &(_, x, y) in &by_tortilla[start..end] {
                 parent[x] = x;
@@ -482,11 +510,11 @@ impl Pruning {
             .collect();
         in_taco.sort_unstable();
         in_taco.dedup();
-        Self { n, side_class, in_taco }
+        Self { side_class, in_taco }
     }
 
     fn same_side(&self, c: usize, a: usize, b: usize) -> bool {
-        let (x, y) = (self.side_class[c * self.n + a], self.side_class[c * self.n + b]);
+        let (x, y) = (self.side_class.get(c, a), self.side_class.get(c, b));
         x != u32::MAX && x == y
     }
 

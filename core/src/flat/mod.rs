@@ -316,7 +316,27 @@ pub fn enumerate(input: &FlatInput, options: &SolveOptions, limit: usize) -> Res
     Ok(out)
 }
 
-/// Refuses input whose indices are out of range, faces with fewer than three vertices, or non-finite points.
+/// A turn sharper than this (the sine of the angle) the wrong way makes a polygon non-convex; straighter corners
+/// (points along a side) are allowed.
+const CONVEX_SINE: f64 = 1.0e-9;
+
+/// Whether a polygon (either orientation) is convex with positive area.
+fn is_convex(poly: &[DVec2]) -> bool {
+    let n = poly.len();
+    let twice_area: f64 = (0..n).map(|i| poly[i].perp_dot(poly[(i + 1) % n])).sum();
+    if twice_area.abs() <= f64::EPSILON * poly.iter().map(|p| p.length_squared()).fold(1.0, f64::max) {
+        return false;
+    }
+    let sign = twice_area.signum();
+    (0..n).all(|i| {
+        let (a, b, c) = (poly[(i + n - 1) % n], poly[i], poly[(i + 1) % n]);
+        let (u, w) = (b - a, c - b);
+        sign * u.perp_dot(w) >= -CONVEX_SINE * u.length() * w.length()
+    })
+}
+
+/// Refuses input whose indices are out of range, faces with fewer than three vertices or not convex when folded,
+/// or non-finite points.
 pub(crate) fn validate_input(input: &FlatInput) -> Result<(), LayerError> {
     let nv = input.vertices.len();
     let nf = input.faces.len();
@@ -332,6 +352,9 @@ pub(crate) fn validate_input(input: &FlatInput) -> Result<(), LayerError> {
         }
         if let Some(&v) = face.iter().find(|&&v| v >= nv) {
             return Err(LayerError::new(vec![f], format!("face {f} names vertex {v}, past the {nv} vertices")));
+        }
+        if !is_convex(face.iter().map(|&v| input.vertices[v]).collect::<Vec<_>>().as_slice()) {
+            return Err(LayerError::new(vec![f], format!("face {f} is not convex, or has no area, when folded")));
         }
     }
     for (e, edge) in input.edges.iter().enumerate() {

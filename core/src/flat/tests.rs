@@ -164,3 +164,27 @@ fn a_vertex_that_breaks_kawasaki_is_named() {
     let error = fold_flat(&sheet, &faces, &edges, 0).expect_err("a bent crease does not fold flat");
     assert!(error.reason.contains("vertex"), "{error}");
 }
+
+#[test]
+fn bad_input_is_refused_with_one_line_not_a_panic() {
+    let good = strip_of_three('V', 'M');
+    let mut concave = good.clone();
+    concave.vertices[6] = v(1.9, 0.5);
+    let mut out_of_range = good.clone();
+    out_of_range.faces[0][0] = 99;
+    let mut nan = good.clone();
+    nan.vertices[0] = v(f64::NAN, 0.0);
+    let mut no_edges = good.clone();
+    no_edges.edges.clear();
+    let mut short_flips = good.clone();
+    short_flips.flipped.pop();
+    for (what, input) in
+        [("concave", concave), ("index", out_of_range), ("nan", nan), ("edges", no_edges), ("flips", short_flips)]
+    {
+        let error = solve(&input, &SolveOptions::default()).expect_err(what);
+        assert!(!error.to_string().contains('\n'), "{what}: {error}");
+        assert!(check(&input, &LayerOrder::default()).is_err() || what == "concave", "{what}");
+    }
+    assert!(fold_flat(&[v(0.0, 0.0)], &[vec![0, 1, 2]], &[], 0).is_err());
+    assert!(fold_flat(&[v(0.0, 0.0), v(1.0, 0.0), v(0.0, 1.0)], &[vec![0, 1, 2]], &[([0, 1], 'X')], 0).is_err());
+}
