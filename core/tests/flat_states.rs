@@ -2,67 +2,12 @@
 //! `fold_flat`, solved, and must give the number of states Rabbit Ear and Flat-Folder give; every state found is
 //! accepted by the checker, and the checker refuses it with any one pair flipped.
 
-use std::path::{Path, PathBuf};
+mod flat_cp;
 
-use glam::DVec2;
-use kamiori_core::flat::{FlatInput, LayerOrder, SolveOptions, check, fold_flat, solve};
+use std::path::Path;
 
-/// The shared corpus beside this checkout (GPL-3.0 files are read there, never copied), else none.
-fn corpus_file(name: &str) -> Option<PathBuf> {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/corpus/fold").join(name);
-    path.exists().then_some(path)
-}
-
-/// A crease pattern read from a FOLD file: sheet positions, faces (counter-clockwise), (ends, assignment) edges.
-struct Cp {
-    sheet: Vec<DVec2>,
-    faces: Vec<Vec<usize>>,
-    edges: Vec<([usize; 2], char)>,
-}
-
-fn read_cp(path: &Path) -> Cp {
-    let text = std::fs::read_to_string(path).expect("readable");
-    let json: serde_json::Value = serde_json::from_str(&text).expect("json");
-    let sheet: Vec<DVec2> = json["vertices_coords"]
-        .as_array()
-        .expect("vertices_coords")
-        .iter()
-        .map(|p| DVec2::new(p[0].as_f64().expect("x"), p[1].as_f64().expect("y")))
-        .collect();
-    let mut faces: Vec<Vec<usize>> = json["faces_vertices"]
-        .as_array()
-        .expect("faces_vertices")
-        .iter()
-        .map(|f| f.as_array().expect("face").iter().map(|v| v.as_u64().expect("index") as usize).collect())
-        .collect();
-    for face in &mut faces {
-        let area: f64 = (0..face.len())
-            .map(|i| {
-                let (p, q) = (sheet[face[i]], sheet[face[(i + 1) % face.len()]]);
-                p.x * q.y - p.y * q.x
-            })
-            .sum();
-        if area < 0.0 {
-            face.reverse();
-        }
-    }
-    let ends = json["edges_vertices"].as_array().expect("edges_vertices");
-    let assignment = json["edges_assignment"].as_array().expect("edges_assignment");
-    let edges = ends
-        .iter()
-        .zip(assignment)
-        .map(|(e, a)| {
-            let a = a.as_str().expect("letter").chars().next().expect("letter");
-            ([e[0].as_u64().expect("index") as usize, e[1].as_u64().expect("index") as usize], a)
-        })
-        .collect();
-    Cp { sheet, faces, edges }
-}
-
-fn flat_input(cp: &Cp) -> FlatInput {
-    let (folded, flipped) = fold_flat(&cp.sheet, &cp.faces, &cp.edges, 0).expect("folds flat");
-    FlatInput::from_crease_pattern(folded, cp.faces.clone(), flipped, &cp.edges).expect("flat input")
-}
+use flat_cp::{Cp, corpus_file, flat_input, read_cp};
+use kamiori_core::flat::{Checker, LayerOrder, SolveOptions, check, enumerate, solve};
 
 /// The corpus models of LAYERS.md §5: (file, faces, overlapping pairs, states).
 const MODELS: [(&str, usize, usize, usize); 8] = [
@@ -121,18 +66,40 @@ fn the_checker_and_the_solver_agree_on_orders_with_one_pair_flipped() {
         let Some(path) = corpus_file(name) else { continue };
         let input = flat_input(&model_cp(name, &path));
         let solution = solve(&input, &SolveOptions::default()).expect("solves");
+        let checker = Checker::new(&input).expect("geometry");
         let pairs: Vec<(usize, usize, bool)> = solution.order.pairs().collect();
         let step = (pairs.len() / 40).max(1);
         for k in (0..pairs.len()).step_by(step) {
             let flipped: Vec<(usize, usize, bool)> =
                 pairs.iter().enumerate().map(|(i, &(f, g, a))| (f, g, if i == k { !a } else { a })).collect();
             let order = LayerOrder::from_pairs(flipped.iter().copied());
-            let checked = check(&input, &order);
+            let checked = checker.check(&order);
             let fixed = solve(&input, &SolveOptions { fixed: &flipped, ..SolveOptions::default() });
             assert_eq!(checked.is_ok(), fixed.is_ok(), "{name} pair {:?}: checker {checked:?}", pairs[k]);
             if states == 1 {
                 assert!(checked.is_err(), "{name}: a unique order with pair {:?} flipped passed", pairs[k]);
             }
         }
+    }
+}
+
+/// LAYERS.md §5: the checker runs on every state, and the states are distinct.
+#[test]
+fn every_state_of_the_corpus_models_passes_the_checker() {
+    for (name, _, _, states) in MODELS {
+        let Some(path) = corpus_file(name) else { continue };
+        let input = flat_input(&model_cp(name, &path));
+        let all = enumerate(&input, &SolveOptions::default(), 10_000).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!(all.len(), states, "{name}");
+        let first = solve(&input, &SolveOptions::default()).expect("solves").order;
+        assert_eq!(all[0], first, "{name}: the first state is solve's");
+        let checker = Checker::new(&input).expect("geometry");
+        for (i, order) in all.iter().enumerate() {
+            checker.check(order).unwrap_or_else(|e| panic!("{name} state {i}: {e}"));
+        }
+        let mut keys: Vec<Vec<bool>> = all.iter().map(|o| o.pairs().map(|(_, _, a)| a).collect()).collect();
+        keys.sort();
+        keys.dedup();
+        assert_eq!(keys.len(), states, "{name}: states repeat");
     }
 }

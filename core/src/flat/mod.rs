@@ -46,15 +46,16 @@ use std::fmt;
 
 use glam::DVec2;
 
-pub use check::check;
+pub use check::{Checker, check};
 pub use place::fold_flat;
 
 /// How far a folded point may be from another and still be the same point, as a fraction of the shortest folded
-/// edge. One tolerance for the whole arrangement (LAYERS.md §3 pitfalls): never decide overlap twice.
+/// edge. One tolerance for the whole arrangement (LAYERS.md §3 pitfalls): never decide overlap twice. Patterns
+/// drawn to seven digits (Flat-Folder's examples) need more than 1/4096; 1/256 merges real features of some.
 pub const SNAP_FRACTION: f64 = 1.0 / 1024.0;
 
-/// Below this fraction of the squared shortest edge a cell (or a clipped overlap) has no area: faces sharing
-/// only such a sliver touch, they do not overlap.
+/// Below this fraction of the squared shortest edge a cell has no area. Snapping already removes the slivers that
+/// imprecise coordinates make (a point near a segment splits it), so this only drops degenerate cells.
 pub const AREA_FRACTION: f64 = 1.0e-6;
 
 /// A crease-pattern edge of a flat-folded state.
@@ -234,6 +235,7 @@ impl LayerOrder {
 }
 
 /// How [`solve`] searches.
+#[derive(Clone, Copy)]
 pub struct SolveOptions<'a> {
     /// (f, g, f above g) that must hold, as well as the M/V creases.
     pub fixed: &'a [(usize, usize, bool)],
@@ -279,10 +281,62 @@ pub fn solve(input: &FlatInput, options: &SolveOptions) -> Result<Solution, Laye
     validate_input(input)?;
     let arrangement = arrangement::Arrangement::build(input)?;
     let system = constraints::System::build(input, &arrangement)?;
-    search::solve_system(input, &arrangement, &system, options)
+    Ok(search::solve_system(&arrangement, &system, options, false)?.0)
 }
 
-/// Refuses input whose indices are out of range, faces with fewer than three vertices, or non-finite points.
+/// Up to `limit` layer orders of a flat-folded state, the first being [`solve`]'s; the others combine the states
+/// of the independent components (the last component varying fastest).
+pub fn enumerate(input: &FlatInput, options: &SolveOptions, limit: usize) -> Result<Vec<LayerOrder>, LayerError> {
+    validate_input(input)?;
+    let arrangement = arrangement::Arrangement::build(input)?;
+    let system = constraints::System::build(input, &arrangement)?;
+    let options = SolveOptions { max_states: limit.max(1), ..*options };
+    let (solution, kept) = search::solve_system(&arrangement, &system, &options, true)?;
+    let Some(kept) = kept else { return Ok(vec![solution.order]) };
+    let mut out = Vec::new();
+    let mut choice = vec![0usize; kept.states.len()];
+    'all: while out.len() < limit.max(1) {
+        let mut order = solution.order.clone();
+        for (c, comp) in kept.pairs.iter().enumerate() {
+            for (&p, &v) in comp.iter().zip(&kept.states[c][choice[c]]) {
+                order.above[p] = v == 1;
+            }
+        }
+        out.push(order);
+        // The next combination, the last component fastest.
+        for c in (0..choice.len()).rev() {
+            choice[c] += 1;
+            if choice[c] < kept.states[c].len() {
+                continue 'all;
+            }
+            choice[c] = 0;
+        }
+        break;
+    }
+    Ok(out)
+}
+
+/// A turn sharper than this (the sine of the angle) the wrong way makes a polygon non-convex; straighter corners
+/// (points along a side) are allowed.
+const CONVEX_SINE: f64 = 1.0e-9;
+
+/// Whether a polygon (either orientation) is convex with positive area.
+fn is_convex(poly: &[DVec2]) -> bool {
+    let n = poly.len();
+    let twice_area: f64 = (0..n).map(|i| poly[i].perp_dot(poly[(i + 1) % n])).sum();
+    if twice_area.abs() <= f64::EPSILON * poly.iter().map(|p| p.length_squared()).fold(1.0, f64::max) {
+        return false;
+    }
+    let sign = twice_area.signum();
+    (0..n).all(|i| {
+        let (a, b, c) = (poly[(i + n - 1) % n], poly[i], poly[(i + 1) % n]);
+        let (u, w) = (b - a, c - b);
+        sign * u.perp_dot(w) >= -CONVEX_SINE * u.length() * w.length()
+    })
+}
+
+/// Refuses input whose indices are out of range, faces with fewer than three vertices or not convex when folded,
+/// or non-finite points.
 pub(crate) fn validate_input(input: &FlatInput) -> Result<(), LayerError> {
     let nv = input.vertices.len();
     let nf = input.faces.len();
@@ -298,6 +352,9 @@ pub(crate) fn validate_input(input: &FlatInput) -> Result<(), LayerError> {
         }
         if let Some(&v) = face.iter().find(|&&v| v >= nv) {
             return Err(LayerError::new(vec![f], format!("face {f} names vertex {v}, past the {nv} vertices")));
+        }
+        if !is_convex(face.iter().map(|&v| input.vertices[v]).collect::<Vec<_>>().as_slice()) {
+            return Err(LayerError::new(vec![f], format!("face {f} is not convex, or has no area, when folded")));
         }
     }
     for (e, edge) in input.edges.iter().enumerate() {
