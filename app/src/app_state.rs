@@ -7,6 +7,7 @@ use kamiori_core::model::OpContext;
 use kamiori_core::{Document, Layers, Model, Op, PaperSpec, SolverMode};
 use kamiori_render::gpu::{Circle, Overlays};
 
+use crate::autosave::Recovery;
 use crate::camera_control::{NamedView, ViewCamera};
 use crate::input::{
     CameraGesture, CanvasInput, Gesture, GestureRecognizer, PinGesture, PointerId, PointerKind, ToolGesture, ToolPhase,
@@ -98,6 +99,13 @@ pub struct AppState {
     pub viewing_step: Option<usize>,
     /// Bumped whenever what is drawn may have changed (the frame rebuilds its scene when it differs).
     pub revision: u64,
+    /// Bumped whenever the document changes (a committed gesture, undo, redo, a title, the solver): the
+    /// autosave is written when it differs.
+    doc_revision: u64,
+    /// The file the document was opened from or saved to (where its autosave goes beside).
+    pub file: Option<std::path::PathBuf>,
+    /// Unsaved work found at the start, offered to the user; the tools rest until it is restored or discarded.
+    pub recovery: Option<Recovery>,
     last_time_s: f64,
 }
 
@@ -121,12 +129,25 @@ impl AppState {
             message: None,
             viewing_step: None,
             revision: 0,
+            doc_revision: 0,
+            file: None,
+            recovery: None,
             last_time_s: 0.0,
         }
     }
 
     pub fn doc(&self) -> &Document {
         &self.doc
+    }
+
+    /// Changes whenever the document does.
+    pub fn doc_revision(&self) -> u64 {
+        self.doc_revision
+    }
+
+    fn doc_changed(&mut self) {
+        self.doc_revision = self.doc_revision.wrapping_add(1);
+        self.touch();
     }
 
     /// Replaces the document (new sheet, open): history, tools and pins start over; the view is reframed.
@@ -141,7 +162,7 @@ impl AppState {
         self.gesture_tool = None;
         self.viewing_step = None;
         self.frame(NamedView::Top);
-        self.touch();
+        self.doc_changed();
     }
 
     /// Follows a document played elsewhere (the demo): shown as it is, the view kept, no history of our own.
@@ -150,7 +171,7 @@ impl AppState {
         self.history.clear();
         self.redo.clear();
         self.preview = Preview::default();
-        self.touch();
+        self.doc_changed();
     }
 
     /// Frames the sheet in a named view.
@@ -208,6 +229,10 @@ impl AppState {
         if g.phase == ToolPhase::Begin {
             if let Some(step) = self.viewing_step {
                 self.say(format!("Showing step {}: tap \"Now\" to go on folding.", step + 1));
+                return;
+            }
+            if self.recovery.is_some() {
+                self.say(RECOVERY_FIRST);
                 return;
             }
             if g.kind == PointerKind::Pen {
@@ -357,7 +382,7 @@ impl AppState {
                 self.doc = trial;
                 self.history.push(Record { ops: applied, renamed });
                 self.redo.clear();
-                self.touch();
+                self.doc_changed();
                 true
             }
             Err(e) => {
@@ -409,11 +434,15 @@ impl AppState {
         if self.viewing_step.is_some_and(|s| s >= self.doc.steps().len()) {
             self.viewing_step = None;
         }
-        self.touch();
+        self.doc_changed();
     }
 
     /// A whole-model op from a button (turn over, rotate): its own step.
     pub fn button_op(&mut self, op: Op, title: &str) {
+        if self.recovery.is_some() {
+            self.say(RECOVERY_FIRST);
+            return;
+        }
         if self.viewing_step.is_some() {
             self.viewing_step = None;
         }
@@ -424,10 +453,12 @@ impl AppState {
 
     pub fn rename_step(&mut self, index: usize, title: &str) {
         self.doc.rename_step(index, title);
+        self.doc_changed();
     }
 
     pub fn set_solver(&mut self, mode: SolverMode) {
         self.doc.set_solver(mode);
+        self.doc_changed();
     }
 
     /// The model to draw: a past step's, the live preview's, or the document's.
@@ -461,6 +492,9 @@ impl AppState {
         }
     }
 }
+
+/// Said when the user folds before answering the recovery question.
+const RECOVERY_FIRST: &str = "Restore or discard the unsaved work first.";
 
 /// Puts the next commit's ops in the right step: creases gather in a "Crease" step that the next fold joins and
 /// names; anything else starts a step. Returns the rename it made, for undo.

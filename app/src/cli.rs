@@ -17,6 +17,9 @@ pub struct Cli {
     /// With --demo: save the window's last frame to this PNG and exit.
     #[arg(long, value_name = "OUT.png", requires = "demo")]
     pub screenshot: Option<PathBuf>,
+    /// For tests: play timed pointer input from this file in the window (see `input_script`).
+    #[arg(long, value_name = "INPUT.json", hide = true, global = true)]
+    pub input_script: Option<PathBuf>,
 }
 
 #[derive(Debug, Subcommand)]

@@ -4,16 +4,19 @@
 //! The app's pipeline, one module per arrow: `input::pointer` (winit events -> `PointerEvent`) ->
 //! `input::gesture` (`GestureRecognizer` -> `Gesture`) -> `tools` (a gesture -> preview and ops) ->
 //! `app_state` (ops -> `Document::apply`, one gesture = one undo step) -> `window` (the scene and the egui
-//! panels, drawn with wgpu). Platform things (files, clock, the event loop's start) live in `platform`, with a
-//! browser side in `web` (wasm32 only).
+//! panels, drawn with wgpu). Platform things (files, the autosave's files, clock, the event loop's start) live in
+//! `platform`, which imports from no other module (its browser half is `platform::browser`); the browser's app
+//! side is `web` (wasm32 only). `autosave` writes the history after each committed change and offers it back.
 
 mod app_state;
+pub mod autosave;
 mod camera_control;
 pub mod cli;
 pub mod cmd_cp;
 pub mod cmd_render;
 pub mod demo;
 mod input;
+pub mod input_script;
 pub mod platform;
 #[cfg(test)]
 mod scripted_tests;

@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 
 use clap::Parser;
 use kamiori_app::cli::{self, Cli, Command, Failure};
+use kamiori_app::input_script::InputScript;
 use kamiori_app::{cmd_cp, cmd_render, demo, platform, window};
 use kamiori_core::{Document, PaperSpec, Script};
 
@@ -15,14 +16,18 @@ fn main() {
         Some(Command::Fold { script, output }) => cli::run_fold(script, output),
         Some(Command::Cp(a)) => cmd_cp::run(a),
         Some(Command::Render(a)) => cmd_render::run(a),
-        Some(Command::Open { file }) => {
-            cli::load_document(file).and_then(|doc| run_window(window::Launch::Document(Box::new(doc))))
-        }
+        Some(Command::Open { file }) => input_script(args.input_script.as_deref()).and_then(|input| {
+            let doc = cli::load_document(file)?;
+            // The autosave goes beside the file: name it as it is wherever the app's folder goes.
+            let file = std::path::absolute(file).unwrap_or_else(|_| file.clone());
+            run_window(window::Launch::Document { doc: Box::new(doc), file: Some(file), input })
+        }),
         None => match &args.demo {
             Some(script) => demo_launch(script, args.screenshot.clone()).and_then(run_window),
-            None => Document::new(PaperSpec::default())
-                .map_err(|e| Failure::Internal(e.to_string()))
-                .and_then(|doc| run_window(window::Launch::Document(Box::new(doc)))),
+            None => input_script(args.input_script.as_deref()).and_then(|input| {
+                let doc = Document::new(PaperSpec::default()).map_err(|e| Failure::Internal(e.to_string()))?;
+                run_window(window::Launch::Document { doc: Box::new(doc), file: None, input })
+            }),
         },
     };
     if let Err(failure) = result {
@@ -66,6 +71,14 @@ fn run_window(launch: window::Launch) -> Result<(), Failure> {
 #[cfg(target_arch = "wasm32")]
 fn run_window(_launch: window::Launch) -> Result<(), Failure> {
     Err(Failure::Internal("the window opens in the browser build (app/web), not in this binary".into()))
+}
+
+/// `--input-script FILE` (tests): read before any window opens.
+fn input_script(path: Option<&Path>) -> Result<Option<Box<InputScript>>, Failure> {
+    let Some(path) = path else { return Ok(None) };
+    let text = platform::read_text(path).map_err(Failure::BadInput)?;
+    let script = InputScript::parse(&text).map_err(|e| Failure::BadInput(format!("{}: {e}", path.display())))?;
+    Ok(Some(Box::new(script)))
 }
 
 /// `--demo SCRIPT`: the script must parse and its paper must make a sheet before any window opens.

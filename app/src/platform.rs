@@ -1,8 +1,12 @@
-//! The seams to the platform: the clock, files, and starting the event loop. Everything else in the app is
-//! platform-free; the browser build (wasm32) swaps in its side here: the clock is the page's, saving a file
-//! downloads it, and the event loop is spawned into the page's own (see `web`).
+//! The seams to the platform: the clock, files (the autosave among them), and starting the event loop.
+//! Everything else in the app is platform-free; the browser build (wasm32) swaps in its side here ([`browser`]):
+//! the clock is the page's, saving a file downloads it, and the event loop is spawned into the page's own.
+//! This module imports from no other module of the app: `window` and `web` build on it, never the other way.
 
-use std::path::Path;
+#[cfg(target_arch = "wasm32")]
+pub mod browser;
+
+use std::path::{Path, PathBuf};
 
 #[cfg(not(target_arch = "wasm32"))]
 pub use std::time::Instant;
@@ -50,7 +54,102 @@ pub fn write_bytes(path: &Path, bytes: &[u8]) -> Result<(), String> {
 #[cfg(target_arch = "wasm32")]
 pub fn write_bytes(path: &Path, bytes: &[u8]) -> Result<(), String> {
     let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("kamiori.json");
-    crate::web_files::download(name, bytes)
+    browser::download(name, bytes)
+}
+
+/// The file name an autosave gets: hidden, beside the document, named after it.
+const AUTOSAVE_SUFFIX: &str = ".kamiori-autosave.json";
+/// The autosave of a document that has no file yet, in the user's data folder.
+const UNTITLED_AUTOSAVE: &str = "untitled.kamiori-autosave.json";
+
+/// Where the autosave of a document lives: beside its file (`dir/.NAME.kamiori-autosave.json`), or for an
+/// untitled one in the user's data folder (`$XDG_DATA_HOME/kamiori/`, else `~/.local/share/kamiori/`).
+/// None when there is no such folder (no home) or in the browser, which keeps its work in `localStorage`.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn autosave_path(file: Option<&Path>) -> Option<PathBuf> {
+    match file {
+        Some(file) => {
+            let name = file.file_name()?.to_string_lossy();
+            Some(file.with_file_name(format!(".{name}{AUTOSAVE_SUFFIX}")))
+        }
+        None => Some(data_dir()?.join(UNTITLED_AUTOSAVE)),
+    }
+}
+
+#[cfg(target_arch = "wasm32")]
+pub fn autosave_path(_file: Option<&Path>) -> Option<PathBuf> {
+    None
+}
+
+/// The user's data folder for Kamiori (XDG base directories).
+#[cfg(not(target_arch = "wasm32"))]
+fn data_dir() -> Option<PathBuf> {
+    let absolute = |v: std::ffi::OsString| Some(PathBuf::from(v)).filter(|p| p.is_absolute());
+    let base = std::env::var_os("XDG_DATA_HOME")
+        .and_then(absolute)
+        .or_else(|| std::env::var_os("HOME").and_then(absolute).map(|h| h.join(".local").join("share")))?;
+    Some(base.join("kamiori"))
+}
+
+/// Writes a file so that a crash at any moment leaves either the old file or the new one whole: the bytes go
+/// to a temporary file beside it, are flushed to the disk, and the temporary file is renamed over the target
+/// (then the folder is flushed, so the rename itself survives a power cut). Makes the folder if it is missing.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), String> {
+    use std::io::Write;
+    let fail = |e: std::io::Error| format!("{}: {e}", path.display());
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    std::fs::create_dir_all(&dir).map_err(fail)?;
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let temp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
+    let written = (|| {
+        let mut f = std::fs::File::create(&temp)?;
+        f.write_all(bytes)?;
+        f.sync_all()?;
+        std::fs::rename(&temp, path)
+    })();
+    if let Err(e) = written {
+        let _ = std::fs::remove_file(&temp);
+        return Err(fail(e));
+    }
+    // Flushing the folder makes the rename durable; a file system that cannot do it still has the file.
+    if let Ok(d) = std::fs::File::open(&dir) {
+        let _ = d.sync_all();
+    }
+    Ok(())
+}
+
+#[cfg(target_arch = "wasm32")]
+pub fn write_atomic(path: &Path, _bytes: &[u8]) -> Result<(), String> {
+    Err(format!("{}: the browser keeps its work in its own storage", path.display()))
+}
+
+/// When a file was last changed, if it exists.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn modified(path: &Path) -> Option<std::time::SystemTime> {
+    std::fs::metadata(path).and_then(|m| m.modified()).ok()
+}
+
+#[cfg(target_arch = "wasm32")]
+pub fn modified(_path: &Path) -> Option<std::time::SystemTime> {
+    None
+}
+
+/// Removes a file; a file already gone is no error.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn remove_file(path: &Path) -> Result<(), String> {
+    match std::fs::remove_file(path) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(format!("{}: {e}", path.display())),
+        _ => Ok(()),
+    }
+}
+
+#[cfg(target_arch = "wasm32")]
+pub fn remove_file(_path: &Path) -> Result<(), String> {
+    Ok(())
 }
 
 /// Makes the event loop and runs `app` on it until the app exits.
@@ -86,5 +185,5 @@ pub fn window_attributes(mut attributes: winit::window::WindowAttributes) -> win
     use winit::platform::web::WindowAttributesExtWebSys;
     // The page's style sizes the canvas (the whole page); a size here would pin it.
     attributes.inner_size = None;
-    attributes.with_canvas(crate::web::canvas()).with_prevent_default(true).with_focusable(true)
+    attributes.with_canvas(browser::canvas()).with_prevent_default(true).with_focusable(true)
 }

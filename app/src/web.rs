@@ -29,8 +29,6 @@ use crate::window::Launch;
 
 /// The `localStorage` key of the document's fold script.
 pub const STORAGE_KEY: &str = "kamiori.document";
-/// The id of the page's canvas.
-const CANVAS_ID: &str = "kamiori-canvas";
 /// The id of the page's element for errors.
 const ERROR_ID: &str = "kamiori-error";
 /// The id of the page's "Loading" note.
@@ -60,11 +58,6 @@ fn backend_param() -> Backend {
         Some("webgpu") => Backend::WebGpu,
         _ => Backend::Auto,
     }
-}
-
-/// The page's canvas, if it has one (else winit makes its own).
-pub fn canvas() -> Option<web_sys::HtmlCanvasElement> {
-    web_sys::window()?.document()?.get_element_by_id(CANVAS_ID)?.dyn_into().ok()
 }
 
 /// Shows an error over the page (and in the console).
@@ -112,7 +105,7 @@ async fn launch() -> Result<(Launch, Option<String>), String> {
         }
     } else if let Some(url) = query("open") {
         match document_from(&url).await {
-            Ok(doc) => return Ok((Launch::Document(Box::new(doc)), None)),
+            Ok(doc) => return Ok((Launch::document(doc), None)),
             Err(e) => note = Some(format!("The file could not be opened: {e}")),
         }
     }
@@ -126,7 +119,7 @@ async fn launch() -> Result<(Launch, Option<String>), String> {
             Document::new(PaperSpec::default()).map_err(|e| e.to_string())?
         }
     };
-    Ok((Launch::Document(Box::new(doc)), note))
+    Ok((Launch::document(doc), note))
 }
 
 async fn demo_from(url: &str) -> Result<DemoPlayer, String> {

@@ -1,11 +1,13 @@
 //! Files in the browser (wasm32): the file picker and drag-and-drop bring a file's text in, downloads take
-//! saved files out. What comes in lands in the [`Inbox`] the window reads each frame.
+//! saved files out (through `platform::browser::download`). What comes in lands in the [`Inbox`] the window reads each frame.
 
 use std::cell::RefCell;
 use std::rc::Rc;
 
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
+
+use crate::platform::browser::{document, js_error};
 
 /// A file the user opened, waiting for the window.
 #[derive(Clone, Debug)]
@@ -23,48 +25,6 @@ pub struct Inbox {
 
 /// The kinds of file the picker offers.
 const ACCEPT: &str = ".json,.fold,.kamiori,.cp,.opx,application/json";
-
-fn js_error(e: JsValue) -> String {
-    e.as_string().or_else(|| js_sys::JSON::stringify(&e).ok().and_then(|s| s.as_string())).unwrap_or_default()
-}
-
-fn document() -> Result<web_sys::Document, String> {
-    web_sys::window().and_then(|w| w.document()).ok_or_else(|| "no document".to_string())
-}
-
-/// Starts a download of `bytes` named `name`.
-pub fn download(name: &str, bytes: &[u8]) -> Result<(), String> {
-    let array = js_sys::Uint8Array::from(bytes);
-    let parts = js_sys::Array::of1(&array);
-    let options = web_sys::BlobPropertyBag::new();
-    options.set_type(mime(name));
-    let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options).map_err(js_error)?;
-    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(js_error)?;
-    let a: web_sys::HtmlAnchorElement =
-        document()?.create_element("a").map_err(js_error)?.dyn_into().map_err(|_| "no <a>".to_string())?;
-    a.set_href(&url);
-    a.set_download(name);
-    a.click();
-    // The click has taken the URL; revoking at once can cancel the download in some browsers.
-    let revoke = Closure::once_into_js(move || {
-        let _ = web_sys::Url::revoke_object_url(&url);
-    });
-    if let Some(w) = web_sys::window() {
-        let _ = w.set_timeout_with_callback_and_timeout_and_arguments_0(revoke.unchecked_ref(), 10_000);
-    }
-    Ok(())
-}
-
-fn mime(name: &str) -> &'static str {
-    let lower = name.to_ascii_lowercase();
-    if lower.ends_with(".png") {
-        "image/png"
-    } else if lower.ends_with(".svg") {
-        "image/svg+xml"
-    } else {
-        "application/json"
-    }
-}
 
 /// Reads a picked or dropped file's text into the inbox, then wakes the window.
 fn read_into(inbox: Rc<RefCell<Inbox>>, file: web_sys::File) {

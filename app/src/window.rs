@@ -15,10 +15,14 @@ use winit::event_loop::{ActiveEventLoop, EventLoop};
 use winit::window::{Window, WindowId};
 
 use crate::app_state::AppState;
+use crate::autosave::{self, Autosaver};
 use crate::demo::DemoPlayer;
 use crate::input::PointerTranslator;
+use crate::input::{Button, CanvasInput, PointerEvent, PointerId};
+use crate::input_script::{Action, InputScript};
 use crate::platform::{self, Clock, Instant};
-use crate::ui::{self, UiState};
+use crate::ui::{self, UiCommand, UiState};
+use crate::view::ScreenView;
 
 /// The window's first size, in logical pixels.
 const WINDOW_SIZE: [f64; 2] = [1200.0, 760.0];
@@ -29,8 +33,24 @@ const PICTURE_SIZE: [u32; 2] = [1024, 1024];
 
 /// What the window starts with.
 pub enum Launch {
-    Document(Box<Document>),
-    Demo { player: Box<DemoPlayer>, screenshot: Option<PathBuf> },
+    /// A document, with the file it came from (its autosave goes beside it; an untitled one's to the user's
+    /// data folder) and, for tests, input to play.
+    Document {
+        doc: Box<Document>,
+        file: Option<PathBuf>,
+        input: Option<Box<InputScript>>,
+    },
+    Demo {
+        player: Box<DemoPlayer>,
+        screenshot: Option<PathBuf>,
+    },
+}
+
+impl Launch {
+    /// An untitled document.
+    pub fn document(doc: Document) -> Self {
+        Launch::Document { doc: Box::new(doc), file: None, input: None }
+    }
 }
 
 /// Opens the window and runs until it closes. A failure to open or draw comes back as its message.
@@ -106,6 +126,10 @@ struct WindowApp {
     stats: FrameStats,
     show_stats: bool,
     input_s: f64,
+    /// Writes the autosave after each committed change (the desktop's documents; not a demo's).
+    autosaver: Option<Autosaver>,
+    /// Input played by a test (`--input-script`).
+    input_script: Option<Box<InputScript>>,
     /// The browser's side of the window (files, the pen, the test hook, the stored document).
     #[cfg(target_arch = "wasm32")]
     web: Option<crate::web::WebSide>,
@@ -119,18 +143,30 @@ impl WindowApp {
         let desc =
             wgpu::InstanceDescriptor::new_with_display_handle_from_env(Box::new(event_loop.owned_display_handle()));
         let instance = wgpu::Instance::new(desc);
-        let (doc, demo) = match launch {
-            Launch::Document(doc) => (*doc, None),
-            Launch::Demo { player, screenshot } => (player.doc().clone(), Some(Demo { player, screenshot })),
+        let (doc, file, input_script, demo) = match launch {
+            Launch::Document { doc, file, input } => (*doc, file, input, None),
+            Launch::Demo { player, screenshot } => {
+                (player.doc().clone(), None, None, Some(Demo { player, screenshot }))
+            }
         };
         let free = [DVec2::ZERO, DVec2::new(WINDOW_SIZE[0], WINDOW_SIZE[1])];
+        let mut state = AppState::new(doc, [WINDOW_SIZE[0] as u32, WINDOW_SIZE[1] as u32], free);
+        // The browser keeps its work in `localStorage` (`web`); the desktop in autosave files.
+        let autosaver = (demo.is_none() && !cfg!(target_arch = "wasm32")).then(|| {
+            match autosave::find_recovery(file.as_deref(), state.doc()) {
+                Ok(recovery) => state.recovery = recovery,
+                Err(e) => state.say(format!("An autosave could not be read: {e}")),
+            }
+            state.file = file;
+            Autosaver::new(&state)
+        });
         Self {
             instance,
             window: None,
             gpu: None,
             egui_ctx: egui::Context::default(),
             egui_state: None,
-            state: AppState::new(doc, [WINDOW_SIZE[0] as u32, WINDOW_SIZE[1] as u32], free),
+            state,
             ui: UiState::default(),
             translator: PointerTranslator::default(),
             clock: Clock::start(),
@@ -144,6 +180,8 @@ impl WindowApp {
             stats: FrameStats::default(),
             show_stats: std::env::var_os("KAMIORI_FRAME_STATS").is_some(),
             input_s: 0.0,
+            autosaver,
+            input_script,
             #[cfg(target_arch = "wasm32")]
             web: None,
             #[cfg(target_arch = "wasm32")]
@@ -246,7 +284,50 @@ impl WindowApp {
             let input = self.web.as_ref().map_or(input, |web| web.patched(input));
             self.state.handle(input);
         }
+        self.autosave();
         self.input_s += start.elapsed().as_secs_f64();
+    }
+
+    /// Writes the autosave if the document changed (a failure is said once per change).
+    fn autosave(&mut self) {
+        if let Some(saver) = &mut self.autosaver
+            && let Err(e) = saver.after_change(&self.state)
+        {
+            self.state.say(e);
+        }
+    }
+
+    /// Plays this frame's scripted input (`--input-script`).
+    fn play_input(&mut self, event_loop: &ActiveEventLoop, now: f64) {
+        let Some(script) = &mut self.input_script else { return };
+        for action in script.frame() {
+            match action {
+                Action::Pointer { id, kind, phase, at } => {
+                    let pos_px = self.state.view.project(glam::DVec3::new(at.x, at.y, 0.0));
+                    let e = PointerEvent {
+                        id: PointerId(id),
+                        kind,
+                        phase,
+                        button: Button::Primary,
+                        pos_px,
+                        pressure: 0.8,
+                        time_s: now,
+                    };
+                    self.state.handle(CanvasInput::Pointer(e));
+                }
+                Action::Wait { .. } => {}
+                Action::WriteScript(path) => {
+                    if let Err(e) = platform::write_atomic(&path, self.state.doc().script().to_json().as_bytes()) {
+                        self.state.say(e);
+                    }
+                }
+                Action::Recover { restore } => {
+                    ui::apply(&mut self.state, UiCommand::Recover(restore));
+                }
+                Action::Quit => event_loop.exit(),
+            }
+            self.autosave();
+        }
     }
 
     /// One frame: the demo moves on, egui lays out and its commands apply, the scene is drawn, egui over it.
@@ -257,6 +338,7 @@ impl WindowApp {
         if !self.web_before_frame()? {
             return Ok(());
         }
+        self.play_input(event_loop, self.clock.now_s());
         let (Some(window), Some(egui_state)) = (self.window.clone(), self.egui_state.as_mut()) else { return Ok(()) };
         let now = self.clock.now_s();
         let ui_start = Instant::now();
@@ -294,6 +376,7 @@ impl WindowApp {
         for c in commands {
             picture = ui::apply(&mut self.state, c).or(picture);
         }
+        self.autosave();
         self.free_pt = free;
         let mut textures = std::mem::take(&mut output.textures_delta);
         let Some(gpu) = &mut self.gpu else {
@@ -491,7 +574,8 @@ impl ApplicationHandler for WindowApp {
     }
 
     fn about_to_wait(&mut self, _event_loop: &ActiveEventLoop) {
-        let animating = self.demo.as_ref().is_some_and(|d| d.player.done_at_s().is_none() || d.screenshot.is_some());
+        let animating = self.demo.as_ref().is_some_and(|d| d.player.done_at_s().is_none() || d.screenshot.is_some())
+            || self.input_script.as_ref().is_some_and(|s| !s.done());
         // A picture on its way back from the GPU is asked for on each frame.
         #[cfg(target_arch = "wasm32")]
         let animating = animating || self.web.as_ref().is_some_and(crate::web::WebSide::picture_pending);

@@ -155,3 +155,170 @@ fn the_demo_screenshot_shows_the_folded_paper_and_the_panels() {
     assert!(front > 0.03 && back > 0.03, "both sides show: front {front:.3}, back {back:.3}");
     assert_panels(&img);
 }
+
+/// An X server of our own (so the test can kill the app itself, not a wrapper), gone when dropped.
+struct Xvfb {
+    child: std::process::Child,
+    display: String,
+}
+
+impl Xvfb {
+    /// None when `Xvfb` is not installed.
+    fn start() -> Option<Self> {
+        use std::io::BufRead;
+        let mut child = Command::new("Xvfb")
+            .args(["-displayfd", "1", "-screen", "0", "1280x800x24", "-nolisten", "tcp"])
+            .stdout(Stdio::piped())
+            .stderr(Stdio::null())
+            .spawn()
+            .ok()?;
+        let mut line = String::new();
+        let out = child.stdout.take()?;
+        std::io::BufReader::new(out).read_line(&mut line).ok()?;
+        let number = line.trim();
+        if number.is_empty() {
+            let _ = child.kill();
+            return None;
+        }
+        Some(Self { display: format!(":{number}"), child })
+    }
+}
+
+impl Drop for Xvfb {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+/// Starts `kamiori open FILE --input-script INPUT` on the display, with its own data and runtime folders.
+fn start_app(bin: &Path, x: &Xvfb, dir: &Path, file: &Path, input: &Path) -> std::process::Child {
+    let xdg = dir.join("runtime");
+    std::fs::create_dir_all(&xdg).expect("runtime dir");
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        std::fs::set_permissions(&xdg, std::fs::Permissions::from_mode(0o700)).expect("chmod");
+    }
+    Command::new(bin)
+        .arg("open")
+        .arg(file)
+        .arg("--input-script")
+        .arg(input)
+        .env("DISPLAY", &x.display)
+        .env_remove("WAYLAND_DISPLAY")
+        .env("XDG_RUNTIME_DIR", &xdg)
+        .env("XDG_DATA_HOME", dir.join("data"))
+        .current_dir(dir)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("kamiori starts")
+}
+
+fn stderr_of(child: &mut std::process::Child) -> String {
+    let mut stderr = String::new();
+    if let Some(mut e) = child.stderr.take() {
+        use std::io::Read;
+        let _ = e.read_to_string(&mut stderr);
+    }
+    stderr
+}
+
+/// A pointer drag as input-script actions: down at `from`, `n` moves to `to`, then up unless `lift` is false.
+fn drag_actions(kind: &str, from: [f64; 2], to: [f64; 2], n: usize, lift: bool) -> Vec<String> {
+    let at = |t: f64| [from[0] + (to[0] - from[0]) * t, from[1] + (to[1] - from[1]) * t];
+    let act = |phase: &str, p: [f64; 2]| {
+        format!(r#"{{ "pointer": "{phase}", "kind": "{kind}", "id": 1, "at": [{}, {}] }}"#, p[0], p[1])
+    };
+    let mut out = vec![act("down", from)];
+    out.extend((1..=n).map(|i| act("move", at(i as f64 / n as f64))));
+    if lift {
+        out.push(act("up", to));
+    }
+    out
+}
+
+#[test]
+fn killed_mid_gesture_the_app_restores_every_committed_step_on_restart() {
+    let Some(x) = Xvfb::start() else {
+        eprintln!("skipped: Xvfb is not installed");
+        return;
+    };
+    let bin = kamiori_binary();
+    let dir = std::env::temp_dir().join(format!("kamiori-app-autosave-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let file = dir.join("sheet.json");
+    let original = r#"{ "format": "kamiori-script", "version": 1, "paper": { "shape": "square" },
+        "steps": [ { "title": "Crease", "ops": [ { "op": "crease", "from": [0.0, 0.5], "to": [1.0, 0.5] } ] } ] }"#;
+    std::fs::write(&file, original).expect("sheet written");
+    let (committed, mid) = (dir.join("committed.json"), dir.join("mid-gesture"));
+
+    // A finger folds the sheet in half, the pen creases the folded sheet: two committed steps. Then a finger
+    // starts a fold and holds still, and the test kills the app.
+    let mut actions = vec![r#"{ "wait": 20 }"#.to_string()];
+    actions.extend(drag_actions("finger", [0.5, 0.9], [0.5, 0.1], 12, true));
+    actions.push(r#"{ "wait": 3 }"#.into());
+    actions.extend(drag_actions("pen", [0.5, -0.03], [0.5, 0.53], 12, true));
+    actions.push(r#"{ "wait": 3 }"#.into());
+    actions.push(format!(r#"{{ "write_script": {:?} }}"#, committed.display().to_string()));
+    actions.extend(drag_actions("finger", [0.25, 0.45], [0.25, 0.1], 8, false));
+    actions.push(format!(r#"{{ "write_script": {:?} }}"#, mid.display().to_string()));
+    actions.push(r#"{ "wait": 100000 }"#.into());
+    let input = dir.join("fold.json");
+    std::fs::write(&input, format!(r#"{{ "actions": [ {} ] }}"#, actions.join(", "))).expect("input written");
+
+    let mut app = start_app(&bin, &x, &dir, &file, &input);
+    let start = Instant::now();
+    while !mid.exists() {
+        if let Some(status) = app.try_wait().expect("wait") {
+            panic!("kamiori exited early ({status}): {}", stderr_of(&mut app));
+        }
+        if start.elapsed() > RUN_LIMIT {
+            let _ = app.kill();
+            panic!("the scripted input did not get to the held gesture within {RUN_LIMIT:?}");
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    app.kill().expect("SIGKILL"); // std's kill is SIGKILL on unix: no chance to save anything
+    let _ = app.wait();
+
+    let committed_json = std::fs::read_to_string(&committed).expect("the committed script was written");
+    let steps: serde_json::Value = serde_json::from_str(&committed_json).expect("JSON");
+    let steps = steps["steps"].as_array().expect("steps").clone();
+    let ops: Vec<&str> =
+        steps.iter().flat_map(|s| s["ops"].as_array().into_iter().flatten()).filter_map(|o| o["op"].as_str()).collect();
+    assert_eq!(ops, ["crease", "fold", "crease"], "both gestures committed: {committed_json}");
+    assert_eq!(steps.len(), 2, "{committed_json}");
+    let autosave = dir.join(".sheet.json.kamiori-autosave.json");
+    assert!(autosave.exists(), "the autosave lies beside the file");
+    assert_eq!(std::fs::read_to_string(&file).expect("file"), original, "the file itself is untouched");
+
+    // The restart offers the autosave; restoring brings back exactly the committed steps.
+    let restored = dir.join("restored.json");
+    let answer = format!(
+        r#"{{ "actions": [ {{ "wait": 10 }}, {{ "recover": "restore" }}, {{ "wait": 3 }},
+            {{ "write_script": {:?} }}, {{ "quit": true }} ] }}"#,
+        restored.display().to_string()
+    );
+    let input = dir.join("restore.json");
+    std::fs::write(&input, answer).expect("input written");
+    let mut app = start_app(&bin, &x, &dir, &file, &input);
+    let start = Instant::now();
+    let status = loop {
+        if let Some(status) = app.try_wait().expect("wait") {
+            break status;
+        }
+        if start.elapsed() > RUN_LIMIT {
+            let _ = app.kill();
+            panic!("the restart did not finish within {RUN_LIMIT:?}");
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    };
+    let stderr = stderr_of(&mut app);
+    assert!(status.success(), "kamiori failed ({status}): {stderr}");
+    let restored_json = std::fs::read_to_string(&restored).expect("the restored script was written");
+    assert_eq!(restored_json, committed_json, "every committed step came back, and nothing else");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -5,6 +5,4 @@ pub mod gesture;
 pub mod pointer;
 
 pub use gesture::{CameraGesture, CameraMove, Gesture, GestureRecognizer, PinGesture, ToolGesture, ToolPhase};
-#[cfg(test)]
-pub use pointer::{Button, Phase, PointerEvent};
-pub use pointer::{CanvasInput, PointerId, PointerKind, PointerTranslator};
+pub use pointer::{Button, CanvasInput, Phase, PointerEvent, PointerId, PointerKind, PointerTranslator};

@@ -37,6 +37,8 @@ pub enum UiCommand {
     NewSheet(PaperSpec),
     File(FileAction, PathBuf),
     DismissMessage,
+    /// The answer to the recovery question: restore the autosaved work (true) or discard it.
+    Recover(bool),
 }
 
 /// The file windows.
@@ -135,12 +137,40 @@ pub fn build(
             },
         );
     }
+    if let Some(recovery) = &app.recovery {
+        recovery_window(&ctx, &recovery.question(), &mut out);
+    }
     file_window(&ctx, st, &mut out);
     new_sheet_window(&ctx, st, &mut out);
     if let Some(m) = &app.message {
         panels::message_bar(&ctx, &m.text, &mut out);
     }
     (out, free)
+}
+
+/// Restore or Discard: the work an autosave kept (it stays on the screen until answered).
+fn recovery_window(ctx: &egui::Context, question: &str, out: &mut Vec<UiCommand>) {
+    egui::Window::new("Unsaved work")
+        .collapsible(false)
+        .resizable(false)
+        .anchor(egui::Align2::CENTER_CENTER, Vec2::ZERO)
+        .show(ctx, |ui| {
+            ui.label(RichText::new(question).size(16.0));
+            ui.horizontal(|ui| {
+                if ui
+                    .add(Button::new(RichText::new("Restore").size(16.0)).min_size(Vec2::new(140.0, TARGET_PT)))
+                    .clicked()
+                {
+                    out.push(UiCommand::Recover(true));
+                }
+                if ui
+                    .add(Button::new(RichText::new("Discard").size(16.0)).min_size(Vec2::new(140.0, TARGET_PT)))
+                    .clicked()
+                {
+                    out.push(UiCommand::Recover(false));
+                }
+            });
+        });
 }
 
 fn file_window(ctx: &egui::Context, st: &mut UiState, out: &mut Vec<UiCommand>) {
@@ -275,8 +305,34 @@ pub fn apply(app: &mut AppState, command: UiCommand) -> Option<PathBuf> {
             }
         }
         UiCommand::DismissMessage => app.message = None,
+        UiCommand::Recover(restore) => recover(app, restore),
     }
     None
+}
+
+/// Restores the offered autosave (the document it holds replaces this one, at the step that was shown) or
+/// discards it (the file goes).
+fn recover(app: &mut AppState, restore: bool) {
+    let Some(recovery) = app.recovery.take() else { return };
+    if !restore {
+        match platform::remove_file(&recovery.path) {
+            Ok(()) => app.say("Discarded the unsaved work."),
+            Err(e) => app.say(format!("The unsaved work could not be discarded: {e}")),
+        }
+        return;
+    }
+    match Document::from_script(&recovery.autosave.script) {
+        Ok(doc) => {
+            let steps = doc.steps().len();
+            app.replace_document(doc);
+            app.viewing_step = recovery.autosave.viewing_step.filter(|&s| s < steps);
+            if recovery.autosave.file.is_some() {
+                app.file = recovery.autosave.file;
+            }
+            app.say(format!("Restored {steps} step{} of unsaved work.", if steps == 1 { "" } else { "s" }));
+        }
+        Err(e) => app.say(format!("The unsaved work could not be restored: {e}")),
+    }
 }
 
 /// "Opened NAME.", with what an imported crease pattern left out (dangling or outside lines, aux lines).
@@ -292,10 +348,18 @@ fn file_action(app: &mut AppState, action: FileAction, path: &Path) -> Result<St
             let (doc, notes) =
                 fold_file::read_document_with_notes(&text).map_err(|e| format!("{}: {e}", path.display()))?;
             app.replace_document(doc);
+            app.file = Some(path.to_path_buf());
             Ok(opened_message(&path.display().to_string(), &notes))
         }
         FileAction::SaveScript => {
             platform::write_bytes(path, app.doc().script().to_json().as_bytes())?;
+            if app.file.is_none()
+                && let Some(untitled) = platform::autosave_path(None)
+            {
+                // The untitled work is in a file now: its autosave has done its job.
+                let _ = platform::remove_file(&untitled);
+            }
+            app.file = Some(path.to_path_buf());
             Ok(format!("Saved {}.", path.display()))
         }
         FileAction::SaveFold => {
