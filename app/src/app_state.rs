@@ -69,6 +69,14 @@ struct Tools {
     drag: DragTool,
 }
 
+/// A file offered beside the document, to open with a tap (in the browser: the file a link names, when a
+/// reload has kept the stored work instead).
+#[derive(Clone, Debug)]
+pub struct FileOffer {
+    pub name: String,
+    pub doc: Box<Document>,
+}
+
 /// A finger holding the paper now.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Held {
@@ -106,6 +114,8 @@ pub struct AppState {
     pub file: Option<std::path::PathBuf>,
     /// Unsaved work found at the start, offered to the user; the tools rest until it is restored or discarded.
     pub recovery: Option<Recovery>,
+    /// A file offered beside the document (see [`FileOffer`]).
+    pub offer: Option<FileOffer>,
     last_time_s: f64,
 }
 
@@ -132,6 +142,7 @@ impl AppState {
             doc_revision: 0,
             file: None,
             recovery: None,
+            offer: None,
             last_time_s: 0.0,
         }
     }

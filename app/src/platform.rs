@@ -58,8 +58,10 @@ pub fn write_bytes(path: &Path, bytes: &[u8]) -> Result<(), String> {
 }
 
 /// The file name an autosave gets: hidden, beside the document, named after it.
+#[cfg(not(target_arch = "wasm32"))]
 const AUTOSAVE_SUFFIX: &str = ".kamiori-autosave.json";
 /// The autosave of a document that has no file yet, in the user's data folder.
+#[cfg(not(target_arch = "wasm32"))]
 const UNTITLED_AUTOSAVE: &str = "untitled.kamiori-autosave.json";
 
 /// Where the autosave of a document lives: beside its file (`dir/.NAME.kamiori-autosave.json`), or for an

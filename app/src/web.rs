@@ -4,7 +4,8 @@
 //!
 //! Query parameters: `?backend=webgl|webgpu` forces a graphics backend (else WebGPU where the browser has an
 //! adapter, WebGL2 otherwise), `?demo=URL` plays a fold script, `?open=URL` opens a file, `?fresh` ignores the
-//! stored document. The test hook: `window.kamiori.snapshot()` gives the document as fold-script JSON, the
+//! stored document. Stored work always comes first: a page opened with `?open=URL` that is reloaded (tablets
+//! reload background tabs on their own) restores what was folded, and offers the link's file beside it. The test hook: `window.kamiori.snapshot()` gives the document as fold-script JSON, the
 //! camera and a few counters; `window.kamiori.toScreen(x, y, z)` gives a world point's page position (CSS px).
 
 use std::cell::RefCell;
@@ -17,7 +18,7 @@ use kamiori_render::gpu::{PendingReadback, RgbaImage};
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 
-use crate::app_state::AppState;
+use crate::app_state::{AppState, FileOffer};
 use crate::camera_control::ViewCamera;
 use crate::demo::DemoPlayer;
 use crate::input::{CanvasInput, PointerKind};
@@ -81,12 +82,19 @@ fn storage() -> Option<web_sys::Storage> {
     web_sys::window()?.local_storage().ok()?
 }
 
+/// What the page starts with besides the document: a note for the user, a file offered beside it.
+#[derive(Default)]
+pub struct Start {
+    pub note: Option<String>,
+    pub offer: Option<FileOffer>,
+}
+
 /// Starts the app in the page: reads the query, loads what it names, opens the window on the canvas.
 pub fn start() {
     console_error_panic_hook::set_once();
     wasm_bindgen_futures::spawn_local(async {
         let started = match launch().await {
-            Ok((launch, note)) => crate::window::spawn(launch, note),
+            Ok((launch, start)) => crate::window::spawn(launch, start),
             Err(e) => Err(e),
         };
         if let Err(e) = started {
@@ -96,30 +104,57 @@ pub fn start() {
 }
 
 /// What the page starts with, and a note for the user when something it named could not be loaded.
-async fn launch() -> Result<(Launch, Option<String>), String> {
+async fn launch() -> Result<(Launch, Start), String> {
     let mut note = None;
+    let stored = if query("fresh").is_some() { None } else { stored_document() };
     if let Some(url) = query("demo") {
         match demo_from(&url).await {
-            Ok(player) => return Ok((Launch::Demo { player: Box::new(player), screenshot: None }, None)),
+            Ok(player) => return Ok((Launch::Demo { player: Box::new(player), screenshot: None }, Start::default())),
             Err(e) => note = Some(format!("The demo could not be played: {e}")),
         }
     } else if let Some(url) = query("open") {
-        match document_from(&url).await {
-            Ok(doc) => return Ok((Launch::document(doc), None)),
-            Err(e) => note = Some(format!("The file could not be opened: {e}")),
+        let linked = document_from(&url).await;
+        match (stored, linked) {
+            // Work in storage is never opened over: it comes back, and the link's file waits beside it.
+            (Some(Ok(kept)), linked) if !kept.steps().is_empty() => {
+                let (offer, note) = match linked {
+                    Ok(doc) if doc.script().to_json() != kept.script().to_json() => {
+                        (Some(FileOffer { name: link_name(&url), doc: Box::new(doc) }), None)
+                    }
+                    Ok(_) => (None, None),
+                    Err(e) => (None, Some(format!("The file could not be opened: {e}"))),
+                };
+                return Ok((Launch::document(kept), Start { note, offer }));
+            }
+            (_, Ok(doc)) => return Ok((Launch::document(doc), Start::default())),
+            (kept, Err(e)) => {
+                note = Some(format!("The file could not be opened: {e}"));
+                let doc = stored_or_blank(kept, &mut note)?;
+                return Ok((Launch::document(doc), Start { note, offer: None }));
+            }
         }
     }
-    let stored = if query("fresh").is_some() { None } else { stored_document() };
-    let doc = match stored {
+    let doc = stored_or_blank(stored, &mut note)?;
+    Ok((Launch::document(doc), Start { note, offer: None }))
+}
+
+/// The last part of a link's path: what the user knows the file as.
+fn link_name(url: &str) -> String {
+    let path = url.split(['?', '#']).next().unwrap_or(url);
+    path.rsplit('/').find(|s| !s.is_empty()).unwrap_or(path).to_string()
+}
+
+/// The stored document, else a blank sheet (a stored document that cannot be read is said in `note`).
+fn stored_or_blank(stored: Option<Result<Document, String>>, note: &mut Option<String>) -> Result<Document, String> {
+    Ok(match stored {
         Some(Ok(doc)) => doc,
         other => {
             if let Some(Err(e)) = other {
-                note = Some(format!("The stored document could not be restored: {e}"));
+                *note = Some(format!("The stored document could not be restored: {e}"));
             }
             Document::new(PaperSpec::default()).map_err(|e| e.to_string())?
         }
-    };
-    Ok((Launch::document(doc), note))
+    })
 }
 
 async fn demo_from(url: &str) -> Result<DemoPlayer, String> {
@@ -168,6 +203,8 @@ struct Shared {
     pen_pressures: VecDeque<f64>,
     demo_done: Option<bool>,
     widgets: Vec<Widget>,
+    /// The name of the file offered beside the document, while it is.
+    offer: Option<String>,
 }
 
 /// A widget that can be tapped, as the last frame laid it out (for the tests' hit targets).
@@ -214,6 +251,7 @@ pub struct WebSide {
     pub inbox: Rc<RefCell<Inbox>>,
     shared: Rc<RefCell<Shared>>,
     note: Option<String>,
+    offer: Option<FileOffer>,
     seen_revision: Option<u64>,
     saved_json: Option<String>,
     frame_start: Option<Instant>,
@@ -222,14 +260,16 @@ pub struct WebSide {
 }
 
 impl WebSide {
-    /// Installs the page's listeners and the test hook. `note` is said on the first frame.
-    pub fn new(note: Option<String>) -> Self {
+    /// Installs the page's listeners and the test hook. The start's note is said and its offer made on the first
+    /// frame.
+    pub fn new(start: Start) -> Self {
         let side = Self {
             backend: backend_param(),
             trace: query("trace").is_some(),
             inbox: Rc::default(),
             shared: Rc::default(),
-            note,
+            note: start.note,
+            offer: start.offer,
             seen_revision: None,
             saved_json: None,
             frame_start: None,
@@ -281,6 +321,9 @@ impl WebSide {
         self.frame_start = Some(Instant::now());
         if let Some(note) = self.note.take() {
             state.say(note);
+        }
+        if let Some(offer) = self.offer.take() {
+            state.offer = Some(offer);
         }
         // The panels are never zoomed out, not even on a phone: a point is a CSS pixel, so every button stays
         // a 44 px finger target (a phone in landscape keeps a canvas of about half its width). Labels are not
@@ -378,6 +421,7 @@ impl WebSide {
             shared.frame_ms.push_back(start.elapsed().as_secs_f64() * 1000.0);
         }
         shared.message = state.message.as_ref().map(|m| m.text.clone());
+        shared.offer = state.offer.as_ref().map(|o| o.name.clone());
         shared.demo_done = demo_done;
     }
 }
@@ -469,6 +513,7 @@ fn snapshot_json(s: &Shared) -> String {
         "message": s.message,
         "pen": { "pressures": s.pen_pressures, "tilt_deg": s.pen.tilt_deg },
         "demo_done": s.demo_done,
+        "offer": s.offer,
         "widgets": s.widgets.iter().map(|w| serde_json::json!({
             "rect": w.rect_css, "full": w.full_css, "enabled": w.enabled, "order": format!("{:?}", w.order),
         })).collect::<Vec<_>>(),

@@ -63,12 +63,12 @@ pub fn run(launch: Launch) -> Result<(), String> {
     }
 }
 
-/// Starts the app on the page's canvas and returns at once; `note` is said on the first frame.
+/// Starts the app on the page's canvas and returns at once; the start's note and offer come on the first frame.
 #[cfg(target_arch = "wasm32")]
-pub fn spawn(launch: Launch, note: Option<String>) -> Result<(), String> {
+pub fn spawn(launch: Launch, start: crate::web::Start) -> Result<(), String> {
     platform::spawn_event_loop(|event_loop| {
         let mut app = WindowApp::new(event_loop, launch);
-        app.web = Some(crate::web::WebSide::new(note));
+        app.web = Some(crate::web::WebSide::new(start));
         app
     })
 }

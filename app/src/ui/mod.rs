@@ -39,6 +39,8 @@ pub enum UiCommand {
     DismissMessage,
     /// The answer to the recovery question: restore the autosaved work (true) or discard it.
     Recover(bool),
+    /// Open the offered file (true), or keep the document and drop the offer.
+    TakeOffer(bool),
 }
 
 /// The file windows.
@@ -137,6 +139,9 @@ pub fn build(
             },
         );
     }
+    if let Some(offer) = &app.offer {
+        offer_banner(&ctx, free, &offer.name, &mut out);
+    }
     if let Some(recovery) = &app.recovery {
         recovery_window(&ctx, &recovery.question(), &mut out);
     }
@@ -146,6 +151,28 @@ pub fn build(
         panels::message_bar(&ctx, &m.text, &mut out);
     }
     (out, free)
+}
+
+/// "Open NAME from the link" above the canvas, beside the work kept (a layer of its own, over the canvas).
+fn offer_banner(ctx: &egui::Context, free: egui::Rect, name: &str, out: &mut Vec<UiCommand>) {
+    egui::Area::new(egui::Id::unique("kamiori offer"))
+        .order(egui::Order::Foreground)
+        .fixed_pos(free.center_top() + Vec2::new(0.0, 12.0))
+        .pivot(egui::Align2::CENTER_TOP)
+        .show(ctx, |ui| {
+            egui::Frame::popup(ui.style()).show(ui, |ui| {
+                ui.horizontal(|ui| {
+                    let open = Button::new(RichText::new(format!("Open {name} from the link")).size(16.0));
+                    if ui.add(open.min_size(Vec2::new(140.0, TARGET_PT))).clicked() {
+                        out.push(UiCommand::TakeOffer(true));
+                    }
+                    let keep = Button::new(RichText::new("Keep my work").size(16.0));
+                    if ui.add(keep.min_size(Vec2::new(140.0, TARGET_PT))).clicked() {
+                        out.push(UiCommand::TakeOffer(false));
+                    }
+                });
+            });
+        });
 }
 
 /// Restore or Discard: the work an autosave kept (it stays on the screen until answered).
@@ -306,6 +333,14 @@ pub fn apply(app: &mut AppState, command: UiCommand) -> Option<PathBuf> {
         }
         UiCommand::DismissMessage => app.message = None,
         UiCommand::Recover(restore) => recover(app, restore),
+        UiCommand::TakeOffer(take) => {
+            if let Some(offer) = app.offer.take()
+                && take
+            {
+                app.replace_document(*offer.doc);
+                app.say(format!("Opened {}.", offer.name));
+            }
+        }
     }
     None
 }

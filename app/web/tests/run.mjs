@@ -38,6 +38,33 @@ const tests = {
     return t;
   },
 
+  /**
+   * A shared link (?open=) that is reloaded, as tablets reload background tabs: the folding comes back from
+   * localStorage whatever the link asks to open, and the link's file is offered beside it (a tap opens it).
+   */
+  async 'a reload of a link keeps the folding and offers the file'(browser, backend) {
+    const t = await openApp(browser, backend, '&open=/fixtures/creased.json');
+    let snap = await snapshot(t);
+    assert.equal(ops(snap).length, 1, 'the first visit opens the link');
+    assert.equal(snap.offer, null, 'and offers nothing');
+    await foldWithAFinger(t, 'reload-link');
+    const folded = (await snapshot(t)).script;
+    await t.page.reload();
+    await waitReady(t);
+    snap = await snapshot(t);
+    assert.deepEqual(snap.script, folded, 'the reload restored the folding, not the link\'s file');
+    assert.equal(snap.offer, 'creased.json', `the link's file is offered: ${snap.message}`);
+    await frame(t);
+    await shot(t, 'reload-link-offer');
+    const offer = (await widgetRows(t, 'Foreground')).find((row) => row.length === 2);
+    if (!offer) throw new Error(`no offer buttons: ${JSON.stringify(snap.widgets)}`);
+    await tapWidget(t, offer[0]);
+    await t.page.waitForFunction(() => window.kamiori.snapshot().offer === null, null, { timeout: 10000 });
+    snap = await snapshot(t);
+    assert.equal(ops(snap).length, 1, `a tap opened the link's file: ${JSON.stringify(snap.script)}`);
+    return t;
+  },
+
   /** A pen stroke creases (with the page's pressure and tilt), then a finger folds along the new crease. */
   async 'pen crease with pressure, then a finger fold'(browser, backend) {
     const t = await openApp(browser, backend);
