@@ -1,6 +1,8 @@
-//! The app's state apart from its windowing and GPU resources: the document, the camera, the tools, the
-//! gesture-level history. Pointer input goes in (`handle`), ops come out to the document (`commit`), and the
+//! The app's state apart from its windowing and GPU resources: the document (whose one history holds every
+//! gesture as one transaction), the camera, the tools. Pointer input goes in (`handle`), ops come out to the document (`commit`), and the
 //! frame reads what to draw (`display_model`, `overlays`). No OS, no clock: times come with the events.
+
+use std::borrow::Cow;
 
 use glam::{DVec2, DVec3};
 use kamiori_core::model::OpContext;
@@ -46,20 +48,6 @@ pub struct Message {
     pub time_s: f64,
 }
 
-/// One undoable gesture: how many ops it applied, and the step title it replaced (a fold joining a crease step).
-#[derive(Clone, Debug, PartialEq)]
-struct Record {
-    ops: usize,
-    renamed: Option<Renamed>,
-}
-
-#[derive(Clone, Debug, PartialEq)]
-struct Renamed {
-    step: usize,
-    old: String,
-    new: String,
-}
-
 /// The tools' states.
 #[derive(Clone, Debug, Default)]
 struct Tools {
@@ -98,8 +86,6 @@ pub struct AppState {
     pen_seen: bool,
     preview: Preview,
     held: Vec<Held>,
-    history: Vec<Record>,
-    redo: Vec<Record>,
     camera_before_gesture: Option<ViewCamera>,
     camera_before_nudge: Option<ViewCamera>,
     pub message: Option<Message>,
@@ -120,7 +106,9 @@ pub struct AppState {
 }
 
 impl AppState {
-    pub fn new(doc: Document, viewport_px: [u32; 2], free_px: [DVec2; 2]) -> Self {
+    /// The app on a document; undo stops at the document as it comes (an opened file's steps stay).
+    pub fn new(mut doc: Document, viewport_px: [u32; 2], free_px: [DVec2; 2]) -> Self {
+        doc.mark_undo_floor();
         let (min, max) = sheet_box(&doc);
         Self {
             view: ViewCamera::new(min, max, viewport_px, free_px),
@@ -132,8 +120,6 @@ impl AppState {
             pen_seen: false,
             preview: Preview::default(),
             held: Vec::new(),
-            history: Vec::new(),
-            redo: Vec::new(),
             camera_before_gesture: None,
             camera_before_nudge: None,
             message: None,
@@ -161,11 +147,11 @@ impl AppState {
         self.touch();
     }
 
-    /// Replaces the document (new sheet, open): history, tools and pins start over; the view is reframed.
-    pub fn replace_document(&mut self, doc: Document) {
+    /// Replaces the document (new sheet, open): undo starts from it, tools and pins start over; the view is
+    /// reframed.
+    pub fn replace_document(&mut self, mut doc: Document) {
+        doc.mark_undo_floor();
         self.doc = doc;
-        self.history.clear();
-        self.redo.clear();
         self.tools = Tools::default();
         self.preview = Preview::default();
         self.held.clear();
@@ -176,11 +162,10 @@ impl AppState {
         self.doc_changed();
     }
 
-    /// Follows a document played elsewhere (the demo): shown as it is, the view kept, no history of our own.
+    /// Follows a document played elsewhere (the demo): shown as it is, the view kept, nothing to undo.
     pub fn follow_document(&mut self, doc: &Document) {
         self.doc = doc.clone();
-        self.history.clear();
-        self.redo.clear();
+        self.doc.mark_undo_floor();
         self.preview = Preview::default();
         self.doc_changed();
     }
@@ -358,45 +343,41 @@ impl AppState {
         self.message = Some(Message { text: text.into(), time_s: self.last_time_s });
     }
 
-    /// Applies one gesture's ops as one undo step, all or nothing. A fold made while fingers hold the paper
-    /// records their pins around it. Returns whether it was applied; on failure the message says why.
+    /// Applies one gesture's ops as one undo step (one transaction of the document), all or nothing. A fold made
+    /// while fingers hold the paper records their pins around it. Returns whether it was applied; on failure the
+    /// message says why.
     pub fn commit(&mut self, ops: Vec<Op>, title: &str, kind: CommitKind) -> bool {
-        let mut trial = self.doc.clone();
-        let renamed = place_step(&mut trial, title, kind);
         let temporary: Vec<DVec3> = self.held.iter().filter(|h| !h.stays).map(|h| h.pin.world).collect();
         let wrap = matches!(kind, CommitKind::Fold | CommitKind::Pull) && !temporary.is_empty();
-        let mut applied = 0;
+        let doc = &mut self.doc;
+        doc.begin();
+        place_step(doc, title, kind);
         let result = (|| {
             if wrap {
                 for p in &temporary {
-                    trial.apply(Op::Pin { at: xy(*p) })?;
-                    applied += 1;
+                    doc.apply(Op::Pin { at: xy(*p) })?;
                 }
             }
             for op in ops {
-                trial.apply(op)?;
-                applied += 1;
+                doc.apply(op)?;
             }
             if wrap {
-                let n = trial.model().pins.len();
-                let ours: Vec<[f64; 2]> =
-                    trial.model().pins[n - temporary.len()..].iter().map(|p| xy(p.world)).collect();
+                let n = doc.model().pins.len();
+                let ours: Vec<[f64; 2]> = doc.model().pins[n - temporary.len()..].iter().map(|p| xy(p.world)).collect();
                 for at in ours {
-                    trial.apply(Op::Unpin { at })?;
-                    applied += 1;
+                    doc.apply(Op::Unpin { at })?;
                 }
             }
             Ok::<(), kamiori_core::OpError>(())
         })();
         match result {
             Ok(()) => {
-                self.doc = trial;
-                self.history.push(Record { ops: applied, renamed });
-                self.redo.clear();
+                self.doc.commit();
                 self.doc_changed();
                 true
             }
             Err(e) => {
+                self.doc.abort();
                 self.say(capitalise(&e.to_string()));
                 false
             }
@@ -404,39 +385,26 @@ impl AppState {
     }
 
     pub fn can_undo(&self) -> bool {
-        !self.history.is_empty()
+        self.doc.can_undo()
     }
     pub fn can_redo(&self) -> bool {
-        !self.redo.is_empty()
+        self.doc.can_redo()
     }
 
-    /// Undoes the last gesture (all its ops).
+    /// Undoes the last gesture (all its ops, and the title it gave a step).
     pub fn undo(&mut self) {
-        let Some(record) = self.history.pop() else { return };
-        for _ in 0..record.ops {
-            self.doc.undo();
+        if self.doc.undo() {
+            self.after_history_change();
         }
-        if let Some(r) = &record.renamed {
-            self.doc.rename_step(r.step, &r.old);
-        }
-        self.redo.push(record);
-        self.after_history_change();
     }
 
     /// Redoes the last undone gesture.
     pub fn redo(&mut self) {
-        let Some(record) = self.redo.pop() else { return };
-        for _ in 0..record.ops {
-            if let Err(e) = self.doc.redo() {
-                self.say(capitalise(&e.to_string()));
-                break;
-            }
+        match self.doc.redo() {
+            Ok(true) => self.after_history_change(),
+            Ok(false) => {}
+            Err(e) => self.say(capitalise(&e.to_string())),
         }
-        if let Some(r) = &record.renamed {
-            self.doc.rename_step(r.step, &r.new);
-        }
-        self.history.push(record);
-        self.after_history_change();
     }
 
     fn after_history_change(&mut self) {
@@ -472,12 +440,13 @@ impl AppState {
         self.doc_changed();
     }
 
-    /// The model to draw: a past step's, the live preview's, or the document's.
-    pub fn display_model(&self) -> &Model {
+    /// The model to draw: a past step's (replayed from the history's nearest checkpoint), the live preview's, or
+    /// the document's.
+    pub fn display_model(&self) -> Cow<'_, Model> {
         if let Some(step) = self.viewing_step {
             return self.doc.model_after_step(step);
         }
-        self.preview.model.as_ref().unwrap_or(self.doc.model())
+        Cow::Borrowed(self.preview.model.as_ref().unwrap_or(self.doc.model()))
     }
 
     pub fn paper(&self) -> &PaperSpec {
@@ -508,23 +477,17 @@ impl AppState {
 const RECOVERY_FIRST: &str = "Restore or discard the unsaved work first.";
 
 /// Puts the next commit's ops in the right step: creases gather in a "Crease" step that the next fold joins and
-/// names; anything else starts a step. Returns the rename it made, for undo.
-fn place_step(doc: &mut Document, title: &str, kind: CommitKind) -> Option<Renamed> {
+/// names; anything else starts a step. Inside the gesture's transaction: undo takes the title back too.
+fn place_step(doc: &mut Document, title: &str, kind: CommitKind) {
     let last = doc.steps().len().checked_sub(1);
     let open_crease_step = last.filter(|&i| {
         let step = &doc.steps()[i];
         step.title == CREASE_STEP_TITLE && step.ops.iter().all(|op| matches!(op, Op::Crease { .. }))
     });
     match (kind, open_crease_step) {
-        (CommitKind::Crease, Some(_)) => None,
-        (CommitKind::Fold, Some(i)) => {
-            doc.rename_step(i, title);
-            Some(Renamed { step: i, old: CREASE_STEP_TITLE.into(), new: title.into() })
-        }
-        _ => {
-            doc.begin_step(title);
-            None
-        }
+        (CommitKind::Crease, Some(_)) => {}
+        (CommitKind::Fold, Some(i)) => doc.rename_step(i, title),
+        _ => doc.begin_step(title),
     }
 }
 

@@ -14,10 +14,10 @@ pub fn run(args: &RenderArgs) -> Result<(), Failure> {
     })?;
     let doc = load_document(&args.input)?;
     let model = match args.step {
-        None => doc.model(),
+        None => std::borrow::Cow::Borrowed(doc.model()),
         Some(n) => step_model(&doc, n).map_err(|m| Failure::BadInput(format!("{input}: {m}")))?,
     };
-    let scene = Scene::from_model(model, doc.paper(), doc.thickness());
+    let scene = Scene::from_model(&model, doc.paper(), doc.thickness());
     let camera = Camera::named(&args.view, scene.sheet_min, scene.sheet_max).ok_or_else(|| {
         Failure::BadInput(format!("--view `{}` is not one of {}", args.view, Camera::VIEW_NAMES.join(", ")))
     })?;
@@ -38,7 +38,7 @@ fn line_scale(size: [u32; 2]) -> f32 {
 }
 
 /// The model at the end of step `n` (from 1).
-fn step_model(doc: &Document, n: usize) -> Result<&kamiori_core::Model, String> {
+fn step_model(doc: &Document, n: usize) -> Result<std::borrow::Cow<'_, kamiori_core::Model>, String> {
     let count = doc.steps().len();
     if n == 0 || n > count {
         let range = if count == 0 { "it has no steps".to_string() } else { format!("steps run from 1 to {count}") };

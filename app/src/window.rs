@@ -404,7 +404,7 @@ impl WindowApp {
                 let scene = match self.scene.take() {
                     Some((k, s)) if k == key => s,
                     _ => {
-                        Scene::from_model(self.state.display_model(), self.state.paper(), self.state.doc().thickness())
+                        Scene::from_model(&self.state.display_model(), self.state.paper(), self.state.doc().thickness())
                     }
                 };
                 (scene, self.state.overlays())

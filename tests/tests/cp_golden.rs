@@ -101,7 +101,7 @@ fn script_pattern(file: &str, step: Option<usize>) -> CreasePattern {
     let doc = fold_file::read_document(&text).expect("script replays");
     let model = match step {
         Some(s) => doc.model_after_step(s - 1),
-        None => doc.model(),
+        None => std::borrow::Cow::Borrowed(doc.model()),
     };
     CreasePattern::from_mesh(&model.mesh)
 }
