@@ -38,6 +38,10 @@ pub enum UiCommand {
     NewSheet(PaperSpec),
     File(FileAction, PathBuf),
     DismissMessage,
+    /// The answer to the recovery question: restore the autosaved work (true) or discard it.
+    Recover(bool),
+    /// Open the offered file (true), or keep the document and drop the offer.
+    TakeOffer(bool),
 }
 
 /// The file windows.
@@ -136,12 +140,65 @@ pub fn build(
             },
         );
     }
+    if let Some(offer) = &app.offer {
+        offer_banner(&ctx, free, &offer.name, &mut out);
+    }
+    if let Some(recovery) = &app.recovery {
+        recovery_window(&ctx, &recovery.question(), &mut out);
+    }
     file_window(&ctx, st, &mut out);
     new_sheet_window(&ctx, st, &mut out);
     if let Some(m) = &app.message {
         panels::message_bar(&ctx, &m.text, &mut out);
     }
     (out, free)
+}
+
+/// "Open NAME from the link" above the canvas, beside the work kept (a layer of its own, over the canvas).
+fn offer_banner(ctx: &egui::Context, free: egui::Rect, name: &str, out: &mut Vec<UiCommand>) {
+    egui::Area::new(egui::Id::unique("kamiori offer"))
+        .order(egui::Order::Foreground)
+        .fixed_pos(free.center_top() + Vec2::new(0.0, 12.0))
+        .pivot(egui::Align2::CENTER_TOP)
+        .show(ctx, |ui| {
+            egui::Frame::popup(ui.style()).show(ui, |ui| {
+                ui.horizontal(|ui| {
+                    let open = Button::new(RichText::new(format!("Open {name} from the link")).size(16.0));
+                    if ui.add(open.min_size(Vec2::new(140.0, TARGET_PT))).clicked() {
+                        out.push(UiCommand::TakeOffer(true));
+                    }
+                    let keep = Button::new(RichText::new("Keep my work").size(16.0));
+                    if ui.add(keep.min_size(Vec2::new(140.0, TARGET_PT))).clicked() {
+                        out.push(UiCommand::TakeOffer(false));
+                    }
+                });
+            });
+        });
+}
+
+/// Restore or Discard: the work an autosave kept (it stays on the screen until answered).
+fn recovery_window(ctx: &egui::Context, question: &str, out: &mut Vec<UiCommand>) {
+    egui::Window::new("Unsaved work")
+        .collapsible(false)
+        .resizable(false)
+        .anchor(egui::Align2::CENTER_CENTER, Vec2::ZERO)
+        .show(ctx, |ui| {
+            ui.label(RichText::new(question).size(16.0));
+            ui.horizontal(|ui| {
+                if ui
+                    .add(Button::new(RichText::new("Restore").size(16.0)).min_size(Vec2::new(140.0, TARGET_PT)))
+                    .clicked()
+                {
+                    out.push(UiCommand::Recover(true));
+                }
+                if ui
+                    .add(Button::new(RichText::new("Discard").size(16.0)).min_size(Vec2::new(140.0, TARGET_PT)))
+                    .clicked()
+                {
+                    out.push(UiCommand::Recover(false));
+                }
+            });
+        });
 }
 
 fn file_window(ctx: &egui::Context, st: &mut UiState, out: &mut Vec<UiCommand>) {
@@ -276,8 +333,42 @@ pub fn apply(app: &mut AppState, command: UiCommand) -> Option<PathBuf> {
             }
         }
         UiCommand::DismissMessage => app.message = None,
+        UiCommand::Recover(restore) => recover(app, restore),
+        UiCommand::TakeOffer(take) => {
+            if let Some(offer) = app.offer.take()
+                && take
+            {
+                app.replace_document(*offer.doc);
+                app.say(format!("Opened {}.", offer.name));
+            }
+        }
     }
     None
+}
+
+/// Restores the offered autosave (the document it holds replaces this one, at the step that was shown) or
+/// discards it (the file goes).
+fn recover(app: &mut AppState, restore: bool) {
+    let Some(recovery) = app.recovery.take() else { return };
+    if !restore {
+        match platform::remove_file(&recovery.path) {
+            Ok(()) => app.say("Discarded the unsaved work."),
+            Err(e) => app.say(format!("The unsaved work could not be discarded: {e}")),
+        }
+        return;
+    }
+    match Document::from_script(&recovery.autosave.script) {
+        Ok(doc) => {
+            let steps = doc.steps().len();
+            app.replace_document(doc);
+            app.viewing_step = recovery.autosave.viewing_step.filter(|&s| s < steps);
+            if recovery.autosave.file.is_some() {
+                app.file = recovery.autosave.file;
+            }
+            app.say(format!("Restored {steps} step{} of unsaved work.", if steps == 1 { "" } else { "s" }));
+        }
+        Err(e) => app.say(format!("The unsaved work could not be restored: {e}")),
+    }
 }
 
 /// "Opened NAME.", with what an imported crease pattern left out (dangling or outside lines, aux lines).
@@ -293,10 +384,18 @@ fn file_action(app: &mut AppState, action: FileAction, path: &Path) -> Result<St
             let (doc, notes) =
                 fold_file::read_document_with_notes(&text).map_err(|e| format!("{}: {e}", path.display()))?;
             app.replace_document(doc);
+            app.file = Some(path.to_path_buf());
             Ok(opened_message(&path.display().to_string(), &notes))
         }
         FileAction::SaveScript => {
             platform::write_bytes(path, app.doc().script().to_json().as_bytes())?;
+            if app.file.is_none()
+                && let Some(untitled) = platform::autosave_path(None)
+            {
+                // The untitled work is in a file now: its autosave has done its job.
+                let _ = platform::remove_file(&untitled);
+            }
+            app.file = Some(path.to_path_buf());
             Ok(format!("Saved {}.", path.display()))
         }
         FileAction::SaveFold => {
