@@ -4,4 +4,5 @@
 //! draws crease patterns in 2D with tiny-skia (PNG) and as SVG.
 
 pub mod cp;
+pub mod diagram;
 pub mod gpu;

@@ -1,0 +1,143 @@
+//! Instruction diagrams: golden pictures of the sample scripts' steps (tiny-skia output compared exactly), the
+//! symbols each step shows, and the SVG classes other programs check.
+//!
+//! A golden mismatch writes `<name>.new.png` and `<name>.diff.png` (differing pixels red) beside the golden in
+//! tests/golden/diagram/; `KAMIORI_UPDATE_GOLDEN=1 cargo test -p kamiori-tests --test diagram_golden` rewrites them.
+
+use std::path::{Path, PathBuf};
+
+use kamiori_core::fold_file;
+use kamiori_render::cp::Pixmap;
+use kamiori_render::diagram::{Diagrams, SymbolKind, diagram_steps, drawing_svg, pdf, render_png, sheet, sheet_svg};
+
+fn golden_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("golden/diagram")
+}
+
+fn diagrams_of(file: &str) -> Diagrams {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/scripts").join(file);
+    let text = std::fs::read_to_string(&path).expect("script reads");
+    let doc = fold_file::read_document(&text).expect("script replays");
+    diagram_steps(&doc).expect("diagrams")
+}
+
+fn decode(png: &[u8], what: &Path) -> Pixmap {
+    Pixmap::decode_png(png).unwrap_or_else(|e| panic!("{}: not a PNG: {e}", what.display()))
+}
+
+/// Differing pixels opaque red, equal ones a faint copy of the golden.
+fn diff_image(old: &Pixmap, new: &Pixmap) -> Pixmap {
+    let mut diff = Pixmap::new(old.width(), old.height()).expect("same size as the golden");
+    for (out, (o, n)) in diff.pixels_mut().iter_mut().zip(old.pixels().iter().zip(new.pixels())) {
+        let (r, g, b) = if o == n {
+            let faint = |c: u8| 255 - (255 - c) / 4;
+            let c = o.demultiply();
+            (faint(c.red()), faint(c.green()), faint(c.blue()))
+        } else {
+            (255, 0, 0)
+        };
+        *out = kamiori_render::cp::PremultipliedColorU8::from_rgba(r, g, b, 255).expect("opaque colour");
+    }
+    diff
+}
+
+/// Compares a PNG with `tests/golden/diagram/<name>.png` pixel for pixel.
+fn check_golden(name: &str, png: &[u8]) {
+    let dir = golden_dir();
+    let golden = dir.join(format!("{name}.png"));
+    let new_path = dir.join(format!("{name}.new.png"));
+    let diff_path = dir.join(format!("{name}.diff.png"));
+    if std::env::var("KAMIORI_UPDATE_GOLDEN").is_ok_and(|v| v == "1") {
+        std::fs::create_dir_all(&dir).expect("golden dir");
+        std::fs::write(&golden, png).expect("golden written");
+        let _ = std::fs::remove_file(&new_path);
+        let _ = std::fs::remove_file(&diff_path);
+        return;
+    }
+    let Ok(old_png) = std::fs::read(&golden) else {
+        std::fs::create_dir_all(&dir).expect("golden dir");
+        std::fs::write(&new_path, png).expect("new image written");
+        panic!(
+            "{name}: no golden at {}; wrote {} (KAMIORI_UPDATE_GOLDEN=1 accepts it)",
+            golden.display(),
+            new_path.display()
+        );
+    };
+    let (old, new) = (decode(&old_png, &golden), decode(png, &new_path));
+    let same_size = (old.width(), old.height()) == (new.width(), new.height());
+    let differing =
+        if same_size { old.pixels().iter().zip(new.pixels()).filter(|(o, n)| o != n).count() } else { usize::MAX };
+    if differing == 0 {
+        let _ = std::fs::remove_file(&new_path);
+        let _ = std::fs::remove_file(&diff_path);
+        return;
+    }
+    std::fs::write(&new_path, png).expect("new image written");
+    if same_size {
+        diff_image(&old, &new).save_png(&diff_path).expect("diff written");
+    }
+    panic!(
+        "{name}: {} pixels differ from {}; see {} and {}; KAMIORI_UPDATE_GOLDEN=1 accepts",
+        if same_size { differing.to_string() } else { "all".into() },
+        golden.display(),
+        new_path.display(),
+        diff_path.display()
+    );
+}
+
+#[test]
+fn kite_steps_match_their_goldens() {
+    let d = diagrams_of("kite.json");
+    for step in &d.steps {
+        check_golden(&format!("kite-step-{}", step.number), &render_png(&step.drawing, 480).expect("draws"));
+    }
+    check_golden("kite-finished", &render_png(&d.finished, 480).expect("draws"));
+}
+
+#[test]
+fn fold_in_quarters_steps_match_their_goldens() {
+    let d = diagrams_of("fold-in-quarters.json");
+    for step in &d.steps {
+        check_golden(&format!("quarters-step-{}", step.number), &render_png(&step.drawing, 360).expect("draws"));
+    }
+}
+
+#[test]
+fn kite_steps_show_the_symbols_of_their_ops() {
+    let d = diagrams_of("kite.json");
+    let kinds: Vec<Vec<SymbolKind>> = d.steps.iter().map(|s| s.drawing.symbol_kinds()).collect();
+    assert_eq!(
+        kinds,
+        vec![
+            vec![SymbolKind::FoldUnfold],
+            vec![SymbolKind::ValleyFold],
+            vec![SymbolKind::ValleyFold],
+            vec![SymbolKind::ValleyFold],
+            vec![SymbolKind::ValleyFold],
+        ]
+    );
+}
+
+#[test]
+fn the_svg_marks_each_symbol_with_its_class() {
+    let d = diagrams_of("kite.json");
+    let first = drawing_svg(&d.steps[0].drawing);
+    assert!(first.contains(r#"<g class="symbol fold-unfold">"#), "{first}");
+    assert!(first.contains(r#"<g class="paper">"#));
+    let second = drawing_svg(&d.steps[1].drawing);
+    assert!(second.contains(r#"<g class="symbol valley-fold">"#));
+    assert!(!second.contains("fold-unfold"));
+}
+
+#[test]
+fn sheets_hold_every_step_with_its_number_and_title() {
+    let d = diagrams_of("kite.json");
+    let long = sheet_svg(&sheet::long_sheet("kite", &d));
+    assert_eq!(long.matches(r#"<g class="step""#).count(), d.steps.len() + 1, "the steps and the finished model");
+    assert!(long.contains(">Fold the top corner down</text>"));
+    let pages = sheet::pages("kite", &d);
+    assert_eq!(pages.len(), 2, "the title page and one page of five steps");
+    let bytes = pdf::pages_pdf("kite", &pages);
+    assert!(bytes.starts_with(b"%PDF-"));
+    assert!(bytes.windows(5).any(|w| w == b"/Page"), "has pages");
+}
