@@ -33,6 +33,48 @@ pub enum Command {
     Cp(CpArgs),
     /// Draw the folded paper in 3D (wgpu, offscreen) to a PNG.
     Render(RenderArgs),
+    /// Instruction diagrams, one numbered step per recorded step: a PDF, one long SVG, or a PNG per step into a
+    /// directory.
+    Diagrams(DiagramsArgs),
+    /// The folding as an animation (GIF or APNG), drawn by the 3D renderer (wgpu, offscreen).
+    Animate(AnimateArgs),
+}
+
+/// Arguments of `kamiori diagrams`.
+#[derive(Debug, clap::Args)]
+pub struct DiagramsArgs {
+    /// A fold script or a Kamiori FOLD file (its recorded steps).
+    pub input: PathBuf,
+    /// OUT.pdf (A4 pages), OUT.svg (one long sheet) or DIR/ (step-01.png ... and finished.png).
+    #[arg(short, long, value_name = "OUT.pdf|OUT.svg|DIR/")]
+    pub output: PathBuf,
+    /// The model's name on the first page; default the input's file name without its extension.
+    #[arg(long)]
+    pub title: Option<String>,
+    /// Side of each PNG in pixels (DIR/ only).
+    #[arg(long, default_value_t = 800)]
+    pub size: u32,
+}
+
+/// Arguments of `kamiori animate`.
+#[derive(Debug, clap::Args)]
+pub struct AnimateArgs {
+    /// A fold script or a Kamiori FOLD file (its recorded steps).
+    pub input: PathBuf,
+    #[arg(short, long, value_name = "OUT.gif|OUT.apng")]
+    pub output: PathBuf,
+    /// Frame size, WIDTHxHEIGHT.
+    #[arg(long, default_value = "600x600")]
+    pub size: String,
+    /// Frames per second.
+    #[arg(long, default_value_t = 15)]
+    pub fps: u32,
+    /// Seconds each step's folds take.
+    #[arg(long, default_value_t = 1.0)]
+    pub step_seconds: f64,
+    /// `top`, `bottom` or `iso`.
+    #[arg(long, default_value = "iso")]
+    pub view: String,
 }
 
 /// Arguments of `kamiori cp`.
@@ -79,6 +121,8 @@ pub struct RenderArgs {
 pub enum Failure {
     BadInput(String),
     Internal(String),
+    /// Stopped by the user (Ctrl-C); exit 130, as shells report an interrupt.
+    Cancelled(String),
 }
 
 impl Failure {
@@ -86,11 +130,12 @@ impl Failure {
         match self {
             Failure::BadInput(_) => 2,
             Failure::Internal(_) => 1,
+            Failure::Cancelled(_) => 130,
         }
     }
     pub fn message(&self) -> &str {
         match self {
-            Failure::BadInput(m) | Failure::Internal(m) => m,
+            Failure::BadInput(m) | Failure::Internal(m) | Failure::Cancelled(m) => m,
         }
     }
 }

@@ -33,7 +33,7 @@ pub fn run(args: &RenderArgs) -> Result<(), Failure> {
 /// Lines and markers are drawn as on a screen this many pixels high, and thicken in larger pictures.
 const REFERENCE_SIDE_PX: f32 = 512.0;
 
-fn line_scale(size: [u32; 2]) -> f32 {
+pub(crate) fn line_scale(size: [u32; 2]) -> f32 {
     (size[0].min(size[1]) as f32 / REFERENCE_SIDE_PX).max(1.0)
 }
 
@@ -48,7 +48,7 @@ fn step_model(doc: &Document, n: usize) -> Result<&kamiori_core::Model, String> 
 }
 
 /// `WIDTHxHEIGHT`, both positive.
-fn parse_size(text: &str) -> Option<[u32; 2]> {
+pub(crate) fn parse_size(text: &str) -> Option<[u32; 2]> {
     let (w, h) = text.trim().split_once(['x', 'X'])?;
     let size = [w.trim().parse().ok()?, h.trim().parse().ok()?];
     size.iter().all(|&s| s > 0).then_some(size)

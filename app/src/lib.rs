@@ -7,10 +7,14 @@
 //! panels, drawn with wgpu). Platform things (files, clock, the event loop's start) live in `platform`, with a
 //! browser side in `web` (wasm32 only).
 
+pub mod animation;
 mod app_state;
 mod camera_control;
 pub mod cli;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod cmd_animate;
 pub mod cmd_cp;
+pub mod cmd_diagrams;
 pub mod cmd_render;
 pub mod demo;
 mod input;

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use clap::Parser;
 use kamiori_app::cli::{self, Cli, Command, Failure};
-use kamiori_app::{cmd_cp, cmd_render, demo, platform, window};
+use kamiori_app::{cmd_cp, cmd_diagrams, cmd_render, demo, platform, window};
 use kamiori_core::{Document, PaperSpec, Script};
 
 fn main() {
@@ -15,6 +15,8 @@ fn main() {
         Some(Command::Fold { script, output }) => cli::run_fold(script, output),
         Some(Command::Cp(a)) => cmd_cp::run(a),
         Some(Command::Render(a)) => cmd_render::run(a),
+        Some(Command::Diagrams(a)) => cmd_diagrams::run(a),
+        Some(Command::Animate(a)) => animate(a),
         Some(Command::Open { file }) => {
             cli::load_document(file).and_then(|doc| run_window(window::Launch::Document(Box::new(doc))))
         }
@@ -55,6 +57,16 @@ fn make_private(dir: &Path) -> bool {
 #[cfg(not(unix))]
 fn make_private(_dir: &Path) -> bool {
     false
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn animate(args: &cli::AnimateArgs) -> Result<(), Failure> {
+    kamiori_app::cmd_animate::run(args)
+}
+
+#[cfg(target_arch = "wasm32")]
+fn animate(_args: &cli::AnimateArgs) -> Result<(), Failure> {
+    Err(Failure::Internal("animations are exported by the desktop binary".into()))
 }
 
 #[cfg(not(target_arch = "wasm32"))]

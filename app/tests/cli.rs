@@ -147,9 +147,15 @@ fn a_garbage_crease_pattern_exits_2_with_one_line() {
 
 #[test]
 fn every_command_has_help() {
-    for args in
-        [vec!["--help"], vec!["fold", "--help"], vec!["cp", "--help"], vec!["render", "--help"], vec!["open", "--help"]]
-    {
+    for args in [
+        vec!["--help"],
+        vec!["fold", "--help"],
+        vec!["cp", "--help"],
+        vec!["render", "--help"],
+        vec!["open", "--help"],
+        vec!["diagrams", "--help"],
+        vec!["animate", "--help"],
+    ] {
         let out = kamiori(&args);
         assert!(out.status.success(), "{args:?}");
         assert!(String::from_utf8_lossy(&out.stdout).contains("Usage"), "{args:?}");
@@ -159,4 +165,138 @@ fn every_command_has_help() {
 #[test]
 fn a_missing_argument_is_a_usage_error() {
     assert_eq!(kamiori(&["fold"]).status.code(), Some(2));
+}
+
+fn kite() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/scripts/kite.json")
+}
+
+fn utf8(p: &Path) -> &str {
+    p.to_str().expect("utf8")
+}
+
+fn assert_ok(out: &Output) {
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+}
+
+#[test]
+fn diagrams_write_a_pdf_an_svg_and_a_directory_of_pngs() {
+    let pdf = scratch("kite.pdf");
+    assert_ok(&kamiori(&["diagrams", utf8(&kite()), "-o", utf8(&pdf)]));
+    let bytes = std::fs::read(&pdf).expect("pdf written");
+    assert!(bytes.starts_with(b"%PDF-") && bytes.windows(5).any(|w| w == b"%%EOF"));
+    assert!(String::from_utf8_lossy(&bytes).contains("/Count 2"), "title page + one page of 5 steps");
+
+    let svg = scratch("kite.svg");
+    assert_ok(&kamiori(&["diagrams", utf8(&kite()), "-o", utf8(&svg), "--title", "A kite"]));
+    let text = std::fs::read_to_string(&svg).expect("svg written");
+    assert!(text.contains(">A kite</text>") && text.contains(">Lift the tip</text>"));
+    assert_eq!(text.matches(r#"<g class="symbol fold-unfold">"#).count(), 1);
+    assert_eq!(text.matches(r#"<g class="symbol valley-fold">"#).count(), 4);
+
+    let dir = scratch("kite-steps");
+    let _ = std::fs::remove_dir_all(&dir);
+    assert_ok(&kamiori(&["diagrams", utf8(&kite()), "-o", &format!("{}/", dir.display()), "--size", "200"]));
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .expect("dir written")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(names, ["finished.png", "step-01.png", "step-02.png", "step-03.png", "step-04.png", "step-05.png"]);
+    let decoder =
+        png::Decoder::new(std::io::BufReader::new(std::fs::File::open(dir.join("step-01.png")).expect("png")));
+    let info = decoder.read_info().expect("decodes");
+    assert_eq!((info.info().width, info.info().height), (200, 200));
+}
+
+#[test]
+fn diagrams_and_animate_refuse_bad_input_with_exit_2() {
+    let garbage = write("garbage-d.json", "{ nope");
+    let out = kamiori(&["diagrams", utf8(&garbage), "-o", utf8(&scratch("g.pdf"))]);
+    assert_bad_input(&out, &garbage, "not JSON");
+    let empty = write("empty.json", r#"{ "format": "kamiori-script", "version": 1, "steps": [] }"#);
+    let out = kamiori(&["diagrams", utf8(&empty), "-o", utf8(&scratch("e.pdf"))]);
+    assert_bad_input(&out, &empty, "records no steps");
+    let bad_ext = scratch("d.docx");
+    assert_bad_input(&kamiori(&["diagrams", utf8(&kite()), "-o", utf8(&bad_ext)]), &bad_ext, ".pdf or .svg");
+    let out = kamiori(&["animate", utf8(&garbage), "-o", utf8(&scratch("g.gif"))]);
+    assert_bad_input(&out, &garbage, "not JSON");
+    let out = kamiori(&["animate", utf8(&empty), "-o", utf8(&scratch("e.gif"))]);
+    assert_bad_input(&out, &empty, "records no steps");
+    let mp4 = scratch("a.mp4");
+    assert_bad_input(&kamiori(&["animate", utf8(&kite()), "-o", utf8(&mp4)]), &mp4, ".gif or .apng");
+    let out = kamiori(&["animate", utf8(&kite()), "-o", utf8(&scratch("f.gif")), "--fps", "0"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(!scratch("f.gif").exists() && !scratch("f.gif.part").exists());
+}
+
+/// The frames of a GIF: (width, height) and each frame's RGBA pixels.
+fn gif_frames(path: &Path) -> (u16, u16, Vec<Vec<u8>>) {
+    let mut options = gif::DecodeOptions::new();
+    options.set_color_output(gif::ColorOutput::RGBA);
+    let mut decoder = options.read_info(std::fs::File::open(path).expect("gif written")).expect("gif header");
+    let (w, h) = (decoder.width(), decoder.height());
+    let mut frames = Vec::new();
+    while let Some(frame) = decoder.read_next_frame().expect("gif frame") {
+        frames.push(frame.buffer.to_vec());
+    }
+    (w, h, frames)
+}
+
+fn png_rgba(path: &Path) -> Vec<u8> {
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).expect("png")));
+    let mut reader = decoder.read_info().expect("png header");
+    let mut buf = vec![0; reader.output_buffer_size().expect("size")];
+    let info = reader.next_frame(&mut buf).expect("frame");
+    buf.truncate(info.buffer_size());
+    buf
+}
+
+fn mean_difference(a: &[u8], b: &[u8]) -> f64 {
+    assert_eq!(a.len(), b.len());
+    a.iter().zip(b).map(|(x, y)| f64::from(x.abs_diff(*y))).sum::<f64>() / a.len() as f64
+}
+
+#[test]
+fn animate_writes_a_gif_and_an_apng_with_a_frame_per_moment_ending_as_render_does() {
+    // 5 steps of 3 frames each, and the flat sheet first.
+    let gif_path = scratch("kite.gif");
+    let args = ["--size", "96x80", "--fps", "6", "--step-seconds", "0.5", "--view", "top"];
+    assert_ok(&kamiori(&[&["animate", utf8(&kite()), "-o", utf8(&gif_path)][..], &args].concat()));
+    let (w, h, frames) = gif_frames(&gif_path);
+    assert_eq!((w, h, frames.len()), (96, 80, 16));
+    assert!(!scratch("kite.gif.part").exists());
+
+    let apng = scratch("kite.apng");
+    assert_ok(&kamiori(&[&["animate", utf8(&kite()), "-o", utf8(&apng)][..], &args].concat()));
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&apng).expect("apng")));
+    let mut reader = decoder.read_info().expect("apng header");
+    let control = reader.info().animation_control().expect("animated");
+    assert_eq!(control.num_frames, 16);
+    let mut buf = vec![0; reader.output_buffer_size().expect("size")];
+    let mut last = Vec::new();
+    let mut first = Vec::new();
+    for k in 0..16 {
+        let info = reader.next_frame(&mut buf).expect("apng frame");
+        if k == 0 {
+            first = buf[..info.buffer_size()].to_vec();
+        }
+        last = buf[..info.buffer_size()].to_vec();
+    }
+
+    // The last frame is `kamiori render` of the finished model; the first, of the flat sheet.
+    let rendered = scratch("kite-final.png");
+    assert_ok(&kamiori(&["render", utf8(&kite()), "-o", utf8(&rendered), "--size", "96x80", "--view", "top"]));
+    let final_png = png_rgba(&rendered);
+    assert_eq!(last, final_png, "the APNG ends on the render of the last step");
+    assert!(mean_difference(frames.last().expect("frames"), &final_png) < 3.0, "the GIF too, to its palette");
+    let flat = write(
+        "kite-paper.json",
+        r##"{ "format": "kamiori-script", "version": 1,
+              "paper": { "shape": "square", "size": 1.0, "front": "#1f6fb2", "back": "#f4f1ea" }, "steps": [] }"##,
+    );
+    let flat_png = scratch("kite-flat.png");
+    assert_ok(&kamiori(&["render", utf8(&flat), "-o", utf8(&flat_png), "--size", "96x80", "--view", "top"]));
+    assert_eq!(first, png_rgba(&flat_png), "the APNG starts on the flat sheet");
+    assert!(mean_difference(&frames[0], &png_rgba(&flat_png)) < 3.0);
 }

@@ -1,0 +1,269 @@
+//! `kamiori animate`: the folding as a GIF or an APNG, each frame drawn by the 3D renderer (wgpu offscreen) with
+//! the camera of `kamiori render` (framed to the unfolded sheet), the moments from [`crate::animation`].
+//!
+//! The file is written beside the output as `OUT.part` and renamed at the end; Ctrl-C stops between frames and
+//! removes it. A progress bar shows on stderr when it is a terminal.
+
+use std::collections::HashMap;
+use std::fs::File;
+use std::io::BufWriter;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Instant;
+
+use kamiori_core::Model;
+use kamiori_render::gpu::{Camera, Offscreen, Overlays, RenderError, RgbaImage, Scene};
+
+use crate::animation::{Animator, frame_times};
+use crate::cli::{AnimateArgs, Failure, load_document};
+use crate::cmd_render::{line_scale, parse_size};
+
+/// The last frame stays this long (GIF centiseconds), so a looping animation shows the finished model.
+const FINAL_HOLD_CS: u16 = 200;
+const MAX_FPS: u32 = 100;
+const MAX_STEP_SECONDS: f64 = 60.0;
+/// GIF's NeuQuant: 1 learns from every pixel of the sample frames (best), 30 from one in 30 (fastest).
+const GIF_SAMPLE_FACTOR: i32 = 10;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Format {
+    Gif,
+    Apng,
+}
+
+/// What `run` measured, printed with `KAMIORI_TIMINGS=1`.
+#[derive(Debug, Default)]
+struct Timings {
+    models_s: f64,
+    render_s: f64,
+    encode_s: f64,
+}
+
+pub fn run(args: &AnimateArgs) -> Result<(), Failure> {
+    let format = output_format(&args.output)?;
+    let size = parse_size(&args.size).ok_or_else(|| {
+        Failure::BadInput(format!("--size `{}` is not WIDTHxHEIGHT in pixels (e.g. 600x600)", args.size))
+    })?;
+    if format == Format::Gif && size.iter().any(|&s| s > u32::from(u16::MAX)) {
+        return Err(Failure::BadInput(format!("--size {}: a GIF is at most 65535 pixels a side", args.size)));
+    }
+    if args.fps == 0 || args.fps > MAX_FPS {
+        return Err(Failure::BadInput(format!("--fps {}: give 1 to {MAX_FPS} frames a second", args.fps)));
+    }
+    if !(args.step_seconds.is_finite() && args.step_seconds > 0.0 && args.step_seconds <= MAX_STEP_SECONDS) {
+        return Err(Failure::BadInput(format!(
+            "--step-seconds {}: give a time above 0 and up to {MAX_STEP_SECONDS}",
+            args.step_seconds
+        )));
+    }
+    let doc = load_document(&args.input)?;
+    if doc.steps().is_empty() {
+        return Err(Failure::BadInput(format!(
+            "{}: it records no steps, so there is nothing to animate",
+            args.input.display()
+        )));
+    }
+    let mut animator = Animator::new(&doc).map_err(|e| Failure::Internal(format!("{}: {e}", args.input.display())))?;
+    let start = animator.model_at(0, 0.0).map_err(Failure::Internal)?;
+    let first = Scene::from_model(&start, doc.paper(), doc.thickness());
+    let camera = Camera::named(&args.view, first.sheet_min, first.sheet_max).ok_or_else(|| {
+        Failure::BadInput(format!("--view `{}` is not one of {}", args.view, Camera::VIEW_NAMES.join(", ")))
+    })?;
+    let per_step = ((f64::from(args.fps) * args.step_seconds).round() as usize).max(1);
+    let times = frame_times(doc.steps().len(), per_step);
+
+    let mut offscreen = Offscreen::new().map_err(|e| Failure::Internal(e.to_string()))?;
+    offscreen.renderer_mut().pixels_per_point = line_scale(size);
+    let mut draw = |model: &Model| -> Result<RgbaImage, Failure> {
+        let scene = Scene::from_model(model, doc.paper(), doc.thickness());
+        offscreen.render(&scene, &Overlays::default(), &camera, size).map_err(|e| match e {
+            RenderError::BadSize { .. } => Failure::BadInput(format!("--size {}: {e}", args.size)),
+            other => Failure::Internal(other.to_string()),
+        })
+    };
+
+    let cancelled = Arc::new(AtomicBool::new(false));
+    let flag = cancelled.clone();
+    // Only one handler per process: a second animation in one process keeps the first handler (same flag role).
+    let _ = ctrlc::set_handler(move || flag.store(true, Ordering::SeqCst));
+
+    let part = part_path(&args.output);
+    let file =
+        File::create(&part).map_err(|e| Failure::BadInput(format!("{}: cannot write: {e}", args.output.display())))?;
+    let result = (|| {
+        let mut timings = Timings::default();
+        let started = Instant::now();
+        let mut encoder = match format {
+            Format::Gif => {
+                // One palette for every frame, learnt from the flat sheet, the first step and the finished model.
+                let sample = [draw(&start)?, draw(doc.model_after_step(0))?, draw(doc.model())?];
+                Encoder::gif(BufWriter::new(file), size, &sample)?
+            }
+            Format::Apng => Encoder::apng(BufWriter::new(file), size, times.len(), args.fps)?,
+        };
+        let bar = progress_bar(times.len() as u64);
+        let delay_cs = (100.0 / f64::from(args.fps)).round().max(1.0) as u16;
+        for (k, &(step, t)) in times.iter().enumerate() {
+            if cancelled.load(Ordering::SeqCst) {
+                bar.abandon();
+                return Err(Failure::Cancelled(format!("{}: cancelled; nothing written", args.output.display())));
+            }
+            let clock = Instant::now();
+            let model = animator.model_at(step, t).map_err(Failure::Internal)?;
+            timings.models_s += clock.elapsed().as_secs_f64();
+            let clock = Instant::now();
+            let image = draw(&model)?;
+            timings.render_s += clock.elapsed().as_secs_f64();
+            let clock = Instant::now();
+            let last = k + 1 == times.len();
+            encoder.frame(&image, if last { FINAL_HOLD_CS } else { delay_cs }, last)?;
+            timings.encode_s += clock.elapsed().as_secs_f64();
+            bar.inc(1);
+        }
+        encoder.finish()?;
+        bar.finish_and_clear();
+        if std::env::var("KAMIORI_TIMINGS").is_ok_and(|v| v == "1") {
+            eprintln!(
+                "timings: {} frames in {:.2} s (models {:.2} s, rendering {:.2} s, encoding {:.2} s)",
+                times.len(),
+                started.elapsed().as_secs_f64(),
+                timings.models_s,
+                timings.render_s,
+                timings.encode_s
+            );
+        }
+        Ok(())
+    })();
+    match result {
+        Ok(()) => std::fs::rename(&part, &args.output)
+            .map_err(|e| Failure::BadInput(format!("{}: cannot write: {e}", args.output.display()))),
+        Err(e) => {
+            let _ = std::fs::remove_file(&part);
+            Err(e)
+        }
+    }
+}
+
+fn progress_bar(len: u64) -> indicatif::ProgressBar {
+    let bar = indicatif::ProgressBar::with_draw_target(Some(len), indicatif::ProgressDrawTarget::stderr());
+    if let Ok(style) = indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} frames, {eta} left") {
+        bar.set_style(style);
+    }
+    bar
+}
+
+fn output_format(output: &Path) -> Result<Format, Failure> {
+    let ext = output.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+    match ext.as_deref() {
+        Some("gif") => Ok(Format::Gif),
+        Some("apng" | "png") => Ok(Format::Apng),
+        _ => Err(Failure::BadInput(format!("{}: the output must end in .gif or .apng", output.display()))),
+    }
+}
+
+/// `OUT.gif` -> `OUT.gif.part`, in the same directory (so the rename at the end stays on one file system).
+fn part_path(output: &Path) -> PathBuf {
+    let mut name = output.file_name().map(|n| n.to_os_string()).unwrap_or_default();
+    name.push(".part");
+    output.with_file_name(name)
+}
+
+/// The encoder of one animation.
+enum Encoder {
+    Gif { encoder: gif::Encoder<BufWriter<File>>, palette: Palette, size: [u32; 2] },
+    Apng { writer: png::Writer<BufWriter<File>> },
+}
+
+fn encode_failure(e: impl std::fmt::Display) -> Failure {
+    Failure::Internal(format!("encoding the animation failed: {e}"))
+}
+
+impl Encoder {
+    fn gif(file: BufWriter<File>, size: [u32; 2], sample: &[RgbaImage]) -> Result<Self, Failure> {
+        let palette = Palette::learn(sample);
+        let mut encoder =
+            gif::Encoder::new(file, size[0] as u16, size[1] as u16, &palette.rgb).map_err(encode_failure)?;
+        encoder.set_repeat(gif::Repeat::Infinite).map_err(encode_failure)?;
+        Ok(Self::Gif { encoder, palette, size })
+    }
+
+    fn apng(file: BufWriter<File>, size: [u32; 2], frames: usize, fps: u32) -> Result<Self, Failure> {
+        let mut encoder = png::Encoder::new(file, size[0], size[1]);
+        encoder.set_color(png::ColorType::Rgba);
+        encoder.set_depth(png::BitDepth::Eight);
+        encoder.set_compression(png::Compression::Fast);
+        encoder.set_animated(frames as u32, 0).map_err(encode_failure)?;
+        encoder.set_frame_delay(1, fps as u16).map_err(encode_failure)?;
+        let writer = encoder.write_header().map_err(encode_failure)?;
+        Ok(Self::Apng { writer })
+    }
+
+    fn frame(&mut self, image: &RgbaImage, delay_cs: u16, last: bool) -> Result<(), Failure> {
+        match self {
+            Self::Gif { encoder, palette, size } => {
+                let indices = palette.indices(&image.pixels);
+                let frame = gif::Frame {
+                    width: size[0] as u16,
+                    height: size[1] as u16,
+                    delay: delay_cs,
+                    buffer: std::borrow::Cow::Owned(indices),
+                    ..gif::Frame::default()
+                };
+                encoder.write_frame(&frame).map_err(encode_failure)
+            }
+            Self::Apng { writer } => {
+                if last {
+                    writer.set_frame_delay(delay_cs, 100).map_err(encode_failure)?;
+                }
+                writer.write_image_data(&image.pixels).map_err(encode_failure)
+            }
+        }
+    }
+
+    fn finish(self) -> Result<(), Failure> {
+        match self {
+            Self::Gif { encoder, .. } => {
+                let mut file = encoder.into_inner().map_err(encode_failure)?;
+                std::io::Write::flush(&mut file).map_err(encode_failure)
+            }
+            Self::Apng { writer } => writer.finish().map_err(encode_failure),
+        }
+    }
+}
+
+/// A 256-colour palette learnt once (NeuQuant), and a cache of the colours already looked up.
+struct Palette {
+    quant: color_quant::NeuQuant,
+    rgb: Vec<u8>,
+    cache: HashMap<[u8; 3], u8>,
+}
+
+impl Palette {
+    fn learn(sample: &[RgbaImage]) -> Self {
+        let pixels: Vec<u8> = sample.iter().flat_map(|i| i.pixels.iter().copied()).collect();
+        let quant = color_quant::NeuQuant::new(GIF_SAMPLE_FACTOR, 256, &pixels);
+        let rgb = quant.color_map_rgb();
+        Self { quant, rgb, cache: HashMap::new() }
+    }
+
+    fn indices(&mut self, rgba: &[u8]) -> Vec<u8> {
+        let (quant, cache) = (&self.quant, &mut self.cache);
+        rgba.chunks_exact(4)
+            .map(|p| *cache.entry([p[0], p[1], p[2]]).or_insert_with(|| quant.index_of(&[p[0], p[1], p[2], 255]) as u8))
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn outputs_are_gif_or_apng_written_beside_as_part() {
+        assert_eq!(output_format(Path::new("a.GIF")).ok(), Some(Format::Gif));
+        assert_eq!(output_format(Path::new("a.apng")).ok(), Some(Format::Apng));
+        assert!(output_format(Path::new("a.mp4")).is_err());
+        assert_eq!(part_path(Path::new("/tmp/x/a.gif")), Path::new("/tmp/x/a.gif.part"));
+    }
+}
