@@ -96,6 +96,8 @@ pub struct AppState {
     pub message: Option<Message>,
     /// Showing the model as it was after this step (from 0) instead of now; the tools rest meanwhile.
     pub viewing_step: Option<usize>,
+    /// The timeline's model (a moment of `viewing_step`), drawn instead of the step's end while it plays.
+    pub playback: Option<std::sync::Arc<Model>>,
     /// Bumped whenever what is drawn may have changed (the frame rebuilds its scene when it differs).
     pub revision: u64,
     last_time_s: f64,
@@ -120,6 +122,7 @@ impl AppState {
             camera_before_nudge: None,
             message: None,
             viewing_step: None,
+            playback: None,
             revision: 0,
             last_time_s: 0.0,
         }
@@ -140,6 +143,7 @@ impl AppState {
         self.recognizer = GestureRecognizer::default();
         self.gesture_tool = None;
         self.viewing_step = None;
+        self.playback = None;
         self.frame(NamedView::Top);
         self.touch();
     }
@@ -433,7 +437,7 @@ impl AppState {
     /// The model to draw: a past step's, the live preview's, or the document's.
     pub fn display_model(&self) -> &Model {
         if let Some(step) = self.viewing_step {
-            return self.doc.model_after_step(step);
+            return self.playback.as_deref().unwrap_or(self.doc.model_after_step(step));
         }
         self.preview.model.as_ref().unwrap_or(self.doc.model())
     }

@@ -4,7 +4,6 @@
 //! The file is written beside the output as `OUT.part` and renamed at the end; Ctrl-C stops between frames and
 //! removes it. A progress bar shows on stderr when it is a terminal.
 
-use std::collections::HashMap;
 use std::fs::File;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
@@ -232,26 +231,36 @@ impl Encoder {
     }
 }
 
-/// A 256-colour palette learnt once (NeuQuant), and a cache of the colours already looked up.
+/// A 256-colour palette learnt once (NeuQuant), and a table of the colours already looked up (indexed by the
+/// 24-bit colour; `UNKNOWN` until first seen): 32 MiB, one index per pixel however many frames.
 struct Palette {
     quant: color_quant::NeuQuant,
     rgb: Vec<u8>,
-    cache: HashMap<[u8; 3], u8>,
+    table: Vec<u16>,
 }
+
+const UNKNOWN: u16 = u16::MAX;
 
 impl Palette {
     fn learn(sample: &[RgbaImage]) -> Self {
         let pixels: Vec<u8> = sample.iter().flat_map(|i| i.pixels.iter().copied()).collect();
         let quant = color_quant::NeuQuant::new(GIF_SAMPLE_FACTOR, 256, &pixels);
         let rgb = quant.color_map_rgb();
-        Self { quant, rgb, cache: HashMap::new() }
+        Self { quant, rgb, table: vec![UNKNOWN; 1 << 24] }
     }
 
     fn indices(&mut self, rgba: &[u8]) -> Vec<u8> {
-        let (quant, cache) = (&self.quant, &mut self.cache);
-        rgba.chunks_exact(4)
-            .map(|p| *cache.entry([p[0], p[1], p[2]]).or_insert_with(|| quant.index_of(&[p[0], p[1], p[2], 255]) as u8))
-            .collect()
+        let mut out = Vec::with_capacity(rgba.len() / 4);
+        for p in rgba.chunks_exact(4) {
+            let key = (usize::from(p[0]) << 16) | (usize::from(p[1]) << 8) | usize::from(p[2]);
+            let mut index = self.table[key];
+            if index == UNKNOWN {
+                index = self.quant.index_of(&[p[0], p[1], p[2], 255]) as u16;
+                self.table[key] = index;
+            }
+            out.push(index as u8);
+        }
+        out
     }
 }
 

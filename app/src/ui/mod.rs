@@ -2,6 +2,7 @@
 //! applied to the app state once per frame ([`apply`]). Files are named in a path field (no file dialog crate;
 //! it works the same everywhere).
 
+pub mod instructions;
 pub mod panels;
 
 use std::path::{Path, PathBuf};
@@ -37,6 +38,10 @@ pub enum UiCommand {
     NewSheet(PaperSpec),
     File(FileAction, PathBuf),
     DismissMessage,
+    /// Show the timeline's model at this step (None: back to the document).
+    Playback(Option<(usize, instructions::Shown)>),
+    /// A line for the message bar.
+    Say(String),
 }
 
 /// The file windows.
@@ -47,6 +52,7 @@ pub enum FileAction {
     SaveFold,
     ExportCp,
     ExportPicture,
+    ExportDiagrams,
 }
 
 impl FileAction {
@@ -57,6 +63,7 @@ impl FileAction {
             FileAction::SaveFold => "Save as FOLD (.fold)",
             FileAction::ExportCp => "Export the crease pattern (.png or .svg)",
             FileAction::ExportPicture => "Export a picture of the model (.png)",
+            FileAction::ExportDiagrams => "Export the instruction diagrams (.pdf or .svg)",
         }
     }
     fn default_name(self) -> &'static str {
@@ -65,6 +72,7 @@ impl FileAction {
             FileAction::SaveFold => "kamiori.fold",
             FileAction::ExportCp => "kamiori-cp.svg",
             FileAction::ExportPicture => "kamiori.png",
+            FileAction::ExportDiagrams => "kamiori-diagrams.pdf",
         }
     }
 }
@@ -82,6 +90,8 @@ pub struct UiState {
     pub new_back: [u8; 3],
     pub editing: Option<usize>,
     pub edit_text: String,
+    pub timeline: instructions::Timeline,
+    pub preview: instructions::Preview,
 }
 
 impl Default for UiState {
@@ -98,6 +108,8 @@ impl Default for UiState {
             new_back: paper.back.0,
             editing: None,
             edit_text: String::new(),
+            timeline: instructions::Timeline::default(),
+            preview: instructions::Preview::default(),
         }
     }
 }
@@ -115,6 +127,9 @@ pub fn build(
     });
     egui::Panel::right("steps").resizable(false).exact_size(panels::PANEL_WIDTH_PT).show(ui, |ui| {
         panels::steps_panel(ui, app, st, &mut out);
+    });
+    egui::Panel::bottom("timeline").resizable(false).show(ui, |ui| {
+        instructions::timeline_bar(ui, app, st, &mut out);
     });
     let free = ui.available_rect_before_wrap();
     let ctx = ui.ctx().clone();
@@ -136,6 +151,7 @@ pub fn build(
         );
     }
     file_window(&ctx, st, &mut out);
+    instructions::preview_window(&ctx, app, st, &mut out);
     new_sheet_window(&ctx, st, &mut out);
     if let Some(m) = &app.message {
         panels::message_bar(&ctx, &m.text, &mut out);
@@ -157,7 +173,10 @@ fn file_window(ctx: &egui::Context, st: &mut UiState, out: &mut Vec<UiCommand>) 
         );
         let enter = edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
         if action == FileAction::ExportCp {
-            cp_format_buttons(ui, &mut st.path_text);
+            format_buttons(ui, &mut st.path_text, &["svg", "png"]);
+        }
+        if action == FileAction::ExportDiagrams {
+            format_buttons(ui, &mut st.path_text, &["pdf", "svg"]);
         }
         ui.horizontal(|ui| {
             if ui.add(Button::new(RichText::new("OK").size(16.0)).min_size(Vec2::new(100.0, TARGET_PT))).clicked()
@@ -177,10 +196,10 @@ fn file_window(ctx: &egui::Context, st: &mut UiState, out: &mut Vec<UiCommand>) 
     }
 }
 
-/// SVG or PNG by a tap (a tablet in the browser has no keyboard to type the extension with).
-fn cp_format_buttons(ui: &mut egui::Ui, path_text: &mut String) {
+/// The format by a tap (a tablet in the browser has no keyboard to type the extension with).
+fn format_buttons(ui: &mut egui::Ui, path_text: &mut String, extensions: &[&str]) {
     ui.horizontal(|ui| {
-        for ext in ["svg", "png"] {
+        for &ext in extensions {
             let path = Path::new(path_text.trim());
             let chosen = path.extension().is_some_and(|e| e.eq_ignore_ascii_case(ext));
             let button = Button::selectable(chosen, RichText::new(ext.to_uppercase()).size(16.0));
@@ -258,6 +277,7 @@ pub fn apply(app: &mut AppState, command: UiCommand) -> Option<PathBuf> {
         UiCommand::Rotate(degrees) => app.button_op(Op::RotateModel { degrees }, "Rotate"),
         UiCommand::Solver(mode) => app.set_solver(mode),
         UiCommand::ShowStep(step) => {
+            app.playback = None;
             app.viewing_step = step;
             app.revision += 1;
         }
@@ -275,6 +295,12 @@ pub fn apply(app: &mut AppState, command: UiCommand) -> Option<PathBuf> {
             }
         }
         UiCommand::DismissMessage => app.message = None,
+        UiCommand::Playback(shown) => {
+            app.viewing_step = shown.as_ref().map(|s| s.0);
+            app.playback = shown.map(|s| s.1.0);
+            app.revision += 1;
+        }
+        UiCommand::Say(text) => app.say(text),
     }
     None
 }
@@ -312,5 +338,10 @@ fn file_action(app: &mut AppState, action: FileAction, path: &Path) -> Result<St
             Ok(format!("Exported the crease pattern to {}.", path.display()))
         }
         FileAction::ExportPicture => Err("pictures are drawn by the window".into()),
+        FileAction::ExportDiagrams => {
+            let bytes = instructions::export_diagrams(app, path)?;
+            platform::write_bytes(path, &bytes)?;
+            Ok(format!("Exported the diagrams to {}.", path.display()))
+        }
     }
 }

@@ -144,6 +144,13 @@ pub fn steps_panel(ui: &mut Ui, app: &AppState, st: &mut UiState, out: &mut Vec<
     if pic {
         st.file = Some(FileAction::ExportPicture);
     }
+    let (diagram, diagrams) = pair(ui, ("Diagram", st.preview.open), ("Diagrams", false));
+    if diagram {
+        st.preview.open = !st.preview.open;
+    }
+    if diagrams {
+        st.file = Some(FileAction::ExportDiagrams);
+    }
     ui.separator();
     ui.heading("Steps");
     if big(ui, "Now", app.viewing_step.is_none()) {
