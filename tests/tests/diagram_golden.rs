@@ -141,3 +141,33 @@ fn sheets_hold_every_step_with_its_number_and_title() {
     assert!(bytes.starts_with(b"%PDF-"));
     assert!(bytes.windows(5).any(|w| w == b"/Page"), "has pages");
 }
+
+/// A one-step script's diagram SVG.
+fn one_step_svg(ops: &str) -> String {
+    let text = format!(
+        r#"{{ "format": "kamiori-script", "version": 1, "paper": {{ "shape": "square" }},
+             "steps": [ {{ "title": "the step", "ops": [ {ops} ] }} ] }}"#
+    );
+    let doc = fold_file::read_document(&text).expect("replays");
+    drawing_svg(&diagram_steps(&doc).expect("diagrams").steps[0].drawing)
+}
+
+#[test]
+fn each_kind_of_step_holds_its_symbol_in_the_svg() {
+    let half = r#"{ "op": "crease", "from": [0, 0.5], "to": [1, 0.5] }"#;
+    let cases = [
+        (format!(r#"{half}, {{ "op": "fold", "at": [0.5, 0.9], "angle": 180 }}"#), "valley-fold"),
+        (format!(r#"{half}, {{ "op": "fold", "at": [0.5, 0.9], "angle": -180 }}"#), "mountain-fold"),
+        (format!(r#"{half}, {{ "op": "fold", "at": [0.5, 0.9], "angle": 180, "unfold": true }}"#), "fold-unfold"),
+        (half.to_string(), "crease"),
+        (r#"{ "op": "turn_over" }"#.to_string(), "turn-over"),
+        (r#"{ "op": "rotate_model", "degrees": 90 }"#.to_string(), "rotate"),
+        (r#"{ "op": "pin", "at": [0.5, 0.5] }"#.to_string(), "pin"),
+        (r#"{ "op": "drag", "at": [0.5, 0.5], "to": [0.6, 0.5, 0] }"#.to_string(), "pull"),
+    ];
+    for (ops, class) in cases {
+        let svg = one_step_svg(&ops);
+        let groups: Vec<&str> = svg.lines().filter(|l| l.starts_with(r#"<g class="symbol"#)).collect();
+        assert_eq!(groups, vec![format!(r#"<g class="symbol {class}">"#)], "{ops}");
+    }
+}

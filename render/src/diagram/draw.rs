@@ -26,7 +26,7 @@ const LINE_OVERHANG: f64 = 7.0;
 /// Arrows.
 const ARROW_WIDTH: f64 = 1.5;
 /// The white edge round arrows, so they read over any paper.
-const HALO_WIDTH: f64 = 2.2;
+const HALO_WIDTH: f64 = 1.5;
 const HEAD_LENGTH: f64 = 11.0;
 const HEAD_HALF_WIDTH: f64 = 4.8;
 /// An arrow's curve leaves its chord by this fraction of the chord's length (at the control points).
@@ -34,7 +34,7 @@ const ARC_BULGE: f64 = 0.3;
 /// Chords shorter than this (drawing units) get no arrow.
 const MIN_ARROW: f64 = 4.0;
 /// Turn-over and rotate symbols sit in the drawing's top right corner, this big.
-const CORNER_SYMBOL_RADIUS: f64 = 11.0;
+const CORNER_SYMBOL_RADIUS: f64 = 13.0;
 const PIN_RADIUS: f64 = 6.0;
 const PIN_DOT: f64 = 2.0;
 
@@ -316,7 +316,7 @@ fn push_arrow(tip: DVec2, filled: bool, out: &mut Out) {
 /// The looping arrow of a turn-over (a prolate cycloid: in from the lower left, a loop, out to the lower right),
 /// in the drawing's top right corner; turned a quarter for a horizontal axis.
 fn turn_over(axis: TurnAxis, out: &mut Out) {
-    let c = DVec2::new(super::DRAWING_SIDE - 34.0, 30.0);
+    let c = DVec2::new(super::DRAWING_SIDE - 36.0, 32.0);
     let r = CORNER_SYMBOL_RADIUS;
     let quarter = axis == TurnAxis::Horizontal;
     let at = |u: f64| {

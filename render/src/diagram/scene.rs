@@ -17,6 +17,8 @@ const CREASE_COLOR: Color = Color([0x2a, 0x26, 0x24]);
 const FOLDED_EDGE_DEG: f64 = 1.0;
 /// The margin round the framed content, as a fraction of the drawing's side.
 const MARGIN_FRACTION: f64 = 0.1;
+/// The margin when a corner symbol (turn over, rotate) is drawn.
+const CORNER_MARGIN_FRACTION: f64 = 0.16;
 
 /// Which side the step is seen from.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -39,13 +41,18 @@ pub struct ViewFrame {
 impl ViewFrame {
     /// The frame that holds the world points `points` (world (x, y)), centred, with a margin.
     pub fn fit(points: impl IntoIterator<Item = DVec2>, view: View) -> Self {
+        Self::fit_with_margin(points, view, MARGIN_FRACTION)
+    }
+
+    /// [`ViewFrame::fit`] with a margin of `margin` times the drawing's side on each side.
+    pub fn fit_with_margin(points: impl IntoIterator<Item = DVec2>, view: View, margin: f64) -> Self {
         let (lo, hi) = points
             .into_iter()
             .filter(|p| p.is_finite())
             .fold((DVec2::MAX, DVec2::MIN), |(lo, hi), p| (lo.min(p), hi.max(p)));
         let (lo, hi) = if lo.cmple(hi).all() { (lo, hi) } else { (DVec2::ZERO, DVec2::ONE) };
         let extent = (hi - lo).max_element().max(1e-9);
-        let scale = DRAWING_SIDE * (1.0 - 2.0 * MARGIN_FRACTION) / extent;
+        let scale = DRAWING_SIDE * (1.0 - 2.0 * margin.clamp(0.0, 0.45)) / extent;
         Self { view, centre: (lo + hi) / 2.0, scale }
     }
 
@@ -146,7 +153,9 @@ pub fn model_drawing(model: &Model, paper: &PaperSpec, thickness: f64, symbols: 
     for s in symbols {
         points.extend(super::draw::bulge_points(s, centre));
     }
-    let frame = ViewFrame::fit(points, view);
+    // The turn-over and rotate symbols sit in the top right corner: leave them room.
+    let corner = symbols.iter().any(|s| matches!(s, Symbol::TurnOver { .. } | Symbol::Rotate { .. }));
+    let frame = ViewFrame::fit_with_margin(points, view, if corner { CORNER_MARGIN_FRACTION } else { MARGIN_FRACTION });
     let mut shapes = paper_shapes(model, paper, thickness, &frame);
     let (symbol_shapes, texts) = symbol_shapes(symbols, &frame, centre);
     shapes.extend(symbol_shapes);
