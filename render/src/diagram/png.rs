@@ -30,7 +30,12 @@ pub fn render_png(drawing: &Drawing, size_px: u32) -> Result<Vec<u8>, DiagramErr
 
 /// An opaque picture as an RGB PNG (premultiplied is straight colour when every alpha is 255).
 pub(crate) fn encode_rgb(pixmap: &Pixmap) -> Result<Vec<u8>, ::png::EncodingError> {
-    let rgb: Vec<u8> = pixmap.data().chunks_exact(4).flat_map(|p| [p[0], p[1], p[2]]).collect();
+    // A plain loop: iterator adapters over every pixel cost most of the time in unoptimised builds.
+    let data = pixmap.data();
+    let mut rgb = Vec::with_capacity(data.len() / 4 * 3);
+    for p in data.chunks_exact(4) {
+        rgb.extend_from_slice(&p[..3]);
+    }
     let mut out = Vec::new();
     let mut encoder = ::png::Encoder::new(&mut out, pixmap.width(), pixmap.height());
     encoder.set_color(::png::ColorType::Rgb);
