@@ -300,3 +300,38 @@ fn animate_writes_a_gif_and_an_apng_with_a_frame_per_moment_ending_as_render_doe
     assert_eq!(first, png_rgba(&flat_png), "the APNG starts on the flat sheet");
     assert!(mean_difference(&frames[0], &png_rgba(&flat_png)) < 3.0);
 }
+
+#[cfg(unix)]
+#[test]
+fn ctrl_c_stops_an_animation_and_removes_the_partial_file() {
+    let out_path = scratch("long.gif");
+    let part = scratch("long.gif.part");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_kamiori"))
+        .args([
+            "animate",
+            utf8(&kite()),
+            "-o",
+            utf8(&out_path),
+            "--size",
+            "64x64",
+            "--fps",
+            "50",
+            "--step-seconds",
+            "60",
+        ])
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("starts");
+    // Wait for the first frames to be written (the partial file appears once the renderer is up).
+    let start = std::time::Instant::now();
+    while !part.exists() && start.elapsed() < std::time::Duration::from_secs(120) {
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    assert!(part.exists(), "the animation started writing");
+    let killed = Command::new("kill").args(["-INT", &child.id().to_string()]).status().expect("kill runs");
+    assert!(killed.success());
+    let out = child.wait_with_output().expect("ends");
+    assert_eq!(out.status.code(), Some(130), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("cancelled"));
+    assert!(!part.exists() && !out_path.exists(), "nothing is left behind");
+}

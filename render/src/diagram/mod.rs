@@ -42,7 +42,7 @@ use thiserror::Error;
 pub use draw::{DRAWING_SIDE, symbol_shapes};
 pub use png::{render_pixmap, render_png};
 pub use scene::{View, ViewFrame, model_drawing, paper_shapes};
-pub use steps::{DiagramStep, Diagrams, diagram_steps, symbols_for_ops};
+pub use steps::{DiagramStep, Diagrams, diagram_steps, fold_motion, symbols_for_ops};
 pub use svg::{drawing_svg, sheet_svg};
 pub use symbol::{Motion, Segment, Symbol, SymbolKind};
 

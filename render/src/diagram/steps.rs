@@ -161,10 +161,15 @@ fn extent_along(pts: &[DVec2], origin: DVec2, dir: DVec2) -> Option<Segment> {
     (lo.distance(*hi) > 0.0).then(|| Segment::new(*lo, *hi))
 }
 
-/// A fold's line and arrow from the positions before and after it: the hinge is where the moved faces' vertices
-/// that stayed lie; the moving point is the far edge of the flap (the flap's vertices farthest from the hinge,
-/// averaged: a rigid turn keeps an average of points an average), from where it was to where it landed.
-fn fold_motion(model: &Model, before: &[DVec3], after: &[DVec3], size: f64) -> Option<(Segment, Motion)> {
+/// A fold's line and arrow from the positions before and after it (world, per vertex of `model`'s mesh, which is
+/// the mesh after the fold: vertices are only ever added, so ids agree): the hinge is where the moved faces'
+/// vertices that stayed lie; the moving point is the far edge of the flap (the flap's vertices farthest from the
+/// hinge, averaged: a rigid turn keeps an average of points an average), from where it was to where it landed.
+///
+/// Any op that turns a flap about a line gives its symbol this way: a named fold (`valley`, `mountain`, `reverse`,
+/// `squash`, `petal`, ...) is applied, then `fold_motion(work.model(), &before, &after, size)` gives the `line` and
+/// `motion` of its [`Symbol`] variant (`push` is its `at`).
+pub fn fold_motion(model: &Model, before: &[DVec3], after: &[DVec3], size: f64) -> Option<(Segment, Motion)> {
     let mesh = &model.mesh;
     let n = before.len().min(after.len());
     let moved: Vec<bool> = (0..n).map(|i| before[i].distance(after[i]) > STAYED * size).collect();
