@@ -306,7 +306,7 @@ fn animate_writes_a_gif_and_an_apng_with_a_frame_per_moment_ending_as_render_doe
 fn ctrl_c_stops_an_animation_and_removes_the_partial_file() {
     let out_path = scratch("long.gif");
     let part = scratch("long.gif.part");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_kamiori"))
+    let child = Command::new(env!("CARGO_BIN_EXE_kamiori"))
         .args([
             "animate",
             utf8(&kite()),
