@@ -335,3 +335,26 @@ fn ctrl_c_stops_an_animation_and_removes_the_partial_file() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("cancelled"));
     assert!(!part.exists() && !out_path.exists(), "nothing is left behind");
 }
+
+/// Where poppler is installed (`apt-get install poppler-utils`), the PDF opens in `pdftoppm`: one picture a page,
+/// each with ink on it.
+#[test]
+fn the_diagrams_pdf_opens_in_pdftoppm_page_by_page() {
+    let have = Command::new("sh").args(["-c", "command -v pdftoppm"]).output().is_ok_and(|o| o.status.success());
+    if !have {
+        eprintln!("skipped: no pdftoppm here");
+        return;
+    }
+    let pdf = scratch("kite-poppler.pdf");
+    assert_ok(&kamiori(&["diagrams", utf8(&kite()), "-o", utf8(&pdf)]));
+    let prefix = scratch("kite-page");
+    let out = Command::new("pdftoppm").args(["-r", "30", "-png", utf8(&pdf), utf8(&prefix)]).output().expect("runs");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    for page in 1..=2 {
+        let path = PathBuf::from(format!("{}-{page}.png", prefix.display()));
+        let rgba = png_rgba(&path);
+        let dark = rgba.chunks(3).filter(|p| p.iter().all(|&c| c < 100)).count();
+        assert!(dark > 50, "page {page} shows the model's lines ({dark} dark pixels)");
+    }
+    assert!(!PathBuf::from(format!("{}-3.png", prefix.display())).exists(), "two pages");
+}
