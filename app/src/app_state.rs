@@ -90,6 +90,8 @@ pub struct AppState {
     pub message: Option<Message>,
     /// Showing the model as it was after this step (from 0) instead of now; the tools rest meanwhile.
     pub viewing_step: Option<usize>,
+    /// The timeline's model (a moment of `viewing_step`), drawn instead of the step's end while it plays.
+    pub playback: Option<std::sync::Arc<Model>>,
     /// Bumped whenever what is drawn may have changed (the frame rebuilds its scene when it differs).
     pub revision: u64,
     /// Bumped whenever the document changes (a committed gesture, undo, redo, a title, the solver): the
@@ -123,6 +125,7 @@ impl AppState {
             camera_before_nudge: None,
             message: None,
             viewing_step: None,
+            playback: None,
             revision: 0,
             doc_revision: 0,
             file: None,
@@ -157,6 +160,7 @@ impl AppState {
         self.recognizer = GestureRecognizer::default();
         self.gesture_tool = None;
         self.viewing_step = None;
+        self.playback = None;
         self.frame(NamedView::Top);
         self.doc_changed();
     }
@@ -443,7 +447,10 @@ impl AppState {
     /// the document's.
     pub fn display_model(&self) -> Cow<'_, Model> {
         if let Some(step) = self.viewing_step {
-            return self.doc.model_after_step(step);
+            return match self.playback.as_deref() {
+                Some(model) => Cow::Borrowed(model),
+                None => self.doc.model_after_step(step),
+            };
         }
         Cow::Borrowed(self.preview.model.as_ref().unwrap_or(self.doc.model()))
     }

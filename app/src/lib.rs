@@ -8,11 +8,15 @@
 //! `platform`, which imports from no other module (its browser half is `platform::browser`); the browser's app
 //! side is `web` (wasm32 only). `autosave` writes the history after each committed change and offers it back.
 
+pub mod animation;
 mod app_state;
 pub mod autosave;
 mod camera_control;
 pub mod cli;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod cmd_animate;
 pub mod cmd_cp;
+pub mod cmd_diagrams;
 pub mod cmd_render;
 pub mod demo;
 mod input;

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use clap::Parser;
 use kamiori_app::cli::{self, Cli, Command, Failure};
 use kamiori_app::input_script::InputScript;
-use kamiori_app::{cmd_cp, cmd_render, demo, platform, window};
+use kamiori_app::{cmd_cp, cmd_diagrams, cmd_render, demo, platform, window};
 use kamiori_core::{Document, PaperSpec, Script};
 
 fn main() {
@@ -16,6 +16,8 @@ fn main() {
         Some(Command::Fold { script, output }) => cli::run_fold(script, output),
         Some(Command::Cp(a)) => cmd_cp::run(a),
         Some(Command::Render(a)) => cmd_render::run(a),
+        Some(Command::Diagrams(a)) => cmd_diagrams::run(a),
+        Some(Command::Animate(a)) => animate(a),
         Some(Command::Open { file }) => input_script(args.input_script.as_deref()).and_then(|input| {
             let doc = cli::load_document(file)?;
             // The autosave goes beside the file: name it as it is wherever the app's folder goes.
@@ -60,6 +62,16 @@ fn make_private(dir: &Path) -> bool {
 #[cfg(not(unix))]
 fn make_private(_dir: &Path) -> bool {
     false
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn animate(args: &cli::AnimateArgs) -> Result<(), Failure> {
+    kamiori_app::cmd_animate::run(args)
+}
+
+#[cfg(target_arch = "wasm32")]
+fn animate(_args: &cli::AnimateArgs) -> Result<(), Failure> {
+    Err(Failure::Internal("animations are exported by the desktop binary".into()))
 }
 
 #[cfg(not(target_arch = "wasm32"))]
