@@ -50,7 +50,8 @@ pub fn fold_named(mesh: &mut Mesh, pins: &[DVec2], fold: &NamedFold, step: usize
         NamedFold::Pleat { line, at, width } => pleat(mesh, pins, line, at, width, step),
         NamedFold::Crimp { line, at, width, kind } => crimp(mesh, pins, line, at, width, kind, step),
         NamedFold::Squash { at, from, to } => crate::named::squash::squash(mesh, pins, at, from, to, step),
-        NamedFold::Petal { .. } | NamedFold::Sink { .. } | NamedFold::RabbitEar { .. } => {
+        NamedFold::Petal { at, from, to } => crate::named::petal::petal(mesh, pins, at, from, to, step),
+        NamedFold::Sink { .. } | NamedFold::RabbitEar { .. } => {
             Err(NamedFoldError::NotThisFold("this named fold is not built yet".into()))
         }
     }
