@@ -170,3 +170,104 @@ fn the_waterbomb_base_folds_by_two_squashes() {
     let (m, v, f) = common::crease_counts(&doc);
     assert_eq!((m.min(v), m.max(v), f), (2, 4, 2), "M {m} V {v} F {f}");
 }
+
+/// A folded crease of a crease pattern: its sheet segment and M or V.
+type Line = (glam::DVec2, glam::DVec2, char);
+
+/// The document's folded creases (M and V) as sheet segments.
+fn folded_lines(doc: &Document) -> Vec<Line> {
+    let letters = common::assignments(doc);
+    let mesh = &doc.model().mesh;
+    mesh.edges()
+        .filter(|(id, _)| matches!(letters[id.index()], 'M' | 'V'))
+        .map(|(id, e)| (mesh.vertex(e.ends[0]).sheet, mesh.vertex(e.ends[1]).sheet, letters[id.index()]))
+        .collect()
+}
+
+/// Whether two sets of lines are the same creases with the same M/V: every midpoint of either lies on a line of the
+/// other with its letter (so lines split at different vertices still agree).
+fn same_creases(ours: &[Line], theirs: &[Line]) -> bool {
+    let on = |p: glam::DVec2, letter: char, lines: &[Line]| {
+        lines.iter().any(|&(a, b, l)| l == letter && common_distance(p, a, b) < 1e-6)
+    };
+    ours.iter().all(|&(a, b, l)| on((a + b) / 2.0, l, theirs))
+        && theirs.iter().all(|&(a, b, l)| on((a + b) / 2.0, l, ours))
+}
+
+fn common_distance(p: glam::DVec2, a: glam::DVec2, b: glam::DVec2) -> f64 {
+    let ab = b - a;
+    let t = ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0);
+    (a + ab * t - p).length()
+}
+
+/// The eight symmetries of the unit square.
+fn square_symmetries() -> Vec<fn(glam::DVec2) -> glam::DVec2> {
+    use glam::DVec2 as V;
+    vec![
+        |p| p,
+        |p| V::new(1.0 - p.x, p.y),
+        |p| V::new(p.x, 1.0 - p.y),
+        |p| V::new(1.0 - p.x, 1.0 - p.y),
+        |p| V::new(p.y, p.x),
+        |p| V::new(1.0 - p.y, p.x),
+        |p| V::new(p.y, 1.0 - p.x),
+        |p| V::new(1.0 - p.y, 1.0 - p.x),
+    ]
+}
+
+/// Whether `ours` is `theirs` laid on the square some way round (the same M/V: not turned over).
+fn same_pattern_up_to_placement(ours: &[Line], theirs: &[Line]) -> bool {
+    square_symmetries().into_iter().any(|g| {
+        let moved: Vec<Line> = theirs.iter().map(|&(a, b, l)| (g(a), g(b), l)).collect();
+        same_creases(ours, &moved)
+    })
+}
+
+/// The traditional bird base: one diagonal valley, the four half-midlines from the centre mountain, the eight lines
+/// from the corners to the points (2 − √2)/2 from the centre on the midlines mountain, and the two petal hinges
+/// (across the corners the other diagonal joins) valley; the other diagonal flat.
+fn canonical_bird_base() -> Vec<Line> {
+    use glam::DVec2 as V;
+    let r = 1.0 - std::f64::consts::FRAC_1_SQRT_2; // 0.2929: centre to the points
+    let c = V::new(0.5, 0.5);
+    let [n, s, e, w] = [V::new(0.5, 0.5 + r), V::new(0.5, 0.5 - r), V::new(0.5 + r, 0.5), V::new(0.5 - r, 0.5)];
+    let [c00, c10, c11, c01] = [V::new(0.0, 0.0), V::new(1.0, 0.0), V::new(1.0, 1.0), V::new(0.0, 1.0)];
+    let mut lines = vec![(c, c01, 'V'), (c, c10, 'V')];
+    lines.extend([n, s, e, w].map(|p| (c, p, 'M')));
+    for (corner, a, b) in [(c00, s, w), (c10, s, e), (c11, n, e), (c01, n, w)] {
+        lines.push((corner, a, 'M'));
+        lines.push((corner, b, 'M'));
+    }
+    lines.push((w, s, 'V'));
+    lines.push((e, n, 'V'));
+    lines
+}
+
+#[test]
+fn the_bird_base_is_folded_by_squashes_and_petal_folds_to_the_canonical_crease_pattern() {
+    let doc = sample("bird-base.json");
+    assert_flat_state(&doc);
+    let ours = folded_lines(&doc);
+    assert!(same_pattern_up_to_placement(&ours, &canonical_bird_base()), "{ours:?}");
+    // The corpus's copy (Rabbit Ear's bird-base.cp, GPL: read from ../shared when it is there).
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/corpus/cp/re-bird-base.cp");
+    let Ok(text) = std::fs::read_to_string(&path) else {
+        eprintln!("skipped the corpus comparison: {} is not here", path.display());
+        return;
+    };
+    let theirs: Vec<Line> = text
+        .lines()
+        .filter_map(|l| {
+            let w: Vec<f64> = l.split_whitespace().filter_map(|t| t.parse().ok()).collect();
+            let letter = match w.first().copied()? as i64 {
+                2 => 'M',
+                3 => 'V',
+                _ => return None,
+            };
+            let p = |x: f64, y: f64| glam::DVec2::new((x + 200.0) / 400.0, (y + 200.0) / 400.0);
+            Some((p(w[1], w[2]), p(w[3], w[4]), letter))
+        })
+        .collect();
+    assert_eq!(theirs.len(), 16);
+    assert!(same_pattern_up_to_placement(&ours, &theirs), "the corpus bird base differs: {ours:?}");
+}

@@ -9,8 +9,10 @@
 
 use glam::DVec2;
 
-use crate::ids::FaceId;
+use crate::geometry::tolerance::WELD_EPS;
+use crate::mesh::FaceId;
 use crate::mesh::Mesh;
+use crate::mesh::pick::faces_under;
 use crate::named::NamedFoldError;
 use crate::named::flap::flood;
 use crate::named::flat_view::FlatView;
@@ -18,8 +20,6 @@ use crate::named::line::FoldLine;
 use crate::named::motion::{Iso2, adjacent_pairs, cut_region, face_side, flat_region, move_faces};
 use crate::named::order::{OrderRequest, Within, relayer};
 use crate::named::squash::check_pins;
-use crate::pick::faces_under;
-use crate::tolerance::WELD_EPS;
 
 fn not_a_petal(why: &str) -> NamedFoldError {
     NamedFoldError::NotThisFold(format!("the petal fold cannot be made: {why}"))
@@ -40,7 +40,7 @@ pub fn petal(
     let top = faces_under(mesh, at).first().map(|h| h.face).ok_or(NamedFoldError::NothingUnder(at.x, at.y))?;
     let layer = flat_region(mesh, &view.flipped, top);
     let outline = boundary_edges(mesh, &layer);
-    let on_outline = |p: DVec2| outline.iter().any(|&(a, b)| crate::geom::segment_distance(p, a, b) <= eps);
+    let on_outline = |p: DVec2| outline.iter().any(|&(a, b)| crate::geometry::segment_distance(p, a, b) <= eps);
     if !on_outline(from) || !on_outline(to) {
         return Err(not_a_petal("`from` and `to` must lie on the edges of the flap under `at`"));
     }

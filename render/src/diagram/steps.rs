@@ -164,8 +164,12 @@ fn named_symbol(op: &Op, line: Segment, motion: Motion) -> Symbol {
             Symbol::Sink { line, push: DVec2::from(at), open: kind == kamiori_core::SinkKind::Open }
         }
         Op::RabbitEar { .. } => Symbol::RabbitEar { valleys: vec![line], mountain: None, motion },
-        Op::Crimp { from, to, at, width, .. } => Symbol::Crimp { valley: line, mountain: second(from, to, at, width), motion },
-        Op::Pleat { from, to, at, width } => Symbol::Pleat { valley: line, mountain: second(from, to, at, width), motion },
+        Op::Crimp { from, to, at, width, .. } => {
+            Symbol::Crimp { valley: line, mountain: second(from, to, at, width), motion }
+        }
+        Op::Pleat { from, to, at, width } => {
+            Symbol::Pleat { valley: line, mountain: second(from, to, at, width), motion }
+        }
         _ => Symbol::ValleyFold { line, motion },
     }
 }
