@@ -271,3 +271,14 @@ fn the_bird_base_is_folded_by_squashes_and_petal_folds_to_the_canonical_crease_p
     assert_eq!(theirs.len(), 16);
     assert!(same_pattern_up_to_placement(&ours, &theirs), "the corpus bird base differs: {ours:?}");
 }
+
+#[test]
+fn the_crane_so_far_narrows_the_bird_base_and_reverse_folds_the_neck_and_tail() {
+    let doc = sample("crane-neck-and-tail.json");
+    assert_flat_state(&doc);
+    // The two leg tips (sheet corners (1, 0) and (0, 1)) point up and out on either side of the body.
+    let (neck, tail) = (common::world_at(&doc, [1.0, 0.0]), common::world_at(&doc, [0.0, 1.0]));
+    let centre = common::world_at(&doc, [0.5, 0.5]);
+    assert!(neck.y > centre.y && tail.y > centre.y, "{neck} {tail} {centre}");
+    assert!((neck.x - centre.x) * (tail.x - centre.x) < 0.0, "one each side");
+}

@@ -222,13 +222,26 @@ fn reverse(
         p.cut.hinges.iter().for_each(|&(m, r)| v[m.index()] = Some(r));
         v
     };
+    // Which half of the flap (upper: more of its layers below) each tip face's hinge layer is in.
+    let mut upper: Vec<Option<bool>> = vec![None; mesh.face_count()];
+    for (&(m, _), &(above, below)) in p.cut.hinges.iter().zip(&layers) {
+        upper[m.index()] = Some(below >= above);
+    }
     let prefer = |f: FaceId, g: FaceId| {
+        if moved[f.index()] && moved[g.index()] {
+            // The tip's layers nest inside out within each half of the flap; the halves keep their order.
+            let was = before.is_above(f, g).unwrap_or(true);
+            return match (upper[f.index()], upper[g.index()]) {
+                (Some(a), Some(b)) if a == b => !was,
+                _ => was,
+            };
+        }
         let (m, r, flip) = if moved[f.index()] { (f, g, false) } else { (g, f, true) };
         let side = partner[m.index()].and_then(|h| before.is_above(h, r)).unwrap_or(true);
         side != flip
     };
     let group = groups_of(moved);
-    let within = [Within::Kept];
+    let within = [Within::Free];
     relayer(mesh, &OrderRequest { before, group: &group, within: &within, fixed, prefer: &prefer })?;
     Ok(p.cut.moving)
 }

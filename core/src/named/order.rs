@@ -14,8 +14,10 @@ use crate::named::flat_view::{FlatView, key};
 pub enum Within {
     /// One rigid flip of them all: every pair's world order reverses (a valley or mountain fold).
     Reversed,
-    /// Each pair keeps its world order unless the solver must change it (reverse folds tuck layers between).
+    /// Each pair keeps its world order (a motion that does not turn the paper over).
     Kept,
+    /// Nothing is fixed: the kind's preference and the solver decide (reverse folds nest the layers they tuck).
+    Free,
 }
 
 /// What a fold asks of the layer order after its faces have moved.
@@ -48,6 +50,7 @@ pub fn relayer(mesh: &mut Mesh, request: &OrderRequest) -> Result<(), NamedFoldE
             (None, (None, None), Some(v)) => Some(v),
             (None, (Some(x), Some(y)), Some(v)) if x == y => match request.within.get(x) {
                 Some(Within::Reversed) => Some(!v),
+                Some(Within::Free) => None,
                 _ => Some(v),
             },
             _ => None,
