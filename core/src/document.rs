@@ -38,6 +38,14 @@ struct Pending {
     explicit: bool,
 }
 
+/// The model after the first `entry` entries of the log, kept from the last commit, undo or redo (where it came
+/// for free) so that the next undo or redo need not replay.
+#[derive(Clone, Debug)]
+struct Nearby {
+    entry: usize,
+    model: Model,
+}
+
 /// A folding session: the model and the history that replays to it.
 #[derive(Clone, Debug)]
 pub struct Document {
@@ -46,6 +54,7 @@ pub struct Document {
     model: Model,
     history: History,
     pending: Option<Pending>,
+    nearby: Option<Nearby>,
 }
 
 impl Document {
@@ -61,6 +70,7 @@ impl Document {
             history: History::new(model.clone(), None),
             model,
             pending: None,
+            nearby: None,
         })
     }
 
@@ -237,14 +247,23 @@ impl Document {
         let Some((start, end)) = self.history.last_applied() else {
             return false;
         };
-        let Ok(model) = self.replay_to(start) else {
-            return false;
-        };
         let entries: Vec<Entry> = self.history.entries()[start..end].to_vec();
+        // A group of titles and solver choices leaves the model as it is; else the model before it is at hand
+        // (kept from the commit) or replayed from the nearest checkpoint.
+        if entries.iter().any(Entry::is_op) {
+            let model = match self.nearby.take() {
+                Some(n) if n.entry == start => n.model,
+                _ => match self.replay_to(start) {
+                    Ok(m) => m,
+                    Err(_) => return false,
+                },
+            };
+            let after = std::mem::replace(&mut self.model, model);
+            self.nearby = Some(Nearby { entry: end, model: after });
+        }
         for e in entries.iter().rev() {
             self.backward_script(e);
         }
-        self.model = model;
         self.history.undone();
         true
     }
@@ -257,14 +276,30 @@ impl Document {
             return Ok(false);
         };
         let entries: Vec<Entry> = self.history.entries()[start..end].to_vec();
-        let mut model = self.model.clone();
+        let has_ops = entries.iter().any(Entry::is_op);
+        // The model after the group is at hand when the last undo took it back; else its ops apply again, on a
+        // copy. A group of titles and solver choices needs no model.
+        let mut model = None;
+        let mut replaying = false;
+        if has_ops {
+            match self.nearby.take() {
+                Some(n) if n.entry == end => model = Some(n.model),
+                other => {
+                    self.nearby = other;
+                    model = Some(self.model.clone());
+                    replaying = true;
+                }
+            }
+        }
         let mut solver = self.script.solver;
         let mut done = 0;
         let result = (|| {
             for e in &entries {
                 match e {
-                    Entry::Op { step, op } => {
-                        self.apply_to(&mut model, op, *step, solver)?;
+                    Entry::Op { step, op } if replaying => {
+                        if let Some(m) = model.as_mut() {
+                            self.apply_to(m, op, *step, solver)?;
+                        }
                     }
                     Entry::SetSolver { new, .. } => solver = Some(*new),
                     _ => {}
@@ -280,7 +315,10 @@ impl Document {
             }
             return Err(e);
         }
-        self.model = model;
+        if let Some(model) = model {
+            let before = std::mem::replace(&mut self.model, model);
+            self.nearby = Some(Nearby { entry: start, model: before });
+        }
         self.history.redone();
         Ok(true)
     }
@@ -339,7 +377,18 @@ impl Document {
         if p.entries.is_empty() {
             return false;
         }
+        let start = self.history.applied_end();
         self.history.push(p.entries, &self.model, self.script.solver);
+        // The model before the group came for free (taken by its first op): the next undo needs no replay. One
+        // kept from before stays good while the log up to it is unchanged.
+        match p.base {
+            Some(model) => self.nearby = Some(Nearby { entry: start, model }),
+            None => {
+                if self.nearby.as_ref().is_some_and(|n| n.entry > start) {
+                    self.nearby = None;
+                }
+            }
+        }
         true
     }
 
@@ -629,6 +678,32 @@ mod tests {
         assert!(doc.history_stats().checkpoints <= 1 + (n - 20 + 1) / CHECKPOINT_OPS);
         assert!(doc.undo());
         assert_eq!(state(&doc), states[n - 20]);
+    }
+
+    #[test]
+    fn undo_and_redo_in_any_order_come_back_to_the_same_states() {
+        let mut doc = sheet();
+        let mut states = vec![state(&doc)];
+        for (i, op) in [crease([0.0, 0.5], [1.0, 0.5]), fold([0.5, 0.9], 90.0), crease([0.5, 0.0], [0.5, 0.4])]
+            .into_iter()
+            .enumerate()
+        {
+            doc.apply(op).expect("applies");
+            states.push(state(&doc));
+            doc.rename_step(0, &format!("title {i}"));
+            states.push(state(&doc));
+        }
+        let mut at = states.len() - 1;
+        for go_back in [true, true, false, true, true, true, false, false, true, false, false, false] {
+            if go_back {
+                assert!(doc.undo());
+                at -= 1;
+            } else {
+                assert!(doc.redo().expect("redo"));
+                at += 1;
+            }
+            assert_eq!(state(&doc), states[at], "at {at}");
+        }
     }
 
     #[test]

@@ -257,7 +257,8 @@ fn killed_mid_gesture_the_app_restores_every_committed_step_on_restart() {
 
     // A finger folds the sheet in half, the pen creases the folded sheet: two committed steps. Then a finger
     // starts a fold and holds still, and the test kills the app.
-    let mut actions = vec![r#"{ "wait": 20 }"#.to_string()];
+    // The window settles first (its size, the panels' layout) so the view does not reframe during a gesture.
+    let mut actions = vec![r#"{ "wait": 40 }"#.to_string()];
     actions.extend(drag_actions("finger", [0.5, 0.9], [0.5, 0.1], 12, true));
     actions.push(r#"{ "wait": 3 }"#.into());
     actions.extend(drag_actions("pen", [0.5, -0.03], [0.5, 0.53], 12, true));
@@ -277,19 +278,21 @@ fn killed_mid_gesture_the_app_restores_every_committed_step_on_restart() {
         }
         if start.elapsed() > RUN_LIMIT {
             let _ = app.kill();
-            panic!("the scripted input did not get to the held gesture within {RUN_LIMIT:?}");
+            let _ = app.wait();
+            panic!("the scripted input did not get to the held gesture within {RUN_LIMIT:?}: {}", stderr_of(&mut app));
         }
         std::thread::sleep(Duration::from_millis(50));
     }
     app.kill().expect("SIGKILL"); // std's kill is SIGKILL on unix: no chance to save anything
     let _ = app.wait();
+    let first_stderr = stderr_of(&mut app);
 
     let committed_json = std::fs::read_to_string(&committed).expect("the committed script was written");
     let steps: serde_json::Value = serde_json::from_str(&committed_json).expect("JSON");
     let steps = steps["steps"].as_array().expect("steps").clone();
     let ops: Vec<&str> =
         steps.iter().flat_map(|s| s["ops"].as_array().into_iter().flatten()).filter_map(|o| o["op"].as_str()).collect();
-    assert_eq!(ops, ["crease", "fold", "crease"], "both gestures committed: {committed_json}");
+    assert_eq!(ops, ["crease", "fold", "crease"], "both gestures committed: {committed_json}; {first_stderr}");
     assert_eq!(steps.len(), 2, "{committed_json}");
     let autosave = dir.join(".sheet.json.kamiori-autosave.json");
     assert!(autosave.exists(), "the autosave lies beside the file");
@@ -319,6 +322,6 @@ fn killed_mid_gesture_the_app_restores_every_committed_step_on_restart() {
     let stderr = stderr_of(&mut app);
     assert!(status.success(), "kamiori failed ({status}): {stderr}");
     let restored_json = std::fs::read_to_string(&restored).expect("the restored script was written");
-    assert_eq!(restored_json, committed_json, "every committed step came back, and nothing else");
+    assert_eq!(restored_json, committed_json, "every committed step came back, and nothing else: {stderr}");
     let _ = std::fs::remove_dir_all(&dir);
 }

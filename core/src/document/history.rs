@@ -54,7 +54,7 @@ impl Entry {
         }
     }
 
-    fn is_op(&self) -> bool {
+    pub(super) fn is_op(&self) -> bool {
         matches!(self, Entry::Op { .. })
     }
 }
