@@ -175,6 +175,30 @@ mod tests {
     }
 
     #[test]
+    fn the_tools_wait_for_the_answer_and_restore_brings_the_work_back() {
+        use crate::ui::{UiCommand, apply};
+        use kamiori_core::{Op, TurnAxis};
+        let free = [glam::DVec2::ZERO, glam::DVec2::new(800.0, 600.0)];
+        let mut app = AppState::new(Document::new(PaperSpec::default()).expect("sheet"), [800, 600], free);
+        let work =
+            Autosave { file: Some(PathBuf::from("/nowhere/crane.json")), viewing_step: Some(0), script: folded() };
+        app.recovery =
+            Some(Recovery { path: PathBuf::from("/nowhere/.crane.json.kamiori-autosave.json"), autosave: work });
+        let before = app.doc().script().to_json();
+        app.button_op(Op::TurnOver { axis: TurnAxis::Vertical }, "Turn over");
+        assert_eq!(app.doc().script().to_json(), before, "nothing changes before the answer");
+        assert!(app.message.as_ref().is_some_and(|m| m.text.contains("Restore")), "{:?}", app.message);
+        let mut saver = Autosaver::new(&app);
+        assert_eq!(saver.after_change(&app), Ok(()), "nothing to write yet");
+        apply(&mut app, UiCommand::Recover(true));
+        assert!(app.recovery.is_none());
+        assert_eq!(app.doc().script().to_json(), folded().to_json(), "the autosaved steps are back");
+        assert_eq!(app.viewing_step, Some(0), "at the step that was shown");
+        assert_eq!(app.file, Some(PathBuf::from("/nowhere/crane.json")));
+        assert!(!app.can_undo(), "the restored work is where undo starts");
+    }
+
+    #[test]
     fn an_autosave_beside_a_file_is_offered_only_when_newer_and_different() {
         let dir = std::env::temp_dir().join(format!("kamiori-autosave-test-{}", std::process::id()));
         std::fs::create_dir_all(&dir).expect("dir");
