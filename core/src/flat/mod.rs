@@ -316,12 +316,9 @@ pub fn enumerate(input: &FlatInput, options: &SolveOptions, limit: usize) -> Res
     Ok(out)
 }
 
-/// A turn sharper than this (the sine of the angle) the wrong way makes a polygon non-convex; straighter corners
-/// (points along a side) are allowed.
-const CONVEX_SINE: f64 = 1.0e-9;
-
-/// Whether a polygon (either orientation) is convex with positive area.
-fn is_convex(poly: &[DVec2]) -> bool {
+/// Whether a polygon (either orientation) is convex with positive area, allowing a corner to bend the wrong way
+/// by up to `tolerance` (a point along a side, drawn a little off it).
+fn is_convex(poly: &[DVec2], tolerance: f64) -> bool {
     let n = poly.len();
     let twice_area: f64 = (0..n).map(|i| poly[i].perp_dot(poly[(i + 1) % n])).sum();
     if twice_area.abs() <= f64::EPSILON * poly.iter().map(|p| p.length_squared()).fold(1.0, f64::max) {
@@ -330,8 +327,10 @@ fn is_convex(poly: &[DVec2]) -> bool {
     let sign = twice_area.signum();
     (0..n).all(|i| {
         let (a, b, c) = (poly[(i + n - 1) % n], poly[i], poly[(i + 1) % n]);
-        let (u, w) = (b - a, c - b);
-        sign * u.perp_dot(w) >= -CONVEX_SINE * u.length() * w.length()
+        // b's distance from the line a-c, negative when it bends the wrong way.
+        let ac = c - a;
+        let len = ac.length();
+        len > 0.0 && sign * ac.perp_dot(a - b) / len >= -tolerance
     })
 }
 
@@ -346,6 +345,13 @@ pub(crate) fn validate_input(input: &FlatInput) -> Result<(), LayerError> {
     if input.flipped.len() != nf {
         return Err(LayerError::new(vec![], format!("{} faces but {} flipped flags", nf, input.flipped.len())));
     }
+    let snap = input
+        .edges
+        .iter()
+        .filter(|e| e.ends.iter().all(|&v| v < nv))
+        .map(|e| input.vertices[e.ends[0]].distance(input.vertices[e.ends[1]]))
+        .fold(f64::INFINITY, f64::min)
+        * SNAP_FRACTION;
     for (f, face) in input.faces.iter().enumerate() {
         if face.len() < 3 {
             return Err(LayerError::new(vec![f], format!("face {f} has fewer than three vertices")));
@@ -353,7 +359,7 @@ pub(crate) fn validate_input(input: &FlatInput) -> Result<(), LayerError> {
         if let Some(&v) = face.iter().find(|&&v| v >= nv) {
             return Err(LayerError::new(vec![f], format!("face {f} names vertex {v}, past the {nv} vertices")));
         }
-        if !is_convex(face.iter().map(|&v| input.vertices[v]).collect::<Vec<_>>().as_slice()) {
+        if !is_convex(face.iter().map(|&v| input.vertices[v]).collect::<Vec<_>>().as_slice(), snap) {
             return Err(LayerError::new(vec![f], format!("face {f} is not convex, or has no area, when folded")));
         }
     }
