@@ -153,17 +153,16 @@ pub fn tables() -> &'static [Table; 4] {
     })
 }
 
-/// A pair slot of a constraint: the pair's index, and whether the constraint names it as (higher, lower) face.
-pub type Slot = (u32, bool);
-
 /// Every constraint of a flat state, indexed by pair.
 #[derive(Clone, Debug, Default)]
 pub struct System {
     pub kinds: Vec<Kind>,
     /// The faces each constraint names (unused places repeat the last).
-    pub faces: Vec<[usize; 4]>,
-    /// Each constraint's pair slots; `slots[c][..tables()[kind].slots]` are used.
-    pub slots: Vec<[Slot; 6]>,
+    pub faces: Vec<[u32; 4]>,
+    /// Constraint c's pair slots are `slot_data[slot_start[c]..slot_start[c + 1]]`, in table order, each
+    /// `pair << 1 | reversed` (reversed: the constraint names the pair as (higher, lower) face).
+    pub slot_start: Vec<u32>,
+    pub slot_data: Vec<u32>,
     /// Constraints touching each pair: `by_pair[pair_start[p]..pair_start[p + 1]]`.
     pub pair_start: Vec<u32>,
     pub by_pair: Vec<u32>,
@@ -173,6 +172,26 @@ pub struct System {
     pub counts: [usize; 4],
     pub pruned_triples: usize,
 }
+
+/// A constraint packed into one integer, so that sorting and removing repeats is cheap: kind, then four faces of
+/// 24 bits each.
+fn pack_constraint((kind, f): (Kind, [usize; 4])) -> u128 {
+    f.iter().fold(kind as u128, |acc, &x| acc << 24 | x as u128)
+}
+
+fn unpack_constraint(key: u128) -> (Kind, [usize; 4]) {
+    let face = |i: u32| (key >> (24 * (3 - i)) & 0xff_ffff) as usize;
+    let kind = match key >> 96 {
+        0 => Kind::TacoTaco,
+        1 => Kind::TacoTortilla,
+        2 => Kind::TortillaTortilla,
+        _ => Kind::Transitivity,
+    };
+    (kind, [face(0), face(1), face(2), face(3)])
+}
+
+/// More faces than this do not fit the packed constraints.
+pub const MAX_FACES: usize = 1 << 24;
 
 /// A crease-pattern edge on a segment: a taco (both faces on one side) or a tortilla (left face, right face).
 #[derive(Clone, Copy)]
@@ -184,15 +203,27 @@ enum Piece {
 impl System {
     /// Generates every constraint and seed of `input` over the overlaps of `arrangement`.
     pub fn build(input: &FlatInput, arrangement: &Arrangement) -> Result<Self, LayerError> {
-        let mut raw: Vec<(Kind, [usize; 4])> = Vec::new();
-        edge_constraints(input, arrangement, &mut raw);
-        raw.sort_unstable();
-        raw.dedup();
+        if input.faces.len() > MAX_FACES {
+            return Err(LayerError::new(vec![], format!("{} faces are more than {MAX_FACES}", input.faces.len())));
+        }
+        let mut keys: Vec<u128> = Vec::new();
+        edge_constraints(input, arrangement, &mut keys);
+        keys.sort_unstable();
+        keys.dedup();
+        let raw: Vec<(Kind, [usize; 4])> = keys.into_iter().map(unpack_constraint).collect();
         let (kept, pruned) = transitivity(arrangement, &raw, input.faces.len());
         let mut system = System { pruned_triples: pruned, ..System::default() };
-        raw.extend(kept.into_iter().map(|t| (Kind::Transitivity, [t[0], t[1], t[2], t[2]])));
+        let total = raw.len() + kept.len();
+        system.kinds.reserve(total);
+        system.faces.reserve(total);
+        system.slot_start.reserve(total + 1);
+        system.slot_data.reserve(total * 3);
+        system.slot_start.push(0);
         for (kind, faces) in raw {
             system.push(arrangement, kind, faces);
+        }
+        for [a, b, c] in kept {
+            system.push(arrangement, Kind::Transitivity, [a, b, c, c]);
         }
         system.index_pairs(arrangement.pairs.len());
         system.seeds = seeds(input, arrangement)?;
@@ -201,36 +232,41 @@ impl System {
 
     fn push(&mut self, arrangement: &Arrangement, kind: Kind, faces: [usize; 4]) {
         let (pairs, k) = kind.pairs(faces);
-        let mut slots = [(0u32, false); 6];
+        let mut slots = [0u32; 6];
         for j in 0..k {
             let (f, g) = pairs[j];
             // A pair that does not overlap means the constraint came from a sliver: it constrains nothing real.
             let Some((p, rev)) = arrangement.pair_index.get(f, g) else { return };
-            slots[j] = (p as u32, rev);
+            slots[j] = (p as u32) << 1 | u32::from(rev);
         }
         self.kinds.push(kind);
-        self.faces.push(faces);
-        self.slots.push(slots);
+        self.faces.push(faces.map(|f| f as u32));
+        self.slot_data.extend_from_slice(&slots[..k]);
+        self.slot_start.push(self.slot_data.len() as u32);
         self.counts[kind as usize] += 1;
     }
 
+    /// Constraint c's slots (`pair << 1 | reversed`).
+    #[inline]
+    pub fn slots(&self, c: usize) -> &[u32] {
+        &self.slot_data[self.slot_start[c] as usize..self.slot_start[c + 1] as usize]
+    }
+
     fn index_pairs(&mut self, n_pairs: usize) {
-        let t = tables();
         let mut count = vec![0u32; n_pairs + 1];
-        for (c, kind) in self.kinds.iter().enumerate() {
-            for &(p, _) in &self.slots[c][..t[*kind as usize].slots] {
-                count[p as usize + 1] += 1;
-            }
+        for &d in &self.slot_data {
+            count[(d >> 1) as usize + 1] += 1;
         }
         for p in 0..n_pairs {
             count[p + 1] += count[p];
         }
         let mut fill = count.clone();
         self.by_pair = vec![0; count[n_pairs] as usize];
-        for (c, kind) in self.kinds.iter().enumerate() {
-            for &(p, _) in &self.slots[c][..t[*kind as usize].slots] {
-                self.by_pair[fill[p as usize] as usize] = c as u32;
-                fill[p as usize] += 1;
+        for c in 0..self.kinds.len() {
+            for i in self.slot_start[c]..self.slot_start[c + 1] {
+                let p = (self.slot_data[i as usize] >> 1) as usize;
+                self.by_pair[fill[p] as usize] = c as u32;
+                fill[p] += 1;
             }
         }
         self.pair_start = count;
@@ -272,7 +308,7 @@ fn canonical(kind: Kind, f: [usize; 4]) -> (Kind, [usize; 4]) {
 
 /// Taco-taco, taco-tortilla and tortilla-tortilla from each segment: pairs of crease-pattern edges on it
 /// (edge × edge), and edges with a face crossing the segment (edge × face).
-fn edge_constraints(input: &FlatInput, arrangement: &Arrangement, out: &mut Vec<(Kind, [usize; 4])>) {
+fn edge_constraints(input: &FlatInput, arrangement: &Arrangement, out: &mut Vec<u128>) {
     let mut pieces: Vec<Piece> = Vec::new();
     let mut crossing: Vec<usize> = Vec::new();
     for (s, seg) in arrangement.segments.iter().enumerate() {
@@ -292,7 +328,7 @@ fn edge_constraints(input: &FlatInput, arrangement: &Arrangement, out: &mut Vec<
         for (i, &p) in pieces.iter().enumerate() {
             for &q in &pieces[i + 1..] {
                 if let Some(c) = edge_pair(p, q) {
-                    out.push(canonical(c.0, c.1));
+                    out.push(pack_constraint(canonical(c.0, c.1)));
                 }
             }
         }
@@ -305,7 +341,7 @@ fn edge_constraints(input: &FlatInput, arrangement: &Arrangement, out: &mut Vec<
                 let (a, b) = match p {
                     Piece::Taco(a, b, _) | Piece::Tortilla(a, b) => (a, b),
                 };
-                out.push(canonical(Kind::TacoTortilla, [a, b, c, c]));
+                out.push(pack_constraint(canonical(Kind::TacoTortilla, [a, b, c, c])));
             }
         }
     }

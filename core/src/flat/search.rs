@@ -60,12 +60,12 @@ impl<'a> State<'a> {
 
     /// The state index of constraint c in its table (digit j = slot j's value in the constraint's orientation).
     #[inline]
-    fn state_of(&self, c: usize, slots: usize) -> usize {
+    fn state_of(&self, c: usize) -> usize {
         let mut index = 0;
         let mut scale = 1;
-        for &(p, rev) in &self.system.slots[c][..slots] {
-            let v = self.values[p as usize];
-            let v = if rev && v != 0 { 3 - v } else { v };
+        for &d in self.system.slots(c) {
+            let v = self.values[(d >> 1) as usize];
+            let v = if d & 1 == 1 && v != 0 { 3 - v } else { v };
             index += v as usize * scale;
             scale *= 3;
         }
@@ -80,7 +80,7 @@ impl<'a> State<'a> {
             for &c in system.constraints_of(p as usize) {
                 let c = c as usize;
                 let table = &t[system.kinds[c] as usize];
-                match table.entries[self.state_of(c, table.slots)] {
+                match table.entries[self.state_of(c)] {
                     Entry::Open | Entry::Satisfied => {}
                     Entry::Conflict => {
                         self.note_conflict(c);
@@ -89,9 +89,9 @@ impl<'a> State<'a> {
                     }
                     Entry::Implied(start, end) => {
                         for &(slot, val) in &table.implied[start as usize..end as usize] {
-                            let (q, rev) = system.slots[c][slot as usize];
-                            let v = if rev { 3 - val } else { val };
-                            if !self.assign(q as usize, v, Reason::Constraint(c as u32)) {
+                            let d = system.slots(c)[slot as usize];
+                            let v = if d & 1 == 1 { 3 - val } else { val };
+                            if !self.assign((d >> 1) as usize, v, Reason::Constraint(c as u32)) {
                                 self.note_conflict(c);
                                 self.queue.clear();
                                 return false;
@@ -111,17 +111,16 @@ impl<'a> State<'a> {
         }
         let system = self.system;
         let kind = system.kinds[c];
-        let mut faces: Vec<usize> = system.faces[c][..kind.arity()].to_vec();
-        let slots = tables()[kind as usize].slots;
-        for &(p, _) in &system.slots[c][..slots] {
-            let p = p as usize;
+        let mut faces: Vec<usize> = system.faces[c][..kind.arity()].iter().map(|&f| f as usize).collect();
+        for &d in system.slots(c) {
+            let p = (d >> 1) as usize;
             if self.values[p] == 0 {
                 continue;
             }
             match self.reasons[p] {
                 Reason::Constraint(d) => {
                     let d = d as usize;
-                    faces.extend_from_slice(&system.faces[d][..system.kinds[d].arity()]);
+                    faces.extend(system.faces[d][..system.kinds[d].arity()].iter().map(|&f| f as usize));
                 }
                 _ => faces.extend([self.pair_faces[p].0, self.pair_faces[p].1]),
             }
@@ -283,12 +282,12 @@ fn components(state: &State, n_pairs: usize) -> Vec<Vec<usize>> {
     let mut parent: Vec<usize> = (0..n_pairs).collect();
     for c in 0..system.kinds.len() {
         let table = &t[system.kinds[c] as usize];
-        if table.entries[state.state_of(c, table.slots)] != Entry::Open {
+        if table.entries[state.state_of(c)] != Entry::Open {
             continue;
         }
         let mut root: Option<usize> = None;
-        for &(p, _) in &system.slots[c][..table.slots] {
-            let p = p as usize;
+        for &d in system.slots(c) {
+            let p = (d >> 1) as usize;
             if state.values[p] != 0 {
                 continue;
             }
