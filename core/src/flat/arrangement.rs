@@ -56,6 +56,12 @@ impl FaceTable {
         }
     }
 
+    /// Row f (every g), when dense.
+    #[inline]
+    pub fn row(&self, f: usize) -> Option<&[u32]> {
+        (!self.dense.is_empty()).then(|| &self.dense[f * self.n..(f + 1) * self.n])
+    }
+
     #[inline]
     pub fn set(&mut self, f: usize, g: usize, value: u32) {
         if self.dense.is_empty() {

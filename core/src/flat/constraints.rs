@@ -404,12 +404,21 @@ fn transitivity(arrangement: &Arrangement, raw: &[(Kind, [usize; 4])], n: usize)
                 }
                 let (a, b) = (faces[i], faces[j]);
                 let Some((p, _)) = arrangement.pair_index.get(a, b) else { continue };
+                let (ab, ba) = (pruning.side_class.get(a, b), pruning.side_class.get(b, a));
                 let mut visit = |k: usize| {
                     let c = faces[k];
                     if !seen.insert(p, c) {
                         return;
                     }
-                    if pruning.implied(a, b, c) {
+                    let same = |x: u32, y: u32| x != u32::MAX && x == y;
+                    let implied = same(ab, pruning.side_class.get(a, c))
+                        || same(ba, pruning.side_class.get(b, c))
+                        || match pruning.side_class.row(c) {
+                            Some(row) => same(row[a], row[b]),
+                            None => pruning.same_side(c, a, b),
+                        }
+                        || pruning.in_taco.binary_search(&pack([a, b, c])).is_ok();
+                    if implied {
                         pruned += 1;
                     } else {
                         kept.push([a, b, c]);
@@ -552,13 +561,6 @@ impl Pruning {
     fn same_side(&self, c: usize, a: usize, b: usize) -> bool {
         let (x, y) = (self.side_class.get(c, a), self.side_class.get(c, b));
         x != u32::MAX && x == y
-    }
-
-    fn implied(&self, a: usize, b: usize, c: usize) -> bool {
-        self.same_side(a, b, c)
-            || self.same_side(b, a, c)
-            || self.same_side(c, a, b)
-            || self.in_taco.binary_search(&pack([a, b, c])).is_ok()
     }
 }
 
