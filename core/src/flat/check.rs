@@ -268,20 +268,63 @@ fn check_creases(input: &FlatInput, order: &LayerOrder) -> Result<(), LayerError
     Ok(())
 }
 
-/// No three faces over a common region of positive area stack in a cycle.
+/// A set of faces as bits.
+struct Bits {
+    words: usize,
+    rows: Vec<u64>,
+}
+
+impl Bits {
+    fn new(n: usize) -> Self {
+        let words = n.div_ceil(64);
+        Self { words, rows: vec![0; n * words] }
+    }
+
+    fn set(&mut self, f: usize, g: usize) {
+        self.rows[f * self.words + g / 64] |= 1 << (g % 64);
+    }
+
+    fn row(&self, f: usize) -> &[u64] {
+        &self.rows[f * self.words..(f + 1) * self.words]
+    }
+}
+
+/// No three faces over a common region of positive area stack in a cycle. For each f above g, the faces h with
+/// g above h above f that overlap both come from bit rows; only those are clipped.
 fn check_cycles(geo: &Geometry, n: usize, order: &LayerOrder, overlapping: &[Vec<usize>]) -> Result<(), LayerError> {
+    let mut near = Bits::new(n);
+    for (f, list) in overlapping.iter().enumerate() {
+        for &g in list {
+            near.set(f, g);
+        }
+    }
+    // above.row(f): faces above f; below.row(f): faces below f.
+    let (mut above, mut below) = (Bits::new(n), Bits::new(n));
+    for (f, g, f_above) in order.pairs() {
+        let (hi, lo) = if f_above { (f, g) } else { (g, f) };
+        above.set(lo, hi);
+        below.set(hi, lo);
+    }
     for f in 0..n {
-        for &g in overlapping[f].iter().filter(|&&g| g > f) {
-            for &h in overlapping[g].iter().filter(|&&h| h > g) {
-                let (Some(fg), Some(gh), Some(hf)) = (order.above(f, g), order.above(g, h), order.above(h, f)) else {
-                    continue;
-                };
-                if fg == gh && gh == hf {
+        for &g in &overlapping[f] {
+            // f above g, then g above h and h above f.
+            if order.above(f, g) != Some(true) {
+                continue;
+            }
+            let rows = (near.row(f), near.row(g), below.row(g), above.row(f));
+            for w in 0..near.words {
+                let mut bits = rows.0[w] & rows.1[w] & rows.2[w] & rows.3[w];
+                while bits != 0 {
+                    let h = w * 64 + bits.trailing_zeros() as usize;
+                    bits &= bits - 1;
                     let common = clip(&clip(&geo.polygons[f], &geo.polygons[g]), &geo.polygons[h]);
                     if signed_area(&common) > geo.area_hi {
+                        let mut faces = [f, g, h];
+                        faces.sort_unstable();
+                        let [a, b, c] = faces;
                         return Err(LayerError::new(
-                            vec![f, g, h],
-                            format!("faces {f}, {g} and {h} stack in a cycle over a region they share"),
+                            faces.to_vec(),
+                            format!("faces {a}, {b} and {c} stack in a cycle over a region they share"),
                         ));
                     }
                 }

@@ -188,3 +188,34 @@ fn bad_input_is_refused_with_one_line_not_a_panic() {
     assert!(fold_flat(&[v(0.0, 0.0)], &[vec![0, 1, 2]], &[], 0).is_err());
     assert!(fold_flat(&[v(0.0, 0.0), v(1.0, 0.0), v(0.0, 1.0)], &[vec![0, 1, 2]], &[([0, 1], 'X')], 0).is_err());
 }
+
+#[test]
+fn three_sheets_stacked_in_a_cycle_over_one_region_are_refused() {
+    // Three loose unit squares, each shifted a little: all three share a region.
+    let mut vertices = Vec::new();
+    let mut faces = Vec::new();
+    let mut edges = Vec::new();
+    for (k, shift) in [v(0.0, 0.0), v(0.3, 0.1), v(0.1, 0.3)].into_iter().enumerate() {
+        let base = vertices.len();
+        vertices.extend([v(0.0, 0.0), v(1.0, 0.0), v(1.0, 1.0), v(0.0, 1.0)].map(|p| p + shift));
+        faces.push((base..base + 4).collect::<Vec<_>>());
+        for i in 0..4 {
+            edges.push(FlatEdge {
+                ends: [base + i, base + (i + 1) % 4],
+                faces: [Some(k), None],
+                folded: false,
+                assignment: None,
+            });
+        }
+    }
+    let input = FlatInput { vertices, faces, flipped: vec![false; 3], edges };
+    let solution = solve(&input, &SolveOptions::default()).expect("loose sheets stack");
+    assert_eq!(solution.states, 6, "three loose sheets over one region: 3! stackings");
+    let cycle = LayerOrder::from_pairs([(0, 1, true), (1, 2, true), (2, 0, true)]);
+    let error = check(&input, &cycle).expect_err("a cycle over a shared region");
+    assert_eq!(error.faces, vec![0, 1, 2]);
+    assert!(
+        solve(&input, &SolveOptions { fixed: &[(0, 1, true), (1, 2, true), (2, 0, true)], ..SolveOptions::default() })
+            .is_err()
+    );
+}
