@@ -305,8 +305,8 @@ fn check_cycles(geo: &Geometry, n: usize, order: &LayerOrder, overlapping: &[Vec
         above.set(lo, hi);
         below.set(hi, lo);
     }
-    for f in 0..n {
-        for &g in &overlapping[f] {
+    for (f, list) in overlapping.iter().enumerate() {
+        for &g in list {
             // f above g, then g above h and h above f.
             if order.above(f, g) != Some(true) {
                 continue;
