@@ -5,9 +5,8 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use crate::geometry::tolerance::{MIN_STROKE, PLANE_EPS, WELD_EPS};
-use crate::mesh::Mesh;
 use crate::mesh::pick::pick_top;
-use crate::mesh::{EdgeId, FaceId, VertexId};
+use crate::mesh::{EdgeId, FaceId, Mesh, VertexId};
 
 /// Why a crease stroke was refused.
 #[derive(Debug, Error, PartialEq)]

@@ -6,12 +6,11 @@ use glam::{DVec2, DVec3};
 use thiserror::Error;
 
 use crate::crease::Layers;
-use crate::geometry::tolerance::{APPROACH_ANGLE, APPROACH_EPS, AXIS_EPS};
+use crate::geometry::tolerance::{APPROACH_ANGLE, APPROACH_EPS, AXIS_EPS, QUARTER_TURN_EPS};
 use crate::geometry::{cross2, line_distance3, segment_distance};
 use crate::layers::{Landing, stacking, upper_side};
 use crate::mesh::pick::{Hit, faces_under};
-use crate::mesh::{EdgeId, FaceId, VertexId};
-use crate::mesh::{EdgeKind, Mesh};
+use crate::mesh::{EdgeId, EdgeKind, FaceId, Mesh, VertexId};
 
 /// Why a fold was refused.
 #[derive(Debug, Error, PartialEq)]
@@ -360,7 +359,7 @@ pub struct Rotation {
 impl Rotation {
     pub fn about(axis: DVec3, angle_rad: f64) -> Self {
         let quarters = angle_rad / std::f64::consts::FRAC_PI_2;
-        let (sin, cos) = if (quarters - quarters.round()).abs() < 1e-12 {
+        let (sin, cos) = if (quarters - quarters.round()).abs() < QUARTER_TURN_EPS {
             match (quarters.round() as i64).rem_euclid(4) {
                 0 => (0.0, 1.0),
                 1 => (1.0, 0.0),

@@ -23,15 +23,9 @@
 
 use glam::{DVec2, DVec3};
 
-use crate::geometry::tolerance::{COPLANAR_NORMAL_EPS, STACK_EPS};
+use crate::geometry::tolerance::{COPLANAR_NORMAL_EPS, OVERLAP_AREA_EPS, STACK_EPS, UPRIGHT_EPS};
 use crate::geometry::{cross2, signed_area};
-use crate::mesh::FaceId;
-use crate::mesh::Mesh;
-
-/// Overlaps smaller than this (times the sheet area) are faces touching along an edge, not layers.
-const OVERLAP_AREA_EPS: f64 = 1e-9;
-/// A normal's component below this counts as zero when choosing a plane's upper side.
-const UPRIGHT_EPS: f64 = 1e-9;
+use crate::mesh::{FaceId, Mesh};
 
 /// The normal turned toward +z (for an upright plane: toward +y, then +x), so coincident faces facing either way
 /// agree on which side of their plane is up.

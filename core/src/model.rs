@@ -9,11 +9,10 @@ use crate::contact::{Contact, check_sweep};
 use crate::crease::{CreaseError, cut};
 use crate::fold::{FoldError, FoldPlan, Rotation, flips, landing, plan_fold, rotate};
 use crate::geometry::in_convex;
-use crate::geometry::tolerance::{PIN_PICK_RADIUS, WELD_EPS};
+use crate::geometry::tolerance::{DRAG_REACHED, DRAG_RIGID, PIN_PICK_RADIUS, WELD_EPS};
 use crate::layers::{Stacking, restack, stacking};
-use crate::mesh::FaceId;
 use crate::mesh::pick::pick_top;
-use crate::mesh::{Mesh, MeshError};
+use crate::mesh::{FaceId, Mesh, MeshError};
 use crate::op::{Op, TurnAxis};
 use crate::solver::{DragTarget, SolverError, SolverMode, SolverParams, settle, settle_in};
 
@@ -43,11 +42,8 @@ pub struct OpReport {
     pub drag_shortfall: Option<f64>,
 }
 
-/// How far a dragged point may stay from its target (times the sheet size) and still count as there.
-const DRAG_REACHED: f64 = 1e-6;
-/// A drag's result must be rigid to this (times the sheet size), else it is retried with a nearer goal ...
-const DRAG_RIGID: f64 = 1e-7;
-/// ... at most this many times (each halving the way).
+/// A drag whose result is not rigid to [`DRAG_RIGID`] is retried with a nearer goal at most this many times (each
+/// halving the way).
 const DRAG_BISECTIONS: usize = 6;
 /// The `furuta2006` fold drives the touched face in increments of this many degrees ...
 const FURUTA_INCREMENT_DEG: f64 = 2.0;

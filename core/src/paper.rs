@@ -5,10 +5,9 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use thiserror::Error;
 
 use crate::geometry::arrangement::{self, ArrangeError, Segment};
-use crate::geometry::tolerance::IMPORT_WELD_EPS;
+use crate::geometry::tolerance::{IMPORT_WELD_EPS, OUTLINE_AREA_EPS, OUTLINE_STRAIGHT_EPS};
 use crate::geometry::{cross2, segments_touch, signed_area};
-use crate::mesh::Assignment;
-use crate::mesh::Mesh;
+use crate::mesh::{Assignment, Mesh};
 
 /// Why a `paper` spec describes no sheet.
 #[derive(Debug, Error, PartialEq)]
@@ -274,13 +273,13 @@ fn simple_polygon(points: &[[f64; 2]]) -> Result<Vec<DVec2>, PaperError> {
     while poly.len() >= 3 && i < poly.len() {
         let n = poly.len();
         let (a, b, c) = (poly[(i + n - 1) % n], poly[i], poly[(i + 1) % n]);
-        if cross2(b - a, c - b).abs() <= 1e-14 * extent * extent && (b - a).dot(c - b) >= 0.0 {
+        if cross2(b - a, c - b).abs() <= OUTLINE_STRAIGHT_EPS * extent * extent && (b - a).dot(c - b) >= 0.0 {
             poly.remove(i);
         } else {
             i += 1;
         }
     }
-    if poly.len() < 3 || signed_area(&poly).abs() <= 1e-12 * extent * extent {
+    if poly.len() < 3 || signed_area(&poly).abs() <= OUTLINE_AREA_EPS * extent * extent {
         return Err(PaperError::NoArea);
     }
     if let Some((i, j)) = first_crossing(&poly) {

@@ -424,3 +424,33 @@ fn the_scanner_sees_paths_and_not_comments_strings_or_tests() {
     let (code, _) = without_test_items(&code);
     assert_eq!(crate_paths(&code), ["mesh", "Document", "geometry"]);
 }
+
+/// Every tolerance of core is named in geometry/tolerance.rs: no library code elsewhere writes a small literal
+/// like `1e-9` (the solver's tunables, with their defaults in `SolverParams`, are the one exception).
+#[test]
+fn tolerances_are_named_in_one_place() {
+    let allowed = [Path::new("geometry/tolerance.rs"), Path::new("solver/mod.rs")];
+    let mut bare = Vec::new();
+    for (_, path, code) in library_files() {
+        let shown = path.strip_prefix(src_dir()).unwrap_or(&path).to_path_buf();
+        if allowed.contains(&shown.as_path()) {
+            continue;
+        }
+        let chars: Vec<char> = code.chars().collect();
+        for i in 1..chars.len().saturating_sub(2) {
+            if !(chars[i] == 'e'
+                && chars[i + 1] == '-'
+                && chars[i + 2].is_ascii_digit()
+                && chars[i - 1].is_ascii_digit())
+            {
+                continue;
+            }
+            let start = (0..i).rev().take_while(|&j| chars[j].is_ascii_digit() || chars[j] == '.').last().unwrap_or(i);
+            if start == 0 || !(chars[start - 1].is_alphanumeric() || chars[start - 1] == '_') {
+                let line = chars[..i].iter().filter(|c| **c == '\n').count() + 1;
+                bare.push(format!("{}:{line}", shown.display()));
+            }
+        }
+    }
+    assert!(bare.is_empty(), "name these tolerances in geometry/tolerance.rs: {bare:?}");
+}

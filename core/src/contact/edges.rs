@@ -23,14 +23,11 @@ use super::groups::{Clear, classify};
 use super::near::MIXED;
 use super::project::Contact;
 use super::segments::{closest_params, common_normal};
+use crate::geometry::tolerance::EDGE_ANGLE_SINE;
 
 /// The common normal must lean at least this much (cosine) on a face's normal for a layer order on that face to
 /// say on which side of the normal each edge lies.
 const ORDER_LEAN: f64 = 0.5;
-
-/// Edges closer to parallel than this (sine of the angle between them) are left to the vertex tests: their common
-/// normal swings with the slightest turn, so a side read along it at the start of a step means little at its end.
-const EDGE_ANGLE_SINE: f64 = 0.1;
 
 impl Contact {
     /// One edge pass (before the vertex pass of the same step): returns how many edge pairs were put back.

@@ -11,11 +11,7 @@
 use glam::DVec3;
 
 use super::faces::Plane;
-
-/// Plane normals are grouped on a grid this fine (per component, unit normals) ...
-const NORMAL_GRID: f64 = 1e-6;
-/// ... and offsets on this grid (times the stack tolerance).
-const OFFSET_GRID: f64 = 1.0;
+use crate::geometry::tolerance::{NORMAL_GRID, OFFSET_GRID};
 
 /// A group's plane at one time: its first face's (oriented as that face), and how far its faces are from it.
 #[derive(Clone, Copy, Debug, Default)]

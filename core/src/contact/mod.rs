@@ -17,6 +17,7 @@ pub mod segments;
 mod sides;
 mod sweep;
 
+pub use crate::geometry::tolerance::{CONTACT_IDLE_REACH, CONTACT_SKIN};
 pub use bvh::{Aabb, Bvh};
-pub use project::{CONTACT_IDLE_REACH, CONTACT_SKIN, Contact};
+pub use project::Contact;
 pub use sweep::{check_sweep, crosses};

@@ -32,17 +32,8 @@ use super::faces::{Plane, box_and_plane, face_edges, face_runs, vertex_face_runs
 use super::groups::{Clear, PlaneGroups};
 use super::near::{MIXED, NearPairs, Segment};
 use super::sides::StackedSides;
-use crate::geometry::tolerance::STACK_EPS;
+use crate::geometry::tolerance::{CONTACT_SKIN, STACK_EPS};
 use crate::mesh::Mesh;
-
-/// How far (times the sheet size, per axis) the vertices may move in all before the near pairs are found again.
-/// Larger lists more pairs per step; smaller rebuilds more often (a rebuild costs about seven unlisted steps).
-pub const CONTACT_SKIN: f64 = 0.01;
-
-/// Paper with nothing near anything else ([`Contact::new`] gave `None`) needs no contact until some vertex has
-/// moved this far (times the sheet size, per axis) from where that was found: a quarter of the skin, so two vertices
-/// and faces that close in on each other from both sides still leave half the skin between them.
-pub const CONTACT_IDLE_REACH: f64 = 0.25 * CONTACT_SKIN;
 
 /// A face put back off a still vertex gets at most this many pushes (see [`Contact::push_face_back`]).
 const FACE_PUSH_ROUNDS: usize = 4;

@@ -5,11 +5,8 @@
 //! gap between the two lines along their common perpendicular. Two segments that pass through each other change
 //! that sign at a moment when the closest points of their lines lie inside both segments.
 
+use crate::geometry::tolerance::PARALLEL_SINE;
 use glam::DVec3;
-
-/// Segments whose directions make an angle with a sine below this are parallel: their lines have no common
-/// perpendicular to tell sides along (a crossing of parallel edges shows up at the edges beside them).
-pub const PARALLEL_SINE: f64 = 1e-6;
 
 /// The unit common normal of segments `a`-`b` and `c`-`d` (`(b - a) × (d - c)`, normalised); `None` when the sine
 /// of their angle is at most `min_sine` (parallel, for [`PARALLEL_SINE`]).

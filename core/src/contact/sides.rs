@@ -5,8 +5,7 @@
 use glam::DVec3;
 
 use crate::layers::stacking;
-use crate::mesh::FaceId;
-use crate::mesh::Mesh;
+use crate::mesh::{FaceId, Mesh};
 
 /// Per vertex, the faces of its stacks and the side (±1, along that face's normal) the order puts it on.
 #[derive(Clone, Debug, Default)]

@@ -19,8 +19,7 @@ use super::segments::crossed;
 use crate::fold::{FoldError, FoldPlan, Rotation};
 use crate::geometry::tolerance::{APPROACH_ANGLE, APPROACH_EPS, STACK_EPS};
 use crate::layers::{polygon_normal, stacking};
-use crate::mesh::FaceId;
-use crate::mesh::Mesh;
+use crate::mesh::{FaceId, Mesh};
 
 /// The turn is checked at this angular increment (radians): fine enough that a flap cannot step over a face.
 pub const SWEEP_STEP_RAD: f64 = 1.0 * std::f64::consts::PI / 180.0;

@@ -1,4 +1,5 @@
-//! Every geometric tolerance of the core, relative to the sheet's size unless said otherwise.
+//! Every tolerance of the core, each with what it measures; lengths are relative to the sheet's size unless said
+//! otherwise. (Step sizes and tunables live with their code: `solver::SolverParams`, `SWEEP_STEP_RAD`.)
 
 /// Points of a cut closer than this (times the sheet size) to an existing vertex reuse that vertex.
 pub const WELD_EPS: f64 = 1e-7;
@@ -49,3 +50,70 @@ pub const IMPORT_WELD_EPS: f64 = 1e-8;
 /// A face corner whose turn is below this (times the sheet size squared) is straight: it is left out when a
 /// non-convex face is split into convex pieces, and put back on the piece's side afterwards.
 pub const STRAIGHT_TURN_EPS: f64 = 1e-12;
+
+/// Overlaps smaller than this (times the sheet area) are faces touching along an edge, not layers.
+pub const OVERLAP_AREA_EPS: f64 = 1e-9;
+
+/// A normal's component below this counts as zero when choosing a plane's upper side.
+pub const UPRIGHT_EPS: f64 = 1e-9;
+
+/// How far a dragged point may stay from its target (times the sheet size) and still count as there.
+pub const DRAG_REACHED: f64 = 1e-6;
+
+/// A drag's result must be rigid to this (times the sheet size), else it is retried with a nearer goal (halving
+/// the way, a few times).
+pub const DRAG_RIGID: f64 = 1e-7;
+
+/// Two faces may place a shared vertex this far apart (times the model's extent) and still count as one sheet;
+/// simulated folded forms (Origami Simulator's springs) stretch their paper a little.
+pub const UNFOLD_GAP_EPS: f64 = 1e-3;
+
+/// A face whose Newell normal is shorter than this (times the squared model extent) has no area.
+pub const FACE_AREA_EPS: f64 = 1e-14;
+
+/// How far (times the sheet size, per axis) the vertices may move in all before the near pairs are found again.
+/// Larger lists more pairs per step; smaller rebuilds more often (a rebuild costs about seven unlisted steps).
+pub const CONTACT_SKIN: f64 = 0.01;
+
+/// Paper with nothing near anything else (contact found nothing near) needs no contact until some vertex has
+/// moved this far (times the sheet size, per axis) from where that was found: a quarter of the skin, so two vertices
+/// and faces that close in on each other from both sides still leave half the skin between them.
+pub const CONTACT_IDLE_REACH: f64 = 0.25 * CONTACT_SKIN;
+
+/// Edges closer to parallel than this (sine of the angle between them) are left to the vertex tests: their common
+/// normal swings with the slightest turn, so a side read along it at the start of a step means little at its end.
+pub const EDGE_ANGLE_SINE: f64 = 0.1;
+
+/// Segments whose directions make an angle with a sine below this are parallel: their lines have no common
+/// perpendicular to tell sides along (a crossing of parallel edges shows up at the edges beside them).
+pub const PARALLEL_SINE: f64 = 1e-6;
+
+/// Plane normals of contact groups are grouped on a grid this fine (per component, unit normals).
+pub const NORMAL_GRID: f64 = 1e-6;
+
+/// Plane offsets of contact groups are grouped on this grid (times the stack tolerance).
+pub const OFFSET_GRID: f64 = 1.0;
+
+/// A 3D vertex whose |z| is at most this (times the model's extent) lies in the plane z = 0.
+pub const FLAT_Z_EPS: f64 = 1e-9;
+
+/// A corner of a paper polygon whose turn is below this (times its extent squared), going on forward, is straight
+/// and is dropped from the outline.
+pub const OUTLINE_STRAIGHT_EPS: f64 = 1e-14;
+
+/// A paper polygon whose area is below this (times its extent squared) has none.
+pub const OUTLINE_AREA_EPS: f64 = 1e-12;
+
+/// A turn within this (in quarter turns) of a whole number of quarter turns is made exactly (sine and cosine 0 or
+/// ±1), so folds by 90° and 180° land flat without rounding.
+pub const QUARTER_TURN_EPS: f64 = 1e-12;
+
+/// A face's 2x2 Gram determinant below this (times its squared trace) has no nearest rotation: the face has
+/// collapsed.
+pub const POLAR_SINGULAR_EPS: f64 = 1e-30;
+
+/// Added to the denominator of the rotation extraction's update so a zero never divides.
+pub const ROTATION_DENOM_EPS: f64 = 1e-12;
+
+/// The rotation extraction stops when its update turns by less than this (radians).
+pub const ROTATION_CONVERGED_RAD: f64 = 1e-12;

@@ -6,15 +6,9 @@
 
 use std::collections::{HashMap, VecDeque};
 
+use super::tolerance::{FACE_AREA_EPS, UNFOLD_GAP_EPS};
 use glam::{DVec2, DVec3};
 use thiserror::Error;
-
-/// Two faces may place a shared vertex this far apart (times the model's extent) and still count as one sheet;
-/// simulated folded forms (Origami Simulator's springs) stretch their paper a little.
-pub const UNFOLD_GAP_EPS: f64 = 1e-3;
-
-/// A face whose Newell normal is shorter than this (times the squared model extent) has no area.
-pub const FACE_AREA_EPS: f64 = 1e-14;
 
 /// A unit normal with |x| at least this is nearly along world x; its face's u axis follows world y instead.
 const NEARLY_ALONG_X: f64 = 0.9;

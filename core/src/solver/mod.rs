@@ -18,10 +18,10 @@ use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use crate::contact::{CONTACT_IDLE_REACH, Contact};
+use crate::contact::Contact;
+use crate::geometry::tolerance::CONTACT_IDLE_REACH;
 use crate::geometry::widest_triangle;
-use crate::mesh::FaceId;
-use crate::mesh::Mesh;
+use crate::mesh::{FaceId, Mesh};
 
 /// A solver run that went wrong and was rolled back.
 #[derive(Debug, Error, PartialEq)]

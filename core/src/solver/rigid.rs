@@ -3,6 +3,7 @@
 use glam::{DMat3, DQuat, DVec2, DVec3};
 
 use super::{DragTarget, StepStats};
+use crate::geometry::tolerance::{POLAR_SINGULAR_EPS, ROTATION_CONVERGED_RAD, ROTATION_DENOM_EPS};
 use crate::mesh::{EdgeKind, Mesh};
 
 /// Tunables of the default solver (dimensionless blend factors per step).
@@ -242,7 +243,7 @@ fn match_free_face(positions: &mut [DVec3], verts: &[usize], offsets: &[DVec2]) 
 fn closest_orthonormal_pair(u: DVec3, v: DVec3) -> Option<[DVec3; 2]> {
     let (a, b, d) = (u.dot(u), u.dot(v), v.dot(v));
     let det = a * d - b * b;
-    if det.is_nan() || det <= 1e-30 * (a + d) * (a + d) {
+    if det.is_nan() || det <= POLAR_SINGULAR_EPS * (a + d) * (a + d) {
         return None;
     }
     let s = det.sqrt();
@@ -305,10 +306,11 @@ fn extract_rotation(a: &DMat3, mut q: DQuat, iterations: usize) -> DQuat {
     for _ in 0..iterations {
         let r = DMat3::from_quat(q);
         let omega = r.x_axis.cross(a.x_axis) + r.y_axis.cross(a.y_axis) + r.z_axis.cross(a.z_axis);
-        let denom = (r.x_axis.dot(a.x_axis) + r.y_axis.dot(a.y_axis) + r.z_axis.dot(a.z_axis)).abs() + 1e-12;
+        let denom =
+            (r.x_axis.dot(a.x_axis) + r.y_axis.dot(a.y_axis) + r.z_axis.dot(a.z_axis)).abs() + ROTATION_DENOM_EPS;
         let omega = omega / denom;
         let w = omega.length();
-        if w < 1e-12 {
+        if w < ROTATION_CONVERGED_RAD {
             break;
         }
         // Turn by omega; the half-angle quaternion to first order is exact enough inside the iteration and needs no

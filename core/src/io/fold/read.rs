@@ -3,12 +3,10 @@
 use glam::{DVec2, DVec3};
 use serde_json::{Map, Value};
 
+use crate::geometry::tolerance::FLAT_Z_EPS;
 use crate::geometry::{UnfoldError, unfold};
 use crate::io::crease_pattern::{CreaseLine, CreasePattern, CreasePatternError};
 use crate::mesh::Assignment;
-
-/// A 3D vertex whose |z| is at most this (times the model's extent) lies in the plane z = 0.
-pub const FLAT_Z_EPS: f64 = 1e-9;
 
 impl CreasePattern {
     /// The crease pattern of any FOLD object (spec 1.0 to 1.2).
