@@ -24,7 +24,7 @@
 use glam::{DVec2, DVec3};
 
 use crate::geometry::tolerance::{COPLANAR_NORMAL_EPS, OVERLAP_AREA_EPS, STACK_EPS, UPRIGHT_EPS};
-use crate::geometry::{cross2, signed_area};
+use crate::geometry::{cross2, polygon_normal, signed_area};
 use crate::mesh::{FaceId, Mesh};
 
 /// The normal turned toward +z (for an upright plane: toward +y, then +x), so coincident faces facing either way
@@ -32,12 +32,6 @@ use crate::mesh::{FaceId, Mesh};
 pub fn upper_side(normal: DVec3) -> DVec3 {
     let key = [normal.z, normal.y, normal.x].into_iter().find(|c| c.abs() > UPRIGHT_EPS).unwrap_or(1.0);
     if key < 0.0 { -normal } else { normal }
-}
-
-/// The unit normal (Newell) of a polygon given by its world corners, zero for one without area.
-pub fn polygon_normal(points: &[DVec3]) -> DVec3 {
-    let n = points.len();
-    (0..n).map(|i| points[i].cross(points[(i + 1) % n])).sum::<DVec3>().normalize_or_zero()
 }
 
 /// The layers of every stack of a mesh placed at some world positions.

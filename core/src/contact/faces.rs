@@ -3,6 +3,7 @@
 use glam::DVec3;
 
 use super::bvh::Aabb;
+use crate::geometry::newell;
 use crate::mesh::Mesh;
 
 /// A face's plane: `normal · x = offset` (world space; the normal unit, or zero for a face without area).
@@ -20,19 +21,11 @@ impl Plane {
     }
 }
 
-/// The box and the plane (normal by Newell, as [`crate::layers::polygon_normal`]; zero without area) of a face
-/// with corners `verts`.
+/// The box and the plane (normal by Newell; zero without area) of a face with corners `verts`.
 pub(super) fn box_and_plane(verts: &[u32], positions: &[DVec3]) -> (Aabb, Plane) {
-    let mut bounds = Aabb::EMPTY;
-    let mut newell = DVec3::ZERO;
-    let mut prev = verts.last().map_or(DVec3::ZERO, |&v| positions[v as usize]);
-    for &v in verts {
-        let p = positions[v as usize];
-        bounds = Aabb { min: bounds.min.min(p), max: bounds.max.max(p) };
-        newell += prev.cross(p);
-        prev = p;
-    }
-    let normal = newell.normalize_or_zero();
+    let corners = verts.iter().map(|&v| positions[v as usize]);
+    let bounds = corners.clone().fold(Aabb::EMPTY, |b, p| Aabb { min: b.min.min(p), max: b.max.max(p) });
+    let normal = newell(corners).normalize_or_zero();
     let offset = verts.first().map_or(0.0, |&a| normal.dot(positions[a as usize]));
     (bounds, Plane { normal, offset })
 }

@@ -17,8 +17,9 @@ use glam::DVec3;
 use super::bvh::{Aabb, Bvh};
 use super::segments::crossed;
 use crate::fold::{FoldError, FoldPlan, Rotation};
+use crate::geometry::polygon_normal;
 use crate::geometry::tolerance::{APPROACH_ANGLE, APPROACH_EPS, STACK_EPS};
-use crate::layers::{polygon_normal, stacking};
+use crate::layers::stacking;
 use crate::mesh::{FaceId, Mesh};
 
 /// The turn is checked at this angular increment (radians): fine enough that a flap cannot step over a face.

@@ -1,6 +1,7 @@
-//! Plane polygons given as corner lists: signed area, containment in a convex polygon, the widest corner triangle.
+//! Polygons given as corner lists: signed area, containment in a convex polygon, the widest corner triangle, and
+//! the normal of a 3D polygon (Newell's method).
 
-use glam::DVec2;
+use glam::{DVec2, DVec3};
 
 use super::lines::cross2;
 
@@ -45,6 +46,24 @@ pub fn widest_triangle(points: &[DVec2]) -> Option<(usize, usize, usize)> {
     best
 }
 
+/// Twice the vector area of a closed 3D polygon (Newell's method): normal to its plane by the right-hand rule on the
+/// corner order, as long as twice its area; zero for a polygon without area.
+pub fn newell(corners: impl IntoIterator<Item = DVec3>) -> DVec3 {
+    let mut corners = corners.into_iter();
+    let Some(first) = corners.next() else { return DVec3::ZERO };
+    let (mut sum, mut prev) = (DVec3::ZERO, first);
+    for p in corners {
+        sum += prev.cross(p);
+        prev = p;
+    }
+    sum + prev.cross(first)
+}
+
+/// The unit normal (Newell) of a 3D polygon given by its corners, zero for one without area.
+pub fn polygon_normal(corners: &[DVec3]) -> DVec3 {
+    newell(corners.iter().copied()).normalize_or_zero()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -57,5 +76,14 @@ mod tests {
         assert!(!in_convex(&sq, DVec2::new(1.5, 0.5), 1e-9));
         let cw: Vec<_> = sq.iter().rev().copied().collect();
         assert!(in_convex(&cw, DVec2::splat(0.5), 0.0));
+    }
+
+    #[test]
+    fn newell_normal_of_a_tilted_square_is_its_plane_normal_times_twice_its_area() {
+        let sq = [DVec3::ZERO, DVec3::X, DVec3::new(1.0, 1.0, 1.0), DVec3::new(0.0, 1.0, 1.0)]; // area sqrt 2
+        let n = newell(sq);
+        assert!((n - DVec3::new(0.0, -2.0, 2.0)).length() < 1e-15, "{n}");
+        assert!((polygon_normal(&sq) - DVec3::new(0.0, -1.0, 1.0).normalize()).length() < 1e-15);
+        assert_eq!(polygon_normal(&[DVec3::X, DVec3::X]), DVec3::ZERO);
     }
 }

@@ -6,9 +6,11 @@
 
 use std::collections::{HashMap, VecDeque};
 
-use super::tolerance::{FACE_AREA_EPS, UNFOLD_GAP_EPS};
 use glam::{DVec2, DVec3};
 use thiserror::Error;
+
+use super::polygon::newell;
+use super::tolerance::{FACE_AREA_EPS, UNFOLD_GAP_EPS};
 
 /// A unit normal with |x| at least this is nearly along world x; its face's u axis follows world y instead.
 const NEARLY_ALONG_X: f64 = 0.9;
@@ -44,7 +46,7 @@ pub fn unfold(coords: &[DVec3], faces: &[Vec<usize>]) -> Result<Vec<Option<DVec2
         .iter()
         .enumerate()
         .map(|(f, face)| {
-            let n = newell(coords, face);
+            let n = newell(face.iter().map(|&v| coords[v]));
             if n.length() <= FACE_AREA_EPS * size * size {
                 return Err(UnfoldError::DegenerateFace { face: f });
             }
@@ -89,11 +91,6 @@ fn extent(coords: &[DVec3]) -> f64 {
     let (lo, hi) = coords.iter().fold((DVec3::MAX, DVec3::MIN), |(lo, hi), &p| (lo.min(p), hi.max(p)));
     let size = (hi - lo).max_element();
     if size > 0.0 { size } else { 1.0 }
-}
-
-/// Twice the face's vector area (Newell's method): its normal, by the right-hand rule on its vertex order.
-fn newell(coords: &[DVec3], face: &[usize]) -> DVec3 {
-    (0..face.len()).map(|i| coords[face[i]].cross(coords[face[(i + 1) % face.len()]])).sum()
 }
 
 /// The face in 2D coordinates of its plane: u along world x projected into the plane (world y if x is

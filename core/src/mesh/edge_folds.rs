@@ -8,7 +8,7 @@ use super::assignment::Assignment;
 use super::ids::FaceId;
 use super::{EdgeKind, Mesh};
 use crate::geometry::tolerance::{FLAT_ANGLE_EPS_DEG, WELD_EPS};
-use crate::geometry::{FaceMap, in_convex};
+use crate::geometry::{FaceMap, in_convex, newell};
 
 /// A crease's assignment and signed fold angle in degrees (valley positive), or `J` for one not made yet.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -23,11 +23,7 @@ pub struct EdgeFold {
 /// faces' stack order (`stacks`, per face) tells which lies on the other's front side.
 pub fn edge_folds(mesh: &Mesh, positions: &[DVec3], stacks: &[i64], step: Option<usize>) -> Vec<EdgeFold> {
     let sides = mesh.edge_faces();
-    let normal = |f: FaceId| {
-        let pts: Vec<DVec3> = mesh.face(f).vertices.iter().map(|v| positions[v.index()]).collect();
-        let n = pts.len();
-        (0..n).map(|i| pts[i].cross(pts[(i + 1) % n])).sum::<DVec3>().normalize_or_zero()
-    };
+    let normal = |f: FaceId| newell(mesh.face(f).vertices.iter().map(|v| positions[v.index()])).normalize_or_zero();
     mesh.edges()
         .map(|(e, edge)| {
             if edge.born_step.zip(step).is_some_and(|(born, s)| born > s) {

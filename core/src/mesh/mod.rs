@@ -17,7 +17,7 @@ pub use ids::{EdgeId, FaceId, VertexId};
 pub use validate::MeshError;
 
 use crate::geometry::arrangement::{PlanarSheet, SheetEdgeKind};
-use crate::geometry::{FaceMap, convex_pieces, signed_area};
+use crate::geometry::{FaceMap, convex_pieces, newell, signed_area};
 
 /// A material point of the paper.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -219,10 +219,7 @@ impl Mesh {
 
     /// The unit normal of the face's front side in world space (Newell's method), zero for a degenerate face.
     pub fn face_normal(&self, id: FaceId) -> DVec3 {
-        let pts = self.face_world(id);
-        let n = pts.len();
-        let normal: DVec3 = (0..n).map(|i| pts[i].cross(pts[(i + 1) % n])).sum();
-        normal.normalize_or_zero()
+        newell(self.faces[id.index()].vertices.iter().map(|v| self.vertex(*v).world)).normalize_or_zero()
     }
 
     /// The face's sheet area.
