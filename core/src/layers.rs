@@ -24,7 +24,7 @@
 use glam::{DVec2, DVec3};
 
 use crate::geometry::tolerance::{COPLANAR_NORMAL_EPS, OVERLAP_AREA_EPS, STACK_EPS, UPRIGHT_EPS};
-use crate::geometry::{cross2, polygon_normal, signed_area};
+use crate::geometry::{bounds, cross2, polygon_normal, signed_area};
 use crate::mesh::{FaceId, Mesh};
 
 /// The normal turned toward +z (for an upright plane: toward +y, then +x), so coincident faces facing either way
@@ -197,7 +197,7 @@ impl PlaneFace {
         if signed_area(&points) < 0.0 {
             points.reverse();
         }
-        let (min, max) = points.iter().fold((DVec2::MAX, DVec2::MIN), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+        let (min, max) = bounds(points.iter().copied());
         Outline { points, min, max }
     }
 }

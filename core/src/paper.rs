@@ -6,7 +6,7 @@ use thiserror::Error;
 
 use crate::geometry::arrangement::{self, ArrangeError, Segment};
 use crate::geometry::tolerance::{IMPORT_WELD_EPS, OUTLINE_AREA_EPS, OUTLINE_STRAIGHT_EPS};
-use crate::geometry::{cross2, segments_touch, signed_area};
+use crate::geometry::{bounds, cross2, segments_touch, signed_area};
 use crate::mesh::{Assignment, Mesh};
 
 /// Why a `paper` spec describes no sheet.
@@ -231,7 +231,7 @@ impl PaperSpec {
             }
             segments.push(Segment { a, b, assignment: c.assignment.into(), source: i });
         }
-        let (min, max) = outline.iter().fold((DVec2::MAX, DVec2::MIN), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+        let (min, max) = bounds(outline.iter().copied());
         let weld = IMPORT_WELD_EPS * (max - min).max_element();
         // The border keeps the polygon's straight corners (where an imported border line ended) as vertices.
         let mut ring: Vec<DVec2> = match (&self.points, self.shape) {

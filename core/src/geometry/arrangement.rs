@@ -7,7 +7,7 @@ use glam::DVec2;
 
 use super::convex::convex_pieces;
 use super::lines::{cross2, segment_distance};
-use super::polygon::signed_area;
+use super::polygon::{bounds, signed_area};
 use super::tolerance::{CONVEX_EPS, IMPORT_WELD_EPS, STRAIGHT_TURN_EPS};
 
 /// What a segment is, as far as the arrangement cares: the outline's own kind, and which of two coincident
@@ -312,8 +312,7 @@ fn inside_or_on(poly: &[DVec2], p: DVec2, eps: f64) -> bool {
 fn convex_split(points: &[DVec2], face: &[usize], weld: f64) -> Vec<Vec<usize>> {
     let n = face.len();
     let size2 = {
-        let (lo, hi) =
-            face.iter().fold((DVec2::MAX, DVec2::MIN), |(lo, hi), &v| (lo.min(points[v]), hi.max(points[v])));
+        let (lo, hi) = bounds(face.iter().map(|&v| points[v]));
         (hi - lo).max_element().max(weld).powi(2)
     };
     let turn = |k: usize| {
@@ -655,8 +654,7 @@ struct SegmentGrid {
 
 impl SegmentGrid {
     fn new<K>(segs: &[Segment<K>], weld: f64) -> Self {
-        let (lo, hi) =
-            segs.iter().fold((DVec2::MAX, DVec2::MIN), |(lo, hi), s| (lo.min(s.a.min(s.b)), hi.max(s.a.max(s.b))));
+        let (lo, hi) = bounds(segs.iter().flat_map(|s| [s.a, s.b]));
         let side = ((segs.len() as f64).sqrt().ceil() as usize).clamp(1, 128);
         let extent = if segs.is_empty() { 1.0 } else { (hi - lo).max_element().max(weld) + 2.0 * weld };
         let origin = if segs.is_empty() { DVec2::ZERO } else { lo - DVec2::splat(weld) };

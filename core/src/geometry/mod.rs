@@ -14,5 +14,5 @@ pub use convex::convex_pieces;
 pub use crossing::segments_touch;
 pub use face_map::FaceMap;
 pub use lines::{cross2, line_distance3, segment_distance};
-pub use polygon::{in_convex, newell, polygon_normal, signed_area, widest_triangle};
+pub use polygon::{bounds, bounds3, in_convex, newell, polygon_normal, signed_area, widest_triangle};
 pub use unfold::{UnfoldError, unfold};

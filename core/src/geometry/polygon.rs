@@ -46,6 +46,16 @@ pub fn widest_triangle(points: &[DVec2]) -> Option<(usize, usize, usize)> {
     best
 }
 
+/// The corners (lowest, highest) of the axis-aligned box around plane points; (MAX, MIN) for none.
+pub fn bounds(points: impl IntoIterator<Item = DVec2>) -> (DVec2, DVec2) {
+    points.into_iter().fold((DVec2::MAX, DVec2::MIN), |(lo, hi), p| (lo.min(p), hi.max(p)))
+}
+
+/// The corners (lowest, highest) of the axis-aligned box around space points; (MAX, MIN) for none.
+pub fn bounds3(points: impl IntoIterator<Item = DVec3>) -> (DVec3, DVec3) {
+    points.into_iter().fold((DVec3::MAX, DVec3::MIN), |(lo, hi), p| (lo.min(p), hi.max(p)))
+}
+
 /// Twice the vector area of a closed 3D polygon (Newell's method): normal to its plane by the right-hand rule on the
 /// corner order, as long as twice its area; zero for a polygon without area.
 pub fn newell(corners: impl IntoIterator<Item = DVec3>) -> DVec3 {

@@ -9,7 +9,7 @@ use std::collections::{HashMap, VecDeque};
 use glam::{DVec2, DVec3};
 use thiserror::Error;
 
-use super::polygon::newell;
+use super::polygon::{bounds3, newell};
 use super::tolerance::{FACE_AREA_EPS, UNFOLD_GAP_EPS};
 
 /// A unit normal with |x| at least this is nearly along world x; its face's u axis follows world y instead.
@@ -88,7 +88,7 @@ pub fn unfold(coords: &[DVec3], faces: &[Vec<usize>]) -> Result<Vec<Option<DVec2
 
 /// The largest side of the box around the points (1 for a single point, so tolerances stay meaningful).
 fn extent(coords: &[DVec3]) -> f64 {
-    let (lo, hi) = coords.iter().fold((DVec3::MAX, DVec3::MIN), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+    let (lo, hi) = bounds3(coords.iter().copied());
     let size = (hi - lo).max_element();
     if size > 0.0 { size } else { 1.0 }
 }

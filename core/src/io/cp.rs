@@ -5,7 +5,7 @@
 
 use glam::DVec2;
 
-use super::import::{ImportError, Imported, Origin, Parsed, RawLine, YAxis, finish};
+use super::import::{ImportError, Imported, Origin, Parsed, RawLine, YAxis, finish, oripa_line_type};
 use crate::mesh::Assignment;
 
 const SHAPE: &str = "`type x1 y1 x2 y2`";
@@ -31,20 +31,18 @@ pub(super) fn parse(text: &str) -> Result<Parsed, ImportError> {
         if coords.iter().any(|c| !c.is_finite()) {
             return Err(ImportError::BadLine { at, what: "a coordinate is not a finite number".into() });
         }
-        let assignment = match kind {
-            0 => {
+        let assignment = match oripa_line_type(kind) {
+            Some(None) => {
                 aux += 1;
                 continue;
             }
-            1 => Assignment::Border,
-            2 => Assignment::Mountain,
-            3 => Assignment::Valley,
-            4 => Assignment::Unassigned,
-            k if k > 4 => {
+            Some(Some(a)) => a,
+            None if kind > 4 => {
                 other += 1;
                 Assignment::Flat
             }
-            k => {
+            None => {
+                let k = kind;
                 let what = format!("type {k} is not a line type (0 aux, 1 border, 2 mountain, 3 valley, 4 unassigned)");
                 return Err(ImportError::BadLine { at, what });
             }

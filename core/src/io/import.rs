@@ -18,7 +18,7 @@ use thiserror::Error;
 use super::crease_pattern::CreasePatternError;
 use crate::geometry::arrangement::{self, ArrangeError, Dropped, Segment, SheetEdgeKind};
 use crate::geometry::tolerance::IMPORT_WELD_EPS;
-use crate::geometry::{cross2, segment_distance};
+use crate::geometry::{bounds, cross2, segment_distance};
 use crate::mesh::Assignment;
 use crate::paper::{PaperError, PaperShape, PaperSpec, PlannedCrease};
 
@@ -29,6 +29,19 @@ pub struct RawLine {
     pub b: DVec2,
     pub assignment: Assignment,
     pub at: Origin,
+}
+
+/// ORIPA's line types, shared by `.cp` and `.opx`: `Some(None)` for 0 (an auxiliary line, left out), the
+/// assignment of 1 (border or cut), 2 (mountain), 3 (valley) and 4 (unassigned); `None` for any other number.
+pub(super) fn oripa_line_type(kind: i64) -> Option<Option<Assignment>> {
+    match kind {
+        0 => Some(None),
+        1 => Some(Some(Assignment::Border)),
+        2 => Some(Some(Assignment::Mountain)),
+        3 => Some(Some(Assignment::Valley)),
+        4 => Some(Some(Assignment::Unassigned)),
+        _ => None,
+    }
 }
 
 /// The lines a parser read, and what it left out.
@@ -64,8 +77,7 @@ pub(super) fn finish(parsed: Parsed, y: YAxis) -> Result<Imported, ImportError> 
     } else {
         lines.iter().collect()
     };
-    let (lo, hi) =
-        framing.iter().fold((DVec2::MAX, DVec2::MIN), |(lo, hi), l| (lo.min(l.a.min(l.b)), hi.max(l.a.max(l.b))));
+    let (lo, hi) = bounds(framing.iter().flat_map(|l| [l.a, l.b]));
     let size = (hi - lo).max_element();
     if !size.is_finite() || size <= 0.0 {
         return Err(if lines.iter().all(|l| l.a == l.b) { ImportError::AllZeroLength } else { ImportError::NoArea });
@@ -90,7 +102,7 @@ pub(super) fn finish(parsed: Parsed, y: YAxis) -> Result<Imported, ImportError> 
         arrangement::border_outline(&borders, weld).map_err(|e| arrange_error(e, &lines))?
     };
     // Border lines off the outline widened the first box: fit the outline itself to (0, 0)-(1, 1).
-    let (lo, hi) = outline.iter().fold((DVec2::MAX, DVec2::MIN), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+    let (lo, hi) = bounds(outline.iter().copied());
     let size = (hi - lo).max_element();
     if !size.is_finite() || size <= 0.0 {
         return Err(ImportError::NoArea);

@@ -7,8 +7,7 @@
 
 use glam::DVec2;
 
-use super::import::{ImportError, Imported, Origin, Parsed, RawLine, YAxis, finish};
-use crate::mesh::Assignment;
+use super::import::{ImportError, Imported, Origin, Parsed, RawLine, YAxis, finish, oripa_line_type};
 
 /// The class of one crease-pattern line in an .opx file.
 const LINE_CLASS: &str = "oripa.OriLineProxy";
@@ -82,13 +81,12 @@ fn line_of(at: Origin, kind: f64, a: DVec2, b: DVec2) -> Result<Option<RawLine>,
     if !a.is_finite() || !b.is_finite() {
         return Err(ImportError::BadLine { at, what: "a coordinate is not a finite number".into() });
     }
-    let assignment = match kind {
-        0.0 => return Ok(None),
-        1.0 => Assignment::Border,
-        2.0 => Assignment::Mountain,
-        3.0 => Assignment::Valley,
-        4.0 => Assignment::Unassigned,
-        k => {
+    let whole = (kind.fract() == 0.0 && kind.abs() <= 4.0).then_some(kind as i64);
+    let assignment = match whole.and_then(oripa_line_type) {
+        Some(None) => return Ok(None),
+        Some(Some(a)) => a,
+        None => {
+            let k = kind;
             let what = format!("type {k} is not an ORIPA line type (0 aux, 1 cut, 2 mountain, 3 valley, 4 unassigned)");
             return Err(ImportError::BadLine { at, what });
         }
@@ -210,6 +208,7 @@ pub fn import_opx(text: &str) -> Result<Imported, ImportError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::mesh::Assignment;
 
     fn opx(body: &str) -> String {
         format!(

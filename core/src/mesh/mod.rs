@@ -17,7 +17,7 @@ pub use ids::{EdgeId, FaceId, VertexId};
 pub use validate::MeshError;
 
 use crate::geometry::arrangement::{PlanarSheet, SheetEdgeKind};
-use crate::geometry::{FaceMap, convex_pieces, newell, signed_area};
+use crate::geometry::{FaceMap, bounds, convex_pieces, newell, signed_area};
 
 /// A material point of the paper.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -83,7 +83,7 @@ impl Mesh {
     /// The flat sheet lying in z = 0 with (x, y) = (u, v): one face, or convex pieces for a non-convex outline.
     /// `outline` must be simple and counter-clockwise (see [`crate::PaperSpec::outline`]).
     pub fn from_outline(outline: &[DVec2]) -> Self {
-        let (min, max) = outline.iter().fold((DVec2::MAX, DVec2::MIN), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+        let (min, max) = bounds(outline.iter().copied());
         let mut mesh = Self {
             vertices: outline.iter().map(|&p| Vertex { sheet: p, world: p.extend(0.0) }).collect(),
             edges: Vec::new(),
@@ -112,7 +112,7 @@ impl Mesh {
     /// The flat sheet of a planarised crease pattern (see [`crate::PaperSpec::mesh`]): its border, its creases
     /// (kind `Crease`, no `born_step`, with their planned assignment), facet edges and convex faces as given.
     pub(crate) fn from_planar(outline: &[DVec2], sheet: &PlanarSheet<Assignment>) -> Self {
-        let (min, max) = outline.iter().fold((DVec2::MAX, DVec2::MIN), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+        let (min, max) = bounds(outline.iter().copied());
         let mut mesh = Self {
             vertices: sheet.points.iter().map(|&p| Vertex { sheet: p, world: p.extend(0.0) }).collect(),
             edges: Vec::new(),

@@ -4,7 +4,7 @@ use glam::{DVec2, DVec3};
 use serde_json::{Map, Value};
 
 use crate::geometry::tolerance::FLAT_Z_EPS;
-use crate::geometry::{UnfoldError, unfold};
+use crate::geometry::{UnfoldError, bounds3, unfold};
 use crate::io::crease_pattern::{CreaseLine, CreasePattern, CreasePatternError};
 use crate::mesh::Assignment;
 
@@ -245,7 +245,7 @@ fn parse_angle(v: &Value) -> Result<Option<f64>, String> {
 
 /// Whether every vertex lies in z = 0 (within [`FLAT_Z_EPS`] of the model's extent).
 fn is_flat(coords: &[DVec3]) -> bool {
-    let (lo, hi) = coords.iter().fold((DVec3::MAX, DVec3::MIN), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+    let (lo, hi) = bounds3(coords.iter().copied());
     let size = (hi - lo).max_element().max(f64::MIN_POSITIVE);
     coords.iter().all(|p| p.z.abs() <= FLAT_Z_EPS * size)
 }
