@@ -22,7 +22,7 @@ use glam::DVec3;
 use super::groups::{Clear, classify};
 use super::near::MIXED;
 use super::project::Contact;
-use super::segments::{closest_params, common_normal};
+use crate::geometry::segments3::{closest_params, common_normal};
 use crate::geometry::tolerance::EDGE_ANGLE_SINE;
 
 /// The common normal must lean at least this much (cosine) on a face's normal for a layer order on that face to

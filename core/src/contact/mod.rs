@@ -13,7 +13,6 @@ mod faces;
 mod groups;
 mod near;
 mod project;
-pub mod segments;
 mod sides;
 mod sweep;
 

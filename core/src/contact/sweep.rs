@@ -15,9 +15,9 @@
 use glam::DVec3;
 
 use super::bvh::{Aabb, Bvh};
-use super::segments::crossed;
 use crate::fold::{FoldError, FoldPlan, Rotation};
 use crate::geometry::polygon_normal;
+use crate::geometry::segments3::crossed;
 use crate::geometry::tolerance::{APPROACH_ANGLE, APPROACH_EPS, STACK_EPS};
 use crate::layers::stacking;
 use crate::mesh::{FaceId, Mesh};

@@ -6,6 +6,7 @@ use std::collections::HashMap;
 use glam::DVec2;
 
 use super::convex::convex_pieces;
+use super::crossing::proper_crossing;
 use super::lines::{cross2, segment_distance};
 use super::polygon::{bounds, signed_area};
 use super::tolerance::{CONVEX_EPS, IMPORT_WELD_EPS, STRAIGHT_TURN_EPS};
@@ -232,7 +233,7 @@ pub fn arrange<K: LineKind>(segments: &[Segment<K>], weld: f64) -> (Graph<K>, Dr
                     cuts.push(((p - s.a).dot(d) / len2, p));
                 }
             }
-            if let Some(x) = proper_crossing(s, &o, weld) {
+            if let Some(x) = proper_crossing(s.a, s.b, o.a, o.b, weld) {
                 cuts.push(x);
             }
         }
@@ -263,23 +264,6 @@ pub fn arrange<K: LineKind>(segments: &[Segment<K>], weld: f64) -> (Graph<K>, Dr
         }
     }
     (graph, dropped)
-}
-
-/// Where two segments cross at a point inside both: each one's ends lie farther than `weld` from the other's line,
-/// on opposite sides (an end nearer than that is a T-junction or a shared end, found by the end-on-segment test;
-/// this also keeps two nearly collinear lines that share an end from "crossing" at a rounding-noise point).
-/// Returns the crossing's parameter on `s` and the point.
-fn proper_crossing<K>(s: &Segment<K>, o: &Segment<K>, weld: f64) -> Option<(f64, DVec2)> {
-    let (d, e) = (s.b - s.a, o.b - o.a);
-    let (ld, le) = (d.length(), e.length());
-    let (oa, ob) = (cross2(d, o.a - s.a) / ld, cross2(d, o.b - s.a) / ld);
-    let (sa, sb) = (cross2(e, s.a - o.a) / le, cross2(e, s.b - o.a) / le);
-    let apart = |x: f64, y: f64| x.abs() > weld && y.abs() > weld && (x > 0.0) != (y > 0.0);
-    if !apart(oa, ob) || !apart(sa, sb) {
-        return None;
-    }
-    let t = sa / (sa - sb);
-    Some((t, s.a + d * t))
 }
 
 fn same_ends(ends: [usize; 2], a: usize, b: usize) -> bool {

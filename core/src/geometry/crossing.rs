@@ -1,4 +1,4 @@
-//! Whether two plane segments touch (cross, or meet at a point or along a piece).
+//! Two plane segments: whether they touch (exactly), and where they cross inside both (with a tolerance).
 
 use glam::DVec2;
 
@@ -20,4 +20,37 @@ pub fn segments_touch(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> bool {
             && r.y <= p.y.max(q.y)
     };
     on(a, b, c) || on(a, b, d) || on(c, d, a) || on(c, d, b)
+}
+
+/// Where the segments `a`-`b` and `c`-`d` cross at a point inside both: each one's ends lie farther than `eps` (a
+/// length) from the other's line, on opposite sides (an end nearer than that is a T-junction or a shared end, for
+/// an end-on-segment test to find; this also keeps two nearly collinear segments that share an end from "crossing"
+/// at a rounding-noise point). Returns the crossing's parameter along `a`-`b` and the point.
+pub fn proper_crossing(a: DVec2, b: DVec2, c: DVec2, d: DVec2, eps: f64) -> Option<(f64, DVec2)> {
+    let (u, w) = (b - a, d - c);
+    let (lu, lw) = (u.length(), w.length());
+    let (ca, da) = (cross2(u, c - a) / lu, cross2(u, d - a) / lu);
+    let (ac, bc) = (cross2(w, a - c) / lw, cross2(w, b - c) / lw);
+    let apart = |x: f64, y: f64| x.abs() > eps && y.abs() > eps && (x > 0.0) != (y > 0.0);
+    if !apart(ca, da) || !apart(ac, bc) {
+        return None;
+    }
+    let t = ac / (ac - bc);
+    Some((t, a + u * t))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_x_crosses_inside_and_a_t_junction_does_not_cross_but_touches() {
+        let (a, b) = (DVec2::ZERO, DVec2::new(2.0, 0.0));
+        let (t, p) = proper_crossing(a, b, DVec2::new(1.0, -1.0), DVec2::new(1.0, 1.0), 1e-9).expect("crosses");
+        assert!((t - 0.5).abs() < 1e-15 && (p - DVec2::new(1.0, 0.0)).length() < 1e-15);
+        let (c, d) = (DVec2::new(1.0, 0.0), DVec2::new(1.0, 1.0));
+        assert_eq!(proper_crossing(a, b, c, d, 1e-9), None);
+        assert!(segments_touch(a, b, c, d));
+        assert!(!segments_touch(a, b, DVec2::new(3.0, -1.0), DVec2::new(3.0, 1.0)));
+    }
 }

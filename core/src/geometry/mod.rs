@@ -7,6 +7,7 @@ mod crossing;
 mod face_map;
 mod lines;
 mod polygon;
+pub mod segments3;
 pub mod tolerance;
 mod unfold;
 

@@ -5,8 +5,9 @@
 //! gap between the two lines along their common perpendicular. Two segments that pass through each other change
 //! that sign at a moment when the closest points of their lines lie inside both segments.
 
-use crate::geometry::tolerance::PARALLEL_SINE;
 use glam::DVec3;
+
+use super::tolerance::PARALLEL_SINE;
 
 /// The unit common normal of segments `a`-`b` and `c`-`d` (`(b - a) × (d - c)`, normalised); `None` when the sine
 /// of their angle is at most `min_sine` (parallel, for [`PARALLEL_SINE`]).
