@@ -5,7 +5,7 @@ use std::collections::HashMap;
 
 use glam::DVec2;
 
-use super::convex::convex_pieces;
+use super::convex::convex_pieces_within;
 use super::crossing::proper_crossing;
 use super::lines::{cross2, segment_distance};
 use super::polygon::{bounds, signed_area};
@@ -291,7 +291,7 @@ fn inside_or_on(poly: &[DVec2], p: DVec2, eps: f64) -> bool {
     inside
 }
 
-/// Splits a face (a simple polygon, counter-clockwise) into convex pieces with [`convex_pieces`]. Straight corners
+/// Splits a face (a simple polygon, counter-clockwise) into convex pieces with [`convex_pieces_within`]. Straight corners
 /// (where a crease meets the other side of an edge) are left out of the split and put back on the pieces' sides.
 fn convex_split(points: &[DVec2], face: &[usize], weld: f64) -> Vec<Vec<usize>> {
     let n = face.len();
@@ -309,18 +309,7 @@ fn convex_split(points: &[DVec2], face: &[usize], weld: f64) -> Vec<Vec<usize>> 
     let corners: Vec<usize> = (0..n).filter(|&k| turn(k).abs() > STRAIGHT_TURN_EPS * size2).collect();
     let ring: Vec<DVec2> = corners.iter().map(|&k| points[face[k]]).collect();
     let m = corners.len();
-    let mut pieces = convex_pieces(&ring);
-    let convex = |piece: &Vec<usize>| {
-        let k = piece.len();
-        (0..k).all(|i| {
-            let (a, b, c) = (ring[piece[i]], ring[piece[(i + 1) % k]], ring[piece[(i + 2) % k]]);
-            cross2(b - a, c - b) >= -STRAIGHT_TURN_EPS * size2
-        })
-    };
-    if !pieces.iter().all(convex) {
-        // Ear clipping can stall on slivers (lines that nearly meet at one point); triangles always come out.
-        pieces = largest_ears(&ring);
-    }
+    let pieces = convex_pieces_within(&ring, STRAIGHT_TURN_EPS * size2);
     pieces
         .into_iter()
         .map(|piece| {
@@ -340,35 +329,6 @@ fn convex_split(points: &[DVec2], face: &[usize], weld: f64) -> Vec<Vec<usize>> 
             out
         })
         .collect()
-}
-
-/// Triangulates a counter-clockwise polygon by cutting off, each time, the most convex ear: a convex corner whose
-/// triangle holds no other corner (first counting corners on its sides, then only those strictly inside), or the
-/// most convex corner when rounding leaves none.
-fn largest_ears(poly: &[DVec2]) -> Vec<Vec<usize>> {
-    let mut ring: Vec<usize> = (0..poly.len()).collect();
-    let mut triangles = Vec::new();
-    while ring.len() > 3 {
-        let n = ring.len();
-        let corner = |i: usize| [ring[(i + n - 1) % n], ring[i], ring[(i + 1) % n]];
-        let turn = |i: usize| {
-            let [a, b, c] = corner(i);
-            cross2(poly[b] - poly[a], poly[c] - poly[b])
-        };
-        let empty = |i: usize, sides_count: bool| {
-            let t = corner(i);
-            let side = |k: usize, p: DVec2| cross2(poly[t[(k + 1) % 3]] - poly[t[k]], p - poly[t[k]]);
-            let inside = |p: DVec2| (0..3).all(|k| if sides_count { side(k, p) >= 0.0 } else { side(k, p) > 0.0 });
-            ring.iter().all(|&p| t.contains(&p) || !inside(poly[p]))
-        };
-        let by_turn = |x: &usize, y: &usize| turn(*x).total_cmp(&turn(*y));
-        let ear = |sides_count: bool| (0..n).filter(|&i| turn(i) > 0.0 && empty(i, sides_count)).max_by(by_turn);
-        let Some(i) = ear(true).or_else(|| ear(false)).or_else(|| (0..n).max_by(by_turn)) else { break };
-        triangles.push(corner(i).to_vec());
-        ring.remove(i);
-    }
-    triangles.push(ring);
-    triangles
 }
 
 /// A closed walk of half-edges: the vertices in order and the edge each step took.

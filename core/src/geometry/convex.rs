@@ -1,4 +1,5 @@
-//! Splitting a simple polygon into convex pieces: ear-clipping triangulation, then Hertel–Mehlhorn merging.
+//! Splitting a simple polygon into convex pieces: ear-clipping triangulation, then Hertel–Mehlhorn merging; where
+//! rounding stalls the ear clipping (slivers, lines that nearly meet at one point), triangles by the most convex ear.
 
 use glam::DVec2;
 
@@ -8,7 +9,20 @@ use super::polygon::in_convex;
 /// Splits a counter-clockwise simple polygon into convex pieces (indices into `poly`, each counter-clockwise):
 /// ear-clipping triangulation, then Hertel–Mehlhorn merging of triangles across diagonals while convex.
 pub fn convex_pieces(poly: &[DVec2]) -> Vec<Vec<usize>> {
-    if is_convex(poly, &(0..poly.len()).collect::<Vec<_>>()) {
+    convex_pieces_within(poly, 0.0)
+}
+
+/// [`convex_pieces`], where a corner turning right by less than `min_turn` (a cross product of its sides, length
+/// squared) still counts as convex; when ear clipping leaves a piece that is not convex even so, the polygon is
+/// cut into triangles by the most convex ear instead, which always come out.
+pub fn convex_pieces_within(poly: &[DVec2], min_turn: f64) -> Vec<Vec<usize>> {
+    let pieces = clip_and_merge(poly);
+    if pieces.iter().all(|p| is_convex(poly, p, min_turn)) { pieces } else { largest_ears(poly) }
+}
+
+/// Ear clipping (the first ear each time), then Hertel–Mehlhorn merging.
+fn clip_and_merge(poly: &[DVec2]) -> Vec<Vec<usize>> {
+    if is_convex(poly, &(0..poly.len()).collect::<Vec<_>>(), 0.0) {
         return vec![(0..poly.len()).collect()];
     }
     let mut pieces = ear_clip(poly);
@@ -18,7 +32,7 @@ pub fn convex_pieces(poly: &[DVec2]) -> Vec<Vec<usize>> {
         'search: for a in 0..pieces.len() {
             for b in a + 1..pieces.len() {
                 if let Some(joined) = join_across_shared_side(&pieces[a], &pieces[b])
-                    && is_convex(poly, &joined)
+                    && is_convex(poly, &joined, 0.0)
                 {
                     pieces[a] = joined;
                     pieces.remove(b);
@@ -31,12 +45,13 @@ pub fn convex_pieces(poly: &[DVec2]) -> Vec<Vec<usize>> {
     pieces
 }
 
-/// Whether the piece (indices into `poly`) turns left or goes straight at every corner.
-fn is_convex(poly: &[DVec2], piece: &[usize]) -> bool {
+/// Whether the piece (indices into `poly`) turns left, goes straight or turns right by less than `min_turn` (a
+/// cross product) at every corner.
+fn is_convex(poly: &[DVec2], piece: &[usize], min_turn: f64) -> bool {
     let n = piece.len();
     (0..n).all(|i| {
         let (a, b, c) = (poly[piece[i]], poly[piece[(i + 1) % n]], poly[piece[(i + 2) % n]]);
-        cross2(b - a, c - b) >= 0.0
+        cross2(b - a, c - b) >= -min_turn
     })
 }
 
@@ -54,6 +69,35 @@ fn ear_clip(poly: &[DVec2]) -> Vec<Vec<usize>> {
         });
         let Some(i) = ear else { break };
         triangles.push(vec![ring[(i + n - 1) % n], ring[i], ring[(i + 1) % n]]);
+        ring.remove(i);
+    }
+    triangles.push(ring);
+    triangles
+}
+
+/// Triangulates a counter-clockwise polygon by cutting off, each time, the most convex ear: a convex corner whose
+/// triangle holds no other corner (first counting corners on its sides, then only those strictly inside), or the
+/// most convex corner when rounding leaves none.
+fn largest_ears(poly: &[DVec2]) -> Vec<Vec<usize>> {
+    let mut ring: Vec<usize> = (0..poly.len()).collect();
+    let mut triangles = Vec::new();
+    while ring.len() > 3 {
+        let n = ring.len();
+        let corner = |i: usize| [ring[(i + n - 1) % n], ring[i], ring[(i + 1) % n]];
+        let turn = |i: usize| {
+            let [a, b, c] = corner(i);
+            cross2(poly[b] - poly[a], poly[c] - poly[b])
+        };
+        let empty = |i: usize, sides_count: bool| {
+            let t = corner(i);
+            let side = |k: usize, p: DVec2| cross2(poly[t[(k + 1) % 3]] - poly[t[k]], p - poly[t[k]]);
+            let inside = |p: DVec2| (0..3).all(|k| if sides_count { side(k, p) >= 0.0 } else { side(k, p) > 0.0 });
+            ring.iter().all(|&p| t.contains(&p) || !inside(poly[p]))
+        };
+        let by_turn = |x: &usize, y: &usize| turn(*x).total_cmp(&turn(*y));
+        let ear = |sides_count: bool| (0..n).filter(|&i| turn(i) > 0.0 && empty(i, sides_count)).max_by(by_turn);
+        let Some(i) = ear(true).or_else(|| ear(false)).or_else(|| (0..n).max_by(by_turn)) else { break };
+        triangles.push(corner(i).to_vec());
         ring.remove(i);
     }
     triangles.push(ring);
@@ -87,6 +131,6 @@ mod tests {
         assert_eq!(pieces.len(), 2);
         let area: f64 = pieces.iter().map(|p| signed_area(&p.iter().map(|&i| poly[i]).collect::<Vec<_>>())).sum();
         assert!((area - 3.0).abs() < 1e-12);
-        assert!(pieces.iter().all(|p| is_convex(&poly, p)));
+        assert!(pieces.iter().all(|p| is_convex(&poly, p, 0.0)));
     }
 }
