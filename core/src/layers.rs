@@ -105,8 +105,8 @@ pub fn face_orders(mesh: &Mesh, positions: &[DVec3], stacks: &[i64]) -> Vec<[i64
         let up = stacking.up[lo.index()];
         // The upper face lies on the lower one's normal side exactly when the lower one's front faces up.
         let side = |front_up: bool| if front_up { 1 } else { -1 };
-        orders.push([hi.0 as i64, lo.0 as i64, side(normal(lo).dot(up) > 0.0)]);
-        orders.push([lo.0 as i64, hi.0 as i64, side(normal(hi).dot(up) < 0.0)]);
+        orders.push([hi.index() as i64, lo.index() as i64, side(normal(lo).dot(up) > 0.0)]);
+        orders.push([lo.index() as i64, hi.index() as i64, side(normal(hi).dot(up) < 0.0)]);
     }
     orders.sort_unstable();
     orders
@@ -269,7 +269,7 @@ mod tests {
     #[test]
     fn heights_are_local_a_face_on_one_layer_sits_one_up() {
         // 0 and 1 overlap; 2 overlaps only 3, which is high in rank but lies on nothing.
-        let pairs = [(FaceId(0), FaceId(1)), (FaceId(3), FaceId(2))];
+        let pairs = [(0, 1), (3, 2)].map(|(a, b)| (FaceId::from_index(a), FaceId::from_index(b)));
         assert_eq!(layer_heights(4, &pairs, &[0, 5, 9, 7]), vec![0, 1, 1, 0]);
     }
 

@@ -93,7 +93,7 @@ fn maekawa(doc: &Document) -> Result<usize, String> {
         let count = |a| around.iter().filter(|e| e.planned == Some(a)).count() as i64;
         let (m, v) = (count(Assignment::Mountain), count(Assignment::Valley));
         if (m - v).abs() != 2 {
-            return Err(format!("vertex {} at {}: {m} M, {v} V", id.0, mesh.vertex(id).sheet));
+            return Err(format!("vertex {} at {}: {m} M, {v} V", id.index(), mesh.vertex(id).sheet));
         }
         checked += 1;
     }

@@ -98,7 +98,7 @@ fn fold_frames_carry_face_orders_that_agree_with_the_lifted_layers() {
     let mesh = &doc.model().mesh;
     for o in &orders {
         let [f, g, s] = [0, 1, 2].map(|i| o[i].as_i64().expect("int"));
-        let (f, g) = (FaceId(f as u32), FaceId(g as u32));
+        let (f, g) = (FaceId::from_index(f as usize), FaceId::from_index(g as usize));
         let side = (lifted_z(&doc, &offsets, f) - lifted_z(&doc, &offsets, g)) * mesh.face_normal(g).z;
         assert_eq!(side.signum() as i64, s, "{o}");
     }
@@ -324,7 +324,7 @@ mod random {
         let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
         let offsets = doc.layer_offsets();
         for [f, g, s] in kamiori_core::layers::face_orders(mesh, &positions, &stacks) {
-            let (f, g) = (FaceId(f as u32), FaceId(g as u32));
+            let (f, g) = (FaceId::from_index(f as usize), FaceId::from_index(g as usize));
             let n = mesh.face_normal(g);
             let g0 = mesh.vertex(mesh.face(g).vertices[0]).world + offsets[g.index()];
             for v in &mesh.face(f).vertices {

@@ -61,7 +61,7 @@ fn a_valley_made_on_the_back_is_a_mountain_in_the_crease_pattern() {
 fn turning_over_mirrors_left_and_right_and_keeps_the_sheet_flat() {
     let doc = square_with(&[Op::TurnOver { axis: TurnAxis::Vertical }]);
     assert!((world_at(&doc, [0.0, 0.0]) - DVec3::X).length() < EXACT);
-    assert!(doc.model().mesh.face_normal(kamiori_core::FaceId(0)).z < -0.999, "the back faces the viewer");
+    assert!(doc.model().mesh.face_normal(kamiori_core::FaceId::from_index(0)).z < -0.999, "the back faces the viewer");
 }
 
 #[test]

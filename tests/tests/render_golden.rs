@@ -352,7 +352,7 @@ fn golden_overlays_top() {
         stroke: Some([p(0.1, 0.05), p(0.45, 0.45)]),
         cut_preview: vec![[p(0.05, 0.0), p(0.5, 0.5)]],
         snap_markers: vec![p(0.0, 0.0), p(0.5, 0.5), p(1.0, 0.5)],
-        highlight_face: Some(FaceId(0)),
+        highlight_face: Some(FaceId::from_index(0)),
         axis: Some([p(0.0, 0.5), p(1.0, 0.5)]),
         rotation_circle: Some(Circle { centre: p(0.75, 0.5), normal: DVec3::X, radius: 0.3 }),
         pins: vec![p(0.8, 0.2)],

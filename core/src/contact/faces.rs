@@ -53,7 +53,7 @@ pub(super) fn face_runs(mesh: &Mesh) -> (Vec<u32>, Vec<u32>) {
     let mut face_verts = Vec::new();
     for (_, face) in mesh.faces() {
         face_start.push(face_verts.len() as u32);
-        face_verts.extend(face.vertices.iter().map(|v| v.0));
+        face_verts.extend(face.vertices.iter().map(|v| v.raw()));
     }
     face_start.push(face_verts.len() as u32);
     (face_start, face_verts)

@@ -438,7 +438,7 @@ mod tests {
         }
         // The sheet's face under the corners: back under them (its plane through them or below).
         let sheet = mesh.face_ids().find(|&f| mesh.face_sheet(f).iter().all(|p| p.y < 0.75 + 1e-9)).expect("sheet");
-        let verts: Vec<u32> = mesh.face(sheet).vertices.iter().map(|v| v.0).collect();
+        let verts: Vec<u32> = mesh.face(sheet).vertices.iter().map(|v| v.raw()).collect();
         let (_, plane) = box_and_plane(&verts, &moved);
         for p in [DVec3::new(0.0, 0.5, 0.0), DVec3::new(1.0, 0.5, 0.0)] {
             assert!(plane.distance(p) * plane.normal.z >= -1e-12, "the sheet still lies over the corner {p}");

@@ -27,8 +27,8 @@ impl StackedSides {
         for &(lo, hi) in &layers.pairs {
             let up = layers.up[lo.index()];
             let side = |f: FaceId, above: bool| if (mesh.face_normal(f).dot(up) > 0.0) == above { 1.0 } else { -1.0 };
-            triples.extend(mesh.face(hi).vertices.iter().map(|v| (v.0, lo.0, side(lo, true))));
-            triples.extend(mesh.face(lo).vertices.iter().map(|v| (v.0, hi.0, side(hi, false))));
+            triples.extend(mesh.face(hi).vertices.iter().map(|v| (v.raw(), lo.raw(), side(lo, true))));
+            triples.extend(mesh.face(lo).vertices.iter().map(|v| (v.raw(), hi.raw(), side(hi, false))));
         }
         triples.sort_by_key(|&(v, f, _)| (v, f));
         triples.dedup_by_key(|&mut (v, f, _)| (v, f));

@@ -9,12 +9,16 @@ macro_rules! id_type {
     ($(#[$doc:meta])* $name:ident) => {
         $(#[$doc])*
         #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
-        pub struct $name(pub u32);
+        pub struct $name(u32);
 
         impl $name {
             /// The dense index behind the id.
             pub fn index(self) -> usize {
                 self.0 as usize
+            }
+            /// The integer behind the id, for packed arrays inside the core (outside it, ids are opaque).
+            pub(crate) fn raw(self) -> u32 {
+                self.0
             }
             /// The id of the element stored at `index`.
             pub fn from_index(index: usize) -> Self {

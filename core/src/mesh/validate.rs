@@ -35,7 +35,7 @@ impl Mesh {
     pub fn validate(&self) -> Result<(), MeshError> {
         for (id, v) in self.vertices() {
             if !v.world.is_finite() || !v.sheet.is_finite() {
-                return Err(MeshError::NotFinite(id.0));
+                return Err(MeshError::NotFinite(id.raw()));
             }
         }
         let size2 = self.size() * self.size();
@@ -43,17 +43,17 @@ impl Mesh {
         for (fid, face) in self.faces() {
             let n = face.vertices.len();
             if n < 3 {
-                return Err(MeshError::TooFewCorners(fid.0));
+                return Err(MeshError::TooFewCorners(fid.raw()));
             }
             let pts = self.face_sheet(fid);
             let convex = (0..n)
                 .all(|i| cross2(pts[(i + 1) % n] - pts[i], pts[(i + 2) % n] - pts[(i + 1) % n]) >= -CONVEX_EPS * size2);
             if !convex || signed_area(&pts) <= 0.0 {
-                return Err(MeshError::NotConvex(fid.0));
+                return Err(MeshError::NotConvex(fid.raw()));
             }
             for k in 0..n {
                 let (a, b) = (face.vertices[k], face.vertices[(k + 1) % n]);
-                let e = self.edge_between(a, b).ok_or(MeshError::MissingEdge(fid.0, a.0, b.0))?;
+                let e = self.edge_between(a, b).ok_or(MeshError::MissingEdge(fid.raw(), a.raw(), b.raw()))?;
                 let side = usize::from(self.edge(e).ends[0] != a);
                 counts[e.index()][side] += 1;
             }
@@ -87,14 +87,14 @@ impl Mesh {
 
     fn check_edge_use(&self, id: EdgeId, left: usize, right: usize) -> Result<(), MeshError> {
         if left > 1 || right > 1 {
-            return Err(MeshError::EdgeOveruse(id.0, left.max(right)));
+            return Err(MeshError::EdgeOveruse(id.raw(), left.max(right)));
         }
         let edge = self.edge(id);
         let used = left + right;
         match edge.kind {
             EdgeKind::Border => {
                 if used != 1 {
-                    return Err(MeshError::EdgeFaceCount(id.0, "border", used));
+                    return Err(MeshError::EdgeFaceCount(id.raw(), "border", used));
                 }
                 let outline = self.outline();
                 let n = outline.len();
@@ -102,13 +102,13 @@ impl Mesh {
                     |p| (0..n).any(|i| segment_distance(p, outline[i], outline[(i + 1) % n]) <= WELD_EPS * self.size());
                 let [a, b] = edge.ends.map(|v| self.vertex(v).sheet);
                 if !on_outline(a) || !on_outline(b) || !on_outline((a + b) / 2.0) {
-                    return Err(MeshError::BorderOffOutline(id.0));
+                    return Err(MeshError::BorderOffOutline(id.raw()));
                 }
             }
             EdgeKind::Crease | EdgeKind::Facet => {
                 if used != 2 {
                     let kind = if edge.kind == EdgeKind::Crease { "crease" } else { "facet" };
-                    return Err(MeshError::EdgeFaceCount(id.0, kind, used));
+                    return Err(MeshError::EdgeFaceCount(id.raw(), kind, used));
                 }
             }
         }

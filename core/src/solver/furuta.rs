@@ -76,7 +76,7 @@ impl FurutaSolver {
                 first_spring: springs.len() as u32,
                 springs: (v.len() * (v.len() - 1) / 2) as u32,
             });
-            corners.extend(v.iter().map(|id| id.0));
+            corners.extend(v.iter().map(|id| id.raw()));
             for a in 0..v.len() {
                 for b in a + 1..v.len() {
                     let rest = (mesh.vertex(v[a]).sheet - mesh.vertex(v[b]).sheet).length();

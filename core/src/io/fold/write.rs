@@ -43,10 +43,10 @@ pub fn to_fold(doc: &Document) -> Value {
         "frame_classes": ["creasePattern"],
         "frame_attributes": ["2D"],
         "vertices_coords": mesh.vertices().map(|(_, v)| [v.sheet.x, v.sheet.y]).collect::<Vec<_>>(),
-        "edges_vertices": mesh.edges().map(|(_, e)| [e.ends[0].0, e.ends[1].0]).collect::<Vec<_>>(),
+        "edges_vertices": mesh.edges().map(|(_, e)| e.ends.map(|v| v.index())).collect::<Vec<_>>(),
         "edges_assignment": final_folds.iter().map(|f| f.assignment.letter().to_string()).collect::<Vec<_>>(),
         "edges_foldAngle": final_folds.iter().map(|f| f.angle_deg).collect::<Vec<_>>(),
-        "faces_vertices": mesh.faces().map(|(_, f)| f.vertices.iter().map(|v| v.0).collect::<Vec<_>>()).collect::<Vec<_>>(),
+        "faces_vertices": mesh.faces().map(|(_, f)| f.vertices.iter().map(|v| v.index()).collect::<Vec<_>>()).collect::<Vec<_>>(),
         "file_frames": frames,
         SCRIPT_KEY: serde_json::to_value(doc.script()).unwrap_or(Value::Null),
     })
