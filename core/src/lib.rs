@@ -76,7 +76,8 @@ pub use io::{
 pub use layers::{Stacking, face_orders, stacking};
 pub use mesh::pick::{Hit, pick_top};
 pub use mesh::{
-    Assignment, Edge, EdgeFold, EdgeId, EdgeKind, Face, FaceId, Mesh, MeshError, Vertex, VertexId, edge_folds,
+    Assignment, Edge, EdgeFold, EdgeId, EdgeKind, Edges, Face, FaceId, Faces, IdVec, Mesh, MeshError, Vertex, VertexId,
+    Vertices, edge_folds,
 };
 pub use model::{Model, OpContext, OpError, OpReport, Pin};
 pub use op::{Op, TurnAxis};

@@ -13,7 +13,7 @@ use glam::{DVec2, DVec3};
 
 pub use assignment::Assignment;
 pub use edge_folds::{EdgeFold, edge_folds, pattern_folds, positions_in, stacks_in};
-pub use ids::{EdgeId, FaceId, VertexId};
+pub use ids::{EdgeId, Edges, FaceId, Faces, Id, IdVec, VertexId, Vertices};
 pub use validate::MeshError;
 
 use crate::geometry::arrangement::{PlanarSheet, SheetEdgeKind};
@@ -71,9 +71,9 @@ pub struct EdgeFaces {
 /// The mesh of a sheet. Elements are only ever added, so ids stay valid.
 #[derive(Clone, Debug)]
 pub struct Mesh {
-    vertices: Vec<Vertex>,
-    edges: Vec<Edge>,
-    faces: Vec<Face>,
+    vertices: Vertices<Vertex>,
+    edges: Edges<Edge>,
+    faces: Faces<Face>,
     edge_by_ends: HashMap<(VertexId, VertexId), EdgeId>,
     outline: Vec<DVec2>,
     size: f64,
@@ -86,8 +86,8 @@ impl Mesh {
         let (min, max) = bounds(outline.iter().copied());
         let mut mesh = Self {
             vertices: outline.iter().map(|&p| Vertex { sheet: p, world: p.extend(0.0) }).collect(),
-            edges: Vec::new(),
-            faces: Vec::new(),
+            edges: Edges::new(),
+            faces: Faces::new(),
             edge_by_ends: HashMap::new(),
             outline: outline.to_vec(),
             size: (max - min).max_element(),
@@ -115,8 +115,8 @@ impl Mesh {
         let (min, max) = bounds(outline.iter().copied());
         let mut mesh = Self {
             vertices: sheet.points.iter().map(|&p| Vertex { sheet: p, world: p.extend(0.0) }).collect(),
-            edges: Vec::new(),
-            faces: Vec::new(),
+            edges: Edges::new(),
+            faces: Faces::new(),
             edge_by_ends: HashMap::new(),
             outline: outline.to_vec(),
             size: (max - min).max_element(),
@@ -129,7 +129,7 @@ impl Mesh {
                 SheetEdgeKind::Crease(_) => mesh.add_edge(a, b, EdgeKind::Crease, None),
             };
             if let SheetEdgeKind::Crease(planned) = e.kind {
-                mesh.edges[id.index()].planned = Some(planned);
+                mesh.edges[id].planned = Some(planned);
             }
         }
         for face in &sheet.faces {
@@ -156,25 +156,25 @@ impl Mesh {
         self.faces.len()
     }
     pub fn vertex(&self, id: VertexId) -> &Vertex {
-        &self.vertices[id.index()]
+        &self.vertices[id]
     }
     pub fn edge(&self, id: EdgeId) -> &Edge {
-        &self.edges[id.index()]
+        &self.edges[id]
     }
     pub fn face(&self, id: FaceId) -> &Face {
-        &self.faces[id.index()]
+        &self.faces[id]
     }
     pub fn vertices(&self) -> impl Iterator<Item = (VertexId, &Vertex)> {
-        self.vertices.iter().enumerate().map(|(i, v)| (VertexId::from_index(i), v))
+        self.vertices.iter()
     }
     pub fn edges(&self) -> impl Iterator<Item = (EdgeId, &Edge)> {
-        self.edges.iter().enumerate().map(|(i, e)| (EdgeId::from_index(i), e))
+        self.edges.iter()
     }
     pub fn faces(&self) -> impl Iterator<Item = (FaceId, &Face)> {
-        self.faces.iter().enumerate().map(|(i, f)| (FaceId::from_index(i), f))
+        self.faces.iter()
     }
     pub fn face_ids(&self) -> impl Iterator<Item = FaceId> + use<> {
-        (0..self.faces.len()).map(FaceId::from_index)
+        self.faces.ids()
     }
 
     /// The edge joining two vertices, in either order.
@@ -184,32 +184,32 @@ impl Mesh {
 
     /// World positions of every vertex, indexed by vertex id (the solvers' working copy).
     pub fn world_positions(&self) -> Vec<DVec3> {
-        self.vertices.iter().map(|v| v.world).collect()
+        self.vertices.values().map(|v| v.world).collect()
     }
 
     /// Writes back world positions taken with [`Mesh::world_positions`].
     pub fn set_world_positions(&mut self, positions: &[DVec3]) {
-        for (v, &p) in self.vertices.iter_mut().zip(positions) {
+        for (v, &p) in self.vertices.values_mut().zip(positions) {
             v.world = p;
         }
     }
 
     pub fn set_world(&mut self, id: VertexId, world: DVec3) {
-        self.vertices[id.index()].world = world;
+        self.vertices[id].world = world;
     }
 
     pub fn set_stack(&mut self, id: FaceId, stack: i64) {
-        self.faces[id.index()].stack = stack;
+        self.faces[id].stack = stack;
     }
 
     /// A face's corners in sheet space.
     pub fn face_sheet(&self, id: FaceId) -> Vec<DVec2> {
-        self.faces[id.index()].vertices.iter().map(|v| self.vertex(*v).sheet).collect()
+        self.faces[id].vertices.iter().map(|v| self.vertex(*v).sheet).collect()
     }
 
     /// A face's corners in world space.
     pub fn face_world(&self, id: FaceId) -> Vec<DVec3> {
-        self.faces[id.index()].vertices.iter().map(|v| self.vertex(*v).world).collect()
+        self.faces[id].vertices.iter().map(|v| self.vertex(*v).world).collect()
     }
 
     /// The face's sheet-to-world map, `None` for a face without area.
@@ -219,7 +219,7 @@ impl Mesh {
 
     /// The unit normal of the face's front side in world space (Newell's method), zero for a degenerate face.
     pub fn face_normal(&self, id: FaceId) -> DVec3 {
-        newell(self.faces[id.index()].vertices.iter().map(|v| self.vertex(*v).world)).normalize_or_zero()
+        newell(self.faces[id].vertices.iter().map(|v| self.vertex(*v).world)).normalize_or_zero()
     }
 
     /// The face's sheet area.
@@ -236,7 +236,7 @@ impl Mesh {
                 let (a, b) = (face.vertices[k], face.vertices[(k + 1) % n]);
                 if let Some(e) = self.edge_between(a, b) {
                     let side = &mut sides[e.index()];
-                    if self.edges[e.index()].ends[0] == a {
+                    if self.edges[e].ends[0] == a {
                         side.left = Some(fid);
                     } else {
                         side.right = Some(fid);
@@ -249,8 +249,7 @@ impl Mesh {
 
     /// Adds an edge and returns its id.
     pub(crate) fn add_edge(&mut self, a: VertexId, b: VertexId, kind: EdgeKind, born_step: Option<usize>) -> EdgeId {
-        let id = EdgeId::from_index(self.edges.len());
-        self.edges.push(Edge { ends: [a, b], kind, born_step, planned: None });
+        let id = self.edges.push(Edge { ends: [a, b], kind, born_step, planned: None });
         self.edge_by_ends.insert(ordered(a, b), id);
         id
     }
@@ -258,16 +257,15 @@ impl Mesh {
     /// Puts a new vertex on `edge` at parameter `t` from `ends[0]`, splitting the edge in two (both halves keep its
     /// kind, step and plan) and inserting the vertex into every face that uses the edge, so no T-junction appears.
     pub(crate) fn split_edge(&mut self, edge: EdgeId, t: f64) -> VertexId {
-        let Edge { ends: [a, b], kind, born_step, planned } = self.edges[edge.index()];
-        let (va, vb) = (self.vertices[a.index()], self.vertices[b.index()]);
-        let m = VertexId::from_index(self.vertices.len());
-        self.vertices.push(Vertex { sheet: va.sheet.lerp(vb.sheet, t), world: va.world.lerp(vb.world, t) });
+        let Edge { ends: [a, b], kind, born_step, planned } = self.edges[edge];
+        let (va, vb) = (self.vertices[a], self.vertices[b]);
+        let m = self.vertices.push(Vertex { sheet: va.sheet.lerp(vb.sheet, t), world: va.world.lerp(vb.world, t) });
         self.edge_by_ends.remove(&ordered(a, b));
-        self.edges[edge.index()].ends = [a, m];
+        self.edges[edge].ends = [a, m];
         self.edge_by_ends.insert(ordered(a, m), edge);
         let half = self.add_edge(m, b, kind, born_step);
-        self.edges[half.index()].planned = planned;
-        for face in &mut self.faces {
+        self.edges[half].planned = planned;
+        for face in self.faces.values_mut() {
             let n = face.vertices.len();
             if let Some(k) = (0..n).find(|&k| {
                 let (p, q) = (face.vertices[k], face.vertices[(k + 1) % n]);
@@ -283,15 +281,14 @@ impl Mesh {
     /// edge made in `born_step`. The part from `i` to `j` keeps the face's id; the rest becomes a new face.
     pub(crate) fn split_face(&mut self, face: FaceId, i: usize, j: usize, born_step: usize) -> FaceId {
         let (i, j) = (i.min(j), i.max(j));
-        let old = &self.faces[face.index()];
+        let old = &self.faces[face];
         let stack = old.stack;
         let first: Vec<VertexId> = old.vertices[i..=j].to_vec();
         let mut second: Vec<VertexId> = old.vertices[j..].to_vec();
         second.extend_from_slice(&old.vertices[..=i]);
         let (a, b) = (old.vertices[i], old.vertices[j]);
-        self.faces[face.index()].vertices = first;
-        let new_id = FaceId::from_index(self.faces.len());
-        self.faces.push(Face { vertices: second, stack });
+        self.faces[face].vertices = first;
+        let new_id = self.faces.push(Face { vertices: second, stack });
         self.add_edge(a, b, EdgeKind::Crease, Some(born_step));
         new_id
     }
