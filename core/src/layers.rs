@@ -23,27 +23,15 @@
 
 use glam::{DVec2, DVec3};
 
-use crate::geometry::tolerance::{COPLANAR_NORMAL_EPS, STACK_EPS};
-use crate::geometry::{cross2, signed_area};
-use crate::mesh::FaceId;
-use crate::mesh::Mesh;
-
-/// Overlaps smaller than this (times the sheet area) are faces touching along an edge, not layers.
-const OVERLAP_AREA_EPS: f64 = 1e-9;
-/// A normal's component below this counts as zero when choosing a plane's upper side.
-const UPRIGHT_EPS: f64 = 1e-9;
+use crate::geometry::tolerance::{COPLANAR_NORMAL_EPS, OVERLAP_AREA_EPS, STACK_EPS, UPRIGHT_EPS};
+use crate::geometry::{bounds, cross2, polygon_normal, signed_area};
+use crate::mesh::{FaceId, Mesh};
 
 /// The normal turned toward +z (for an upright plane: toward +y, then +x), so coincident faces facing either way
 /// agree on which side of their plane is up.
 pub fn upper_side(normal: DVec3) -> DVec3 {
     let key = [normal.z, normal.y, normal.x].into_iter().find(|c| c.abs() > UPRIGHT_EPS).unwrap_or(1.0);
     if key < 0.0 { -normal } else { normal }
-}
-
-/// The unit normal (Newell) of a polygon given by its world corners, zero for one without area.
-pub fn polygon_normal(points: &[DVec3]) -> DVec3 {
-    let n = points.len();
-    (0..n).map(|i| points[i].cross(points[(i + 1) % n])).sum::<DVec3>().normalize_or_zero()
 }
 
 /// The layers of every stack of a mesh placed at some world positions.
@@ -117,8 +105,8 @@ pub fn face_orders(mesh: &Mesh, positions: &[DVec3], stacks: &[i64]) -> Vec<[i64
         let up = stacking.up[lo.index()];
         // The upper face lies on the lower one's normal side exactly when the lower one's front faces up.
         let side = |front_up: bool| if front_up { 1 } else { -1 };
-        orders.push([hi.0 as i64, lo.0 as i64, side(normal(lo).dot(up) > 0.0)]);
-        orders.push([lo.0 as i64, hi.0 as i64, side(normal(hi).dot(up) < 0.0)]);
+        orders.push([hi.index() as i64, lo.index() as i64, side(normal(lo).dot(up) > 0.0)]);
+        orders.push([lo.index() as i64, hi.index() as i64, side(normal(hi).dot(up) < 0.0)]);
     }
     orders.sort_unstable();
     orders
@@ -209,7 +197,7 @@ impl PlaneFace {
         if signed_area(&points) < 0.0 {
             points.reverse();
         }
-        let (min, max) = points.iter().fold((DVec2::MAX, DVec2::MIN), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+        let (min, max) = bounds(points.iter().copied());
         Outline { points, min, max }
     }
 }
@@ -281,7 +269,7 @@ mod tests {
     #[test]
     fn heights_are_local_a_face_on_one_layer_sits_one_up() {
         // 0 and 1 overlap; 2 overlaps only 3, which is high in rank but lies on nothing.
-        let pairs = [(FaceId(0), FaceId(1)), (FaceId(3), FaceId(2))];
+        let pairs = [(0, 1), (3, 2)].map(|(a, b)| (FaceId::from_index(a), FaceId::from_index(b)));
         assert_eq!(layer_heights(4, &pairs, &[0, 5, 9, 7]), vec![0, 1, 1, 0]);
     }
 

@@ -32,17 +32,8 @@ use super::faces::{Plane, box_and_plane, face_edges, face_runs, vertex_face_runs
 use super::groups::{Clear, PlaneGroups};
 use super::near::{MIXED, NearPairs, Segment};
 use super::sides::StackedSides;
-use crate::geometry::tolerance::STACK_EPS;
+use crate::geometry::tolerance::{CONTACT_SKIN, STACK_EPS};
 use crate::mesh::Mesh;
-
-/// How far (times the sheet size, per axis) the vertices may move in all before the near pairs are found again.
-/// Larger lists more pairs per step; smaller rebuilds more often (a rebuild costs about seven unlisted steps).
-pub const CONTACT_SKIN: f64 = 0.01;
-
-/// Paper with nothing near anything else ([`Contact::new`] gave `None`) needs no contact until some vertex has
-/// moved this far (times the sheet size, per axis) from where that was found: a quarter of the skin, so two vertices
-/// and faces that close in on each other from both sides still leave half the skin between them.
-pub const CONTACT_IDLE_REACH: f64 = 0.25 * CONTACT_SKIN;
 
 /// A face put back off a still vertex gets at most this many pushes (see [`Contact::push_face_back`]).
 const FACE_PUSH_ROUNDS: usize = 4;
@@ -447,7 +438,7 @@ mod tests {
         }
         // The sheet's face under the corners: back under them (its plane through them or below).
         let sheet = mesh.face_ids().find(|&f| mesh.face_sheet(f).iter().all(|p| p.y < 0.75 + 1e-9)).expect("sheet");
-        let verts: Vec<u32> = mesh.face(sheet).vertices.iter().map(|v| v.0).collect();
+        let verts: Vec<u32> = mesh.face(sheet).vertices.iter().map(|v| v.raw()).collect();
         let (_, plane) = box_and_plane(&verts, &moved);
         for p in [DVec3::new(0.0, 0.5, 0.0), DVec3::new(1.0, 0.5, 0.0)] {
             assert!(plane.distance(p) * plane.normal.z >= -1e-12, "the sheet still lies over the corner {p}");

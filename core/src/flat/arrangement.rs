@@ -4,6 +4,7 @@
 
 use std::collections::HashMap;
 
+use crate::geometry::tolerance::{FLAT_PARALLEL_EPS, FLAT_PARALLEL_SNAP};
 use glam::DVec2;
 
 use super::{AREA_FRACTION, FlatInput, LayerError, SNAP_FRACTION};
@@ -319,7 +320,7 @@ fn crossing(points: &[DVec2], eps: f64, [a, b]: [usize; 2], [c, d]: [usize; 2]) 
     let (q, s) = (points[c], points[d] - points[c]);
     let denom = cross(r, s);
     let (lr, ls) = (r.length(), s.length());
-    if denom.abs() <= eps * eps * 1e-3 || denom.abs() < 1e-9 * lr * ls {
+    if denom.abs() <= eps * eps * FLAT_PARALLEL_SNAP || denom.abs() < FLAT_PARALLEL_EPS * lr * ls {
         return None;
     }
     let t = cross(q - p, s) / denom;

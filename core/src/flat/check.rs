@@ -10,7 +10,7 @@ const CHECK_LINE_FRACTION: f64 = 1.0 / 1024.0;
 /// An overlap smaller than this fraction of the squared shortest edge is no overlap: an order naming the pair is
 /// wrong. One larger than a strip as wide as the line tolerance along the longest edge must be ordered; between
 /// the two (slivers of a pattern drawn to a few digits) an order may name the pair or not.
-const CHECK_AREA_FRACTION: f64 = 1.0e-7;
+const CHECK_AREA_FRACTION: f64 = crate::geometry::tolerance::FLAT_CHECK_AREA_FRACTION;
 
 fn cross(a: DVec2, b: DVec2) -> f64 {
     a.x * b.y - a.y * b.x

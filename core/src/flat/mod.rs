@@ -56,7 +56,7 @@ pub const SNAP_FRACTION: f64 = 1.0 / 1024.0;
 
 /// Below this fraction of the squared shortest edge a cell has no area. Snapping already removes the slivers that
 /// imprecise coordinates make (a point near a segment splits it), so this only drops degenerate cells.
-pub const AREA_FRACTION: f64 = 1.0e-6;
+pub const AREA_FRACTION: f64 = crate::geometry::tolerance::FLAT_AREA_FRACTION;
 
 /// A crease-pattern edge of a flat-folded state.
 #[derive(Clone, Debug, PartialEq)]

@@ -5,9 +5,10 @@ use std::collections::HashMap;
 
 use glam::DVec2;
 
-use super::convex::convex_pieces;
+use super::convex::convex_pieces_within;
+use super::crossing::proper_crossing;
 use super::lines::{cross2, segment_distance};
-use super::polygon::signed_area;
+use super::polygon::{bounds, signed_area};
 use super::tolerance::{CONVEX_EPS, IMPORT_WELD_EPS, STRAIGHT_TURN_EPS};
 
 /// What a segment is, as far as the arrangement cares: the outline's own kind, and which of two coincident
@@ -232,7 +233,7 @@ pub fn arrange<K: LineKind>(segments: &[Segment<K>], weld: f64) -> (Graph<K>, Dr
                     cuts.push(((p - s.a).dot(d) / len2, p));
                 }
             }
-            if let Some(x) = proper_crossing(s, &o, weld) {
+            if let Some(x) = proper_crossing(s.a, s.b, o.a, o.b, weld) {
                 cuts.push(x);
             }
         }
@@ -265,23 +266,6 @@ pub fn arrange<K: LineKind>(segments: &[Segment<K>], weld: f64) -> (Graph<K>, Dr
     (graph, dropped)
 }
 
-/// Where two segments cross at a point inside both: each one's ends lie farther than `weld` from the other's line,
-/// on opposite sides (an end nearer than that is a T-junction or a shared end, found by the end-on-segment test;
-/// this also keeps two nearly collinear lines that share an end from "crossing" at a rounding-noise point).
-/// Returns the crossing's parameter on `s` and the point.
-fn proper_crossing<K>(s: &Segment<K>, o: &Segment<K>, weld: f64) -> Option<(f64, DVec2)> {
-    let (d, e) = (s.b - s.a, o.b - o.a);
-    let (ld, le) = (d.length(), e.length());
-    let (oa, ob) = (cross2(d, o.a - s.a) / ld, cross2(d, o.b - s.a) / ld);
-    let (sa, sb) = (cross2(e, s.a - o.a) / le, cross2(e, s.b - o.a) / le);
-    let apart = |x: f64, y: f64| x.abs() > weld && y.abs() > weld && (x > 0.0) != (y > 0.0);
-    if !apart(oa, ob) || !apart(sa, sb) {
-        return None;
-    }
-    let t = sa / (sa - sb);
-    Some((t, s.a + d * t))
-}
-
 fn same_ends(ends: [usize; 2], a: usize, b: usize) -> bool {
     (ends[0] == a && ends[1] == b) || (ends[0] == b && ends[1] == a)
 }
@@ -307,13 +291,12 @@ fn inside_or_on(poly: &[DVec2], p: DVec2, eps: f64) -> bool {
     inside
 }
 
-/// Splits a face (a simple polygon, counter-clockwise) into convex pieces with [`convex_pieces`]. Straight corners
+/// Splits a face (a simple polygon, counter-clockwise) into convex pieces with [`convex_pieces_within`]. Straight corners
 /// (where a crease meets the other side of an edge) are left out of the split and put back on the pieces' sides.
 fn convex_split(points: &[DVec2], face: &[usize], weld: f64) -> Vec<Vec<usize>> {
     let n = face.len();
     let size2 = {
-        let (lo, hi) =
-            face.iter().fold((DVec2::MAX, DVec2::MIN), |(lo, hi), &v| (lo.min(points[v]), hi.max(points[v])));
+        let (lo, hi) = bounds(face.iter().map(|&v| points[v]));
         (hi - lo).max_element().max(weld).powi(2)
     };
     let turn = |k: usize| {
@@ -326,18 +309,7 @@ fn convex_split(points: &[DVec2], face: &[usize], weld: f64) -> Vec<Vec<usize>> 
     let corners: Vec<usize> = (0..n).filter(|&k| turn(k).abs() > STRAIGHT_TURN_EPS * size2).collect();
     let ring: Vec<DVec2> = corners.iter().map(|&k| points[face[k]]).collect();
     let m = corners.len();
-    let mut pieces = convex_pieces(&ring);
-    let convex = |piece: &Vec<usize>| {
-        let k = piece.len();
-        (0..k).all(|i| {
-            let (a, b, c) = (ring[piece[i]], ring[piece[(i + 1) % k]], ring[piece[(i + 2) % k]]);
-            cross2(b - a, c - b) >= -STRAIGHT_TURN_EPS * size2
-        })
-    };
-    if !pieces.iter().all(convex) {
-        // Ear clipping can stall on slivers (lines that nearly meet at one point); triangles always come out.
-        pieces = largest_ears(&ring);
-    }
+    let pieces = convex_pieces_within(&ring, STRAIGHT_TURN_EPS * size2);
     pieces
         .into_iter()
         .map(|piece| {
@@ -357,35 +329,6 @@ fn convex_split(points: &[DVec2], face: &[usize], weld: f64) -> Vec<Vec<usize>> 
             out
         })
         .collect()
-}
-
-/// Triangulates a counter-clockwise polygon by cutting off, each time, the most convex ear: a convex corner whose
-/// triangle holds no other corner (first counting corners on its sides, then only those strictly inside), or the
-/// most convex corner when rounding leaves none.
-fn largest_ears(poly: &[DVec2]) -> Vec<Vec<usize>> {
-    let mut ring: Vec<usize> = (0..poly.len()).collect();
-    let mut triangles = Vec::new();
-    while ring.len() > 3 {
-        let n = ring.len();
-        let corner = |i: usize| [ring[(i + n - 1) % n], ring[i], ring[(i + 1) % n]];
-        let turn = |i: usize| {
-            let [a, b, c] = corner(i);
-            cross2(poly[b] - poly[a], poly[c] - poly[b])
-        };
-        let empty = |i: usize, sides_count: bool| {
-            let t = corner(i);
-            let side = |k: usize, p: DVec2| cross2(poly[t[(k + 1) % 3]] - poly[t[k]], p - poly[t[k]]);
-            let inside = |p: DVec2| (0..3).all(|k| if sides_count { side(k, p) >= 0.0 } else { side(k, p) > 0.0 });
-            ring.iter().all(|&p| t.contains(&p) || !inside(poly[p]))
-        };
-        let by_turn = |x: &usize, y: &usize| turn(*x).total_cmp(&turn(*y));
-        let ear = |sides_count: bool| (0..n).filter(|&i| turn(i) > 0.0 && empty(i, sides_count)).max_by(by_turn);
-        let Some(i) = ear(true).or_else(|| ear(false)).or_else(|| (0..n).max_by(by_turn)) else { break };
-        triangles.push(corner(i).to_vec());
-        ring.remove(i);
-    }
-    triangles.push(ring);
-    triangles
 }
 
 /// A closed walk of half-edges: the vertices in order and the edge each step took.
@@ -655,8 +598,7 @@ struct SegmentGrid {
 
 impl SegmentGrid {
     fn new<K>(segs: &[Segment<K>], weld: f64) -> Self {
-        let (lo, hi) =
-            segs.iter().fold((DVec2::MAX, DVec2::MIN), |(lo, hi), s| (lo.min(s.a.min(s.b)), hi.max(s.a.max(s.b))));
+        let (lo, hi) = bounds(segs.iter().flat_map(|s| [s.a, s.b]));
         let side = ((segs.len() as f64).sqrt().ceil() as usize).clamp(1, 128);
         let extent = if segs.is_empty() { 1.0 } else { (hi - lo).max_element().max(weld) + 2.0 * weld };
         let origin = if segs.is_empty() { DVec2::ZERO } else { lo - DVec2::splat(weld) };

@@ -9,12 +9,8 @@ use std::collections::{HashMap, VecDeque};
 use glam::{DVec2, DVec3};
 use thiserror::Error;
 
-/// Two faces may place a shared vertex this far apart (times the model's extent) and still count as one sheet;
-/// simulated folded forms (Origami Simulator's springs) stretch their paper a little.
-pub const UNFOLD_GAP_EPS: f64 = 1e-3;
-
-/// A face whose Newell normal is shorter than this (times the squared model extent) has no area.
-pub const FACE_AREA_EPS: f64 = 1e-14;
+use super::polygon::{bounds3, newell};
+use super::tolerance::{FACE_AREA_EPS, UNFOLD_GAP_EPS};
 
 /// A unit normal with |x| at least this is nearly along world x; its face's u axis follows world y instead.
 const NEARLY_ALONG_X: f64 = 0.9;
@@ -50,7 +46,7 @@ pub fn unfold(coords: &[DVec3], faces: &[Vec<usize>]) -> Result<Vec<Option<DVec2
         .iter()
         .enumerate()
         .map(|(f, face)| {
-            let n = newell(coords, face);
+            let n = newell(face.iter().map(|&v| coords[v]));
             if n.length() <= FACE_AREA_EPS * size * size {
                 return Err(UnfoldError::DegenerateFace { face: f });
             }
@@ -92,14 +88,9 @@ pub fn unfold(coords: &[DVec3], faces: &[Vec<usize>]) -> Result<Vec<Option<DVec2
 
 /// The largest side of the box around the points (1 for a single point, so tolerances stay meaningful).
 fn extent(coords: &[DVec3]) -> f64 {
-    let (lo, hi) = coords.iter().fold((DVec3::MAX, DVec3::MIN), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+    let (lo, hi) = bounds3(coords.iter().copied());
     let size = (hi - lo).max_element();
     if size > 0.0 { size } else { 1.0 }
-}
-
-/// Twice the face's vector area (Newell's method): its normal, by the right-hand rule on its vertex order.
-fn newell(coords: &[DVec3], face: &[usize]) -> DVec3 {
-    (0..face.len()).map(|i| coords[face[i]].cross(coords[face[(i + 1) % face.len()]])).sum()
 }
 
 /// The face in 2D coordinates of its plane: u along world x projected into the plane (world y if x is

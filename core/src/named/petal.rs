@@ -162,7 +162,10 @@ fn nearest_corner(outline: &[(DVec2, DVec2)], at: DVec2, eps: f64) -> Option<DVe
                     }
                 })
                 .collect();
-            dirs.len() >= 2 && dirs.iter().any(|d| dirs.iter().all(|e| d.dot(*e) > -1.0 + 1e-9 || d == e))
+            dirs.len() >= 2
+                && dirs.iter().any(|d| {
+                    dirs.iter().all(|e| d.dot(*e) > -1.0 + crate::geometry::tolerance::SAME_DIRECTION_EPS || d == e)
+                })
         })
         .min_by(|a, b| (*a - at).length().total_cmp(&(*b - at).length()))
 }

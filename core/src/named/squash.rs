@@ -26,7 +26,7 @@ use crate::named::motion::{Iso2, adjacent_pairs, cut_region, face_side, flat_reg
 use crate::named::order::{OrderRequest, Within, relayer};
 
 /// Angles closer than this (radians) are one direction.
-const SAME_DIRECTION: f64 = 1e-6;
+const SAME_DIRECTION: f64 = crate::geometry::tolerance::SAME_DIRECTION_EPS;
 
 fn not_a_pocket(why: &str) -> NamedFoldError {
     NamedFoldError::NotThisFold(format!("the flap under `at` is not a pocket that can be squashed: {why}"))

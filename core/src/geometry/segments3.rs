@@ -7,9 +7,7 @@
 
 use glam::DVec3;
 
-/// Segments whose directions make an angle with a sine below this are parallel: their lines have no common
-/// perpendicular to tell sides along (a crossing of parallel edges shows up at the edges beside them).
-pub const PARALLEL_SINE: f64 = 1e-6;
+use super::tolerance::PARALLEL_SINE;
 
 /// The unit common normal of segments `a`-`b` and `c`-`d` (`(b - a) × (d - c)`, normalised); `None` when the sine
 /// of their angle is at most `min_sine` (parallel, for [`PARALLEL_SINE`]).
