@@ -26,11 +26,11 @@
 //! and files, radians inside. A valley fold angle is positive, a mountain negative, relative to the front.
 //!
 //! ## Layout: floors, each importing only from the floors below
-//! 1. [`geometry`]: plane and space geometry, one module per algorithm (lines, polygons, segment crossing,
-//!    convex splitting, the planar arrangement of segments, unfolding), and [`geometry::tolerance`], which names
-//!    every tolerance of the core.
-//! 2. [`mesh`]: the [`Mesh`] of convex faces, its ids, [`Assignment`], invariants, picks ([`mesh::pick`]) and what
-//!    every edge is now ([`edge_folds`]).
+//! 1. [`geometry`]: plane and space geometry, one module per algorithm (lines, polygons, segment crossing in the
+//!    plane and in space, convex splitting, the planar arrangement of segments, unfolding), and
+//!    [`geometry::tolerance`], which names every tolerance of the core.
+//! 2. [`mesh`]: the [`Mesh`] of convex faces, its ids and id-indexed collections ([`Faces`], [`Edges`],
+//!    [`Vertices`]), [`Assignment`], invariants, picks ([`mesh::pick`]) and what every edge is now ([`edge_folds`]).
 //! 3. Operations on the mesh, each on the ones before it: [`layers`] (stack order, thickness offsets,
 //!    `faceOrders`), [`crease`] ([`cut`]), [`fold`] ([`plan_fold`], [`rotate`]), [`contact`] (fold sweeps, the BVH
 //!    projection), [`solver`] ([`settle`]: the `default` and `furuta2006` solvers).

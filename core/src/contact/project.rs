@@ -75,7 +75,7 @@ pub struct Contact {
 impl Contact {
     /// The contact of `mesh` as it lies now, keeping faces `thickness` (sheet units) apart. `None` when no two faces
     /// that are not neighbours lie near each other (a sheet with nothing stacked or folded over: no cost per step;
-    /// ask again once something has moved [`CONTACT_IDLE_REACH`]).
+    /// ask again once something has moved [`crate::geometry::tolerance::CONTACT_IDLE_REACH`]).
     pub fn new(mesh: &Mesh, thickness: f64) -> Option<Self> {
         Self::new_at(mesh, mesh.world_positions(), thickness)
     }
