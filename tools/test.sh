@@ -37,6 +37,11 @@ if [ "$(node_major)" -lt 20 ]; then
     echo "tools/test.sh: the browser tests need Node.js >= 20 (found $(node_major)); install it and rerun" >&2
     exit 1
 fi
+# The independent check of the flat-state layer solver: Rabbit Ear's (npm rabbit-ear 0.9.32) layer solver counts
+# the states of the models ours solves and finds our order among them (skipped by the cargo test run above until
+# the package is installed here).
+(cd tests/rabbit-ear && npm ci --no-audit --no-fund)
+cargo test --locked -p kamiori-core --test flat_rabbit_ear -- --nocapture
 sh app/web/build.sh
 (cd app/web/tests && npm ci --no-audit --no-fund)
 KAMIORI_WEB_BACKENDS="${KAMIORI_WEB_BACKENDS:-webgpu,webgl}" node app/web/tests/run.mjs
