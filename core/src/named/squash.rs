@@ -8,6 +8,7 @@
 //! - the top layer (the outer one of the flap folded over its hinge) opens out across the hinge (a reflection
 //!   across h) and is creased where that reflection puts the bisector c' of R_h(u) and w; its part on the spine's
 //!   side turns on across c', so the spine lies on w there too and the two halves of the pocket meet flat along it.
+//!
 //! The hinge is the crease from O nearest the ray O→`to`; the spine is the folded edge from O joining the top layer
 //! to the layer under it, on the flap's side of the hinge (the one farthest from that ray).
 //! The symmetric squash (w along the hinge) is the one of the preliminary and waterbomb bases.
