@@ -26,8 +26,12 @@ use crate::script::{SCRIPT_FORMAT, Script, ScriptError};
 pub enum FoldFormatError {
     #[error("not JSON: {0}")]
     Json(String),
+    /// The fold script a Kamiori FOLD file carries under `kamiori:script`.
     #[error("its `kamiori:script`: {0}")]
     Script(#[from] ScriptError),
+    /// A plain fold script (its errors need no "kamiori:script" prefix: the file is the script).
+    #[error("{0}")]
+    FoldScript(ScriptError),
     #[error(transparent)]
     Import(#[from] ImportError),
 }
@@ -66,7 +70,8 @@ pub fn read_document_with_notes(text: &str) -> Result<(Document, Vec<String>), F
         Format::Json => {
             let value: Value = serde_json::from_str(text).map_err(|e| FoldFormatError::Json(e.to_string()))?;
             if value.get("format").and_then(Value::as_str) == Some(SCRIPT_FORMAT) {
-                return Ok((Document::from_script(&Script::from_value(&value)?)?, Vec::new()));
+                let replayed = Script::from_value(&value).and_then(|script| Document::from_script(&script));
+                return Ok((replayed.map_err(FoldFormatError::FoldScript)?, Vec::new()));
             }
             if let Some(embedded) = value.get(SCRIPT_KEY) {
                 return Ok((Document::from_script(&Script::from_value(embedded)?)?, Vec::new()));
