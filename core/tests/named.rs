@@ -282,3 +282,35 @@ fn the_crane_so_far_narrows_the_bird_base_and_reverse_folds_the_neck_and_tail() 
     assert!(neck.y > centre.y && tail.y > centre.y, "{neck} {tail} {centre}");
     assert!((neck.x - centre.x) * (tail.x - centre.x) < 0.0, "one each side");
 }
+
+#[test]
+fn a_kite_folded_in_half_takes_an_inside_and_an_outside_reverse_fold() {
+    let doc = sample("kite-reverse-folds.json");
+    assert_flat_state(&doc);
+}
+
+/// The preliminary base with its closed point sunk along a line across its top.
+fn sunk(kind: &str) -> Document {
+    let path = format!("{}/../assets/scripts/preliminary-base.json", env!("CARGO_MANIFEST_DIR"));
+    let mut script = Script::parse(&std::fs::read_to_string(path).expect("sample")).expect("parses");
+    let op =
+        format!(r#"{{ "op": "sink", "from": [0.5, 0.3], "to": [0.3, 0.5], "at": [0.45, 0.45], "kind": "{kind}" }}"#);
+    let op: Op = serde_json::from_str(&op).expect("op");
+    script.steps.push(kamiori_core::ScriptStep { title: "Sink the top".into(), ops: vec![op] });
+    Document::from_script(&script).unwrap_or_else(|e| panic!("{kind} sink: {e}"))
+}
+
+#[test]
+fn an_open_sink_turns_the_preliminary_base_top_inside_out() {
+    let doc = sunk("open");
+    assert_flat_state(&doc);
+    // The centre of the paper went in: nothing lies above the old tip any more.
+    let centre = common::world_at(&doc, [0.5, 0.5]);
+    assert!((centre.truncate() - glam::DVec2::new(0.3, 0.3)).length() < 1e-9, "{centre}");
+}
+
+#[test]
+fn a_closed_sink_pushes_the_preliminary_base_top_in() {
+    let doc = sunk("closed");
+    assert_flat_state(&doc);
+}

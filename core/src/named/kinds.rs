@@ -51,9 +51,8 @@ pub fn fold_named(mesh: &mut Mesh, pins: &[DVec2], fold: &NamedFold, step: usize
         NamedFold::Crimp { line, at, width, kind } => crimp(mesh, pins, line, at, width, kind, step),
         NamedFold::Squash { at, from, to } => crate::named::squash::squash(mesh, pins, at, from, to, step),
         NamedFold::Petal { at, from, to } => crate::named::petal::petal(mesh, pins, at, from, to, step),
-        NamedFold::Sink { .. } | NamedFold::RabbitEar { .. } => {
-            Err(NamedFoldError::NotThisFold("this named fold is not built yet".into()))
-        }
+        NamedFold::Sink { line, at, kind } => sink(mesh, pins, line, at, kind, step),
+        NamedFold::RabbitEar { .. } => Err(NamedFoldError::NotThisFold("this named fold is not built yet".into())),
     }
 }
 
@@ -188,6 +187,33 @@ fn hinge_layers(mesh: &Mesh, line: &FoldLine, before: &FlatView, hinges: &[(Face
         .collect()
 }
 
+/// A sink: every layer on `at`'s side of the line turns back over it, into the middle of the layers that stay.
+/// Open: as an inside reverse fold through all of them (each layer's point goes in, the point turns inside out).
+/// Closed: the point goes in as one block, its layers' order turned over with it (they stay wrapped).
+fn sink(
+    mesh: &mut Mesh,
+    pins: &[DVec2],
+    line: [DVec2; 2],
+    at: DVec2,
+    kind: SinkKind,
+    step: usize,
+) -> Result<(), NamedFoldError> {
+    let nest = match kind {
+        SinkKind::Open => Nest::InsideOut,
+        SinkKind::Closed => Nest::Block,
+    };
+    reverse_nested(mesh, pins, line, at, ReverseKind::Inside, Pick::Layers(FlapLayers::ALL), nest, step).map(|_| ())
+}
+
+/// How the layers of a point turned back into a flap nest.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Nest {
+    /// Each half of the flap's layers turns inside out (reverse folds, open sinks).
+    InsideOut,
+    /// The point's layers keep their wrapping, turned over as one block (closed sinks).
+    Block,
+}
+
 fn reverse(
     mesh: &mut Mesh,
     pins: &[DVec2],
@@ -197,6 +223,21 @@ fn reverse(
     pick: Pick,
     step: usize,
 ) -> Result<Vec<FaceId>, NamedFoldError> {
+    reverse_nested(mesh, pins, line, at, kind, pick, Nest::InsideOut, step)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn reverse_nested(
+    mesh: &mut Mesh,
+    pins: &[DVec2],
+    line: [DVec2; 2],
+    at: DVec2,
+    kind: ReverseKind,
+    pick: Pick,
+    nest: Nest,
+    step: usize,
+) -> Result<Vec<FaceId>, NamedFoldError> {
+    let pick_is_all = matches!(pick, Pick::Layers(FlapLayers::Named(crate::named::NamedLayers::All)));
     let p = prepare(mesh, pins, line, at, pick, step)?;
     let layers = hinge_layers(mesh, &p.line, &p.before, &p.cut.hinges);
     if layers.iter().all(|&(a, b)| a + b == 0) {
@@ -227,7 +268,17 @@ fn reverse(
     for (&(m, _), &(above, below)) in p.cut.hinges.iter().zip(&layers) {
         upper[m.index()] = Some(below >= above);
     }
+    let hinge_value: std::collections::BTreeMap<(FaceId, FaceId), bool> =
+        fixed.iter().map(|&(m, r, v)| ((m, r), v)).collect();
+    // A sink's points meet many layers at once: its hinges are only preferred, the solver finds how they nest.
+    let fixed = if pick_is_all { Vec::new() } else { fixed };
     let prefer = |f: FaceId, g: FaceId| {
+        if let Some(&v) = hinge_value.get(&(f, g)) {
+            return v;
+        }
+        if let Some(&v) = hinge_value.get(&(g, f)) {
+            return !v;
+        }
         if moved[f.index()] && moved[g.index()] {
             // The tip's layers nest inside out within each half of the flap; the halves keep their order.
             let was = before.is_above(f, g).unwrap_or(true);
@@ -241,7 +292,7 @@ fn reverse(
         side != flip
     };
     let group = groups_of(moved);
-    let within = [Within::Free];
+    let within = [if nest == Nest::Block { Within::Reversed } else { Within::Free }];
     relayer(mesh, &OrderRequest { before, group: &group, within: &within, fixed, prefer: &prefer })?;
     Ok(p.cut.moving)
 }
