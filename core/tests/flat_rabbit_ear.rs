@@ -94,6 +94,26 @@ fn rabbit_ear_counts_our_states_and_accepts_our_orders() {
             files.push(path);
         }
     }
+    // The flat states our named folds leave (the sample scripts), with the order the fold wrote as the faces'
+    // stack ranks: Rabbit Ear must find that order among the states of the same folded sheet. (The crane's neck and
+    // tail sample is left out: Rabbit Ear 0.9.32 runs past a minute on it, reporting invalid partial states.)
+    for name in ["preliminary-base", "waterbomb-base", "bird-base", "kite-reverse-folds"] {
+        let script = std::fs::read_to_string(format!("{}/../assets/scripts/{name}.json", env!("CARGO_MANIFEST_DIR")))
+            .expect("sample");
+        let doc = kamiori_core::Document::from_script(&kamiori_core::Script::parse(&script).expect("parses"))
+            .expect("replays");
+        let mesh = &doc.model().mesh;
+        let input = kamiori_core::named::flat_input(mesh);
+        let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
+        let order = kamiori_core::flat::LayerOrder::from_pairs(
+            kamiori_core::flat::overlapping_pairs(&input).into_iter().map(|(f, g)| (f, g, stacks[f] > stacks[g])),
+        );
+        kamiori_core::flat::check(&input, &order).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let solution = solve(&input, &SolveOptions::default()).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let path = dir.join(format!("named-{name}.fold"));
+        write_fold(&path, &input, &order.face_orders(&input), solution.states, true);
+        files.push(path);
+    }
     let installed = checker_dir().join("node_modules/rabbit-ear/package.json").exists();
     let node = Command::new("node").arg("--version").output().is_ok_and(|o| o.status.success());
     if !installed || !node {
