@@ -314,3 +314,88 @@ fn a_closed_sink_pushes_the_preliminary_base_top_in() {
     let doc = sunk("closed");
     assert_flat_state(&doc);
 }
+
+/// The layer order a flat mesh holds (its faces' stack ranks) passes the flat-state checker.
+fn assert_layer_order_valid(mesh: &kamiori_core::Mesh, what: &str) {
+    let input = kamiori_core::named::flat_input(mesh);
+    let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
+    let order = kamiori_core::flat::LayerOrder::from_pairs(
+        kamiori_core::flat::overlapping_pairs(&input).into_iter().map(|(f, g)| (f, g, stacks[f] > stacks[g])),
+    );
+    kamiori_core::flat::check(&input, &order).unwrap_or_else(|e| panic!("{what}: {e}"));
+}
+
+/// How much of `theirs` (by length) lies on a crease of `ours` with the same letter, for the best of the square's
+/// eight placements of `theirs`.
+fn share_on(theirs: &[Line], ours: &[Line]) -> f64 {
+    let samples = 8;
+    square_symmetries()
+        .into_iter()
+        .map(|g| {
+            let (mut total, mut on) = (0.0, 0.0);
+            for &(a, b, letter) in theirs {
+                let length = (b - a).length();
+                total += length;
+                let hits = (0..samples)
+                    .filter(|&k| {
+                        let p = g(a + (b - a) * ((k as f64 + 0.5) / samples as f64));
+                        ours.iter().any(|&(c, d, l)| l == letter && common_distance(p, c, d) < 1e-5)
+                    })
+                    .count();
+                on += length * hits as f64 / samples as f64;
+            }
+            on / total
+        })
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn the_traditional_crane_folds_from_a_plain_square_with_named_folds() {
+    let doc = sample("crane.json");
+    assert_flat_state(&doc);
+    // Every step leaves a flat, rigid model with a layer order the checker accepts.
+    for step in 0..doc.steps().len() {
+        let model = doc.model_after_step(step);
+        let mesh = &model.mesh;
+        assert!(mesh.vertices().all(|(_, v)| v.world.z.abs() < 1e-9), "step {step} lies flat");
+        assert!(isometry_error(mesh) < 1e-9, "step {step}: isometry error {}", isometry_error(mesh));
+        assert_layer_order_valid(mesh, &format!("step {step}"));
+    }
+    // The neck and tail point up on either side of the body (the sheet's centre is the top of the body); the head
+    // (the sheet corner at the neck's end) is turned down, below the tail's tip; both wings lie folded down.
+    let world = |p: [f64; 2]| common::world_at(&doc, p);
+    let (head, tail, centre) = (world([0.0, 1.0]), world([1.0, 0.0]), world([0.5, 0.5]));
+    assert!(tail.y > centre.y, "the tail points up: {tail} {centre}");
+    assert!(head.y < tail.y - 0.1, "the head is turned down: {head} {tail}");
+    assert!((head.x - centre.x) * (tail.x - centre.x) < 0.0, "neck and tail on either side");
+    let wing_tips = [world([0.0, 0.0]), world([1.0, 1.0])];
+    assert!(wing_tips.iter().all(|w| w.y < centre.y), "the wings are folded down: {wing_tips:?}");
+    // Against the traditional crane's crease pattern (corpus re-crane-cp.fold, from Rabbit Ear): the bird base and
+    // the narrowing folds are the same creases; only the reverse folds (neck, tail, head) sit elsewhere.
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/corpus/fold/re-crane-cp.fold");
+    let Ok(text) = std::fs::read_to_string(&path) else {
+        eprintln!("skipped the corpus comparison: {} is not here", path.display());
+        return;
+    };
+    let fold: serde_json::Value = serde_json::from_str(&text).expect("the corpus crane is JSON");
+    let coords: Vec<glam::DVec2> = fold["vertices_coords"]
+        .as_array()
+        .expect("vertices")
+        .iter()
+        .map(|v| glam::DVec2::new(v[0].as_f64().unwrap_or(0.0), v[1].as_f64().unwrap_or(0.0)))
+        .collect();
+    let theirs: Vec<Line> = fold["edges_vertices"]
+        .as_array()
+        .expect("edges")
+        .iter()
+        .zip(fold["edges_assignment"].as_array().expect("assignments"))
+        .filter_map(|(e, a)| {
+            let letter = a.as_str()?.chars().next()?;
+            let (i, j) = (e[0].as_u64()? as usize, e[1].as_u64()? as usize);
+            matches!(letter, 'M' | 'V').then(|| (coords[i], coords[j], letter))
+        })
+        .collect();
+    let share = share_on(&theirs, &folded_lines(&doc));
+    eprintln!("{:.1} % of the traditional crane's crease length lies on our creases, M/V the same", share * 100.0);
+    assert!(share > 0.8, "only {:.1} % of the traditional crane's creases are ours", share * 100.0);
+}

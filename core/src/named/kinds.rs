@@ -293,7 +293,17 @@ fn reverse_nested(
     };
     let group = groups_of(moved);
     let within = [if nest == Nest::Block { Within::Reversed } else { Within::Free }];
-    relayer(mesh, &OrderRequest { before, group: &group, within: &within, fixed, prefer: &prefer })?;
+    let request = OrderRequest { before, group: &group, within: &within, fixed, prefer: &prefer };
+    match relayer(mesh, &request) {
+        // A flap of many layers (a narrowed, already reversed neck) may not let every hinge of an inside reverse
+        // turn the way the halves say once the tip turns out past the flap's outline: then the hinges are only
+        // preferred and the solver finds how the tip's layers nest between the flap's. (An outside reverse is
+        // not retried: wrapped round the flap or refused.)
+        Err(NamedFoldError::NoLayerOrder(_)) if kind == ReverseKind::Inside && !request.fixed.is_empty() => {
+            relayer(mesh, &OrderRequest { fixed: Vec::new(), ..request })?
+        }
+        other => other?,
+    }
     Ok(p.cut.moving)
 }
 
