@@ -325,6 +325,17 @@ fn assert_layer_order_valid(mesh: &kamiori_core::Mesh, what: &str) {
     kamiori_core::flat::check(&input, &order).unwrap_or_else(|e| panic!("{what}: {e}"));
 }
 
+/// Every step leaves a flat, rigid model with a layer order the checker accepts.
+fn assert_every_step_valid(doc: &Document) {
+    for step in 0..doc.steps().len() {
+        let model = doc.model_after_step(step);
+        let mesh = &model.mesh;
+        assert!(mesh.vertices().all(|(_, v)| v.world.z.abs() < 1e-9), "step {step} lies flat");
+        assert!(isometry_error(mesh) < 1e-9, "step {step}: isometry error {}", isometry_error(mesh));
+        assert_layer_order_valid(mesh, &format!("step {step}"));
+    }
+}
+
 /// How much of `theirs` (by length) lies on a crease of `ours` with the same letter, for the best of the square's
 /// eight placements of `theirs`.
 fn share_on(theirs: &[Line], ours: &[Line]) -> f64 {
@@ -353,14 +364,7 @@ fn share_on(theirs: &[Line], ours: &[Line]) -> f64 {
 fn the_traditional_crane_folds_from_a_plain_square_with_named_folds() {
     let doc = sample("crane.json");
     assert_flat_state(&doc);
-    // Every step leaves a flat, rigid model with a layer order the checker accepts.
-    for step in 0..doc.steps().len() {
-        let model = doc.model_after_step(step);
-        let mesh = &model.mesh;
-        assert!(mesh.vertices().all(|(_, v)| v.world.z.abs() < 1e-9), "step {step} lies flat");
-        assert!(isometry_error(mesh) < 1e-9, "step {step}: isometry error {}", isometry_error(mesh));
-        assert_layer_order_valid(mesh, &format!("step {step}"));
-    }
+    assert_every_step_valid(&doc);
     // The neck and tail point up on either side of the body (the sheet's centre is the top of the body); the head
     // (the sheet corner at the neck's end) is turned down, below the tail's tip; both wings lie folded down.
     let world = |p: [f64; 2]| common::world_at(&doc, p);
@@ -398,4 +402,18 @@ fn the_traditional_crane_folds_from_a_plain_square_with_named_folds() {
     let share = share_on(&theirs, &folded_lines(&doc));
     eprintln!("{:.1} % of the traditional crane's crease length lies on our creases, M/V the same", share * 100.0);
     assert!(share > 0.8, "only {:.1} % of the traditional crane's creases are ours", share * 100.0);
+}
+
+#[test]
+fn the_flapping_bird_folds_from_the_bird_base_with_reverse_folds_and_wings_down() {
+    let doc = sample("flapping-bird.json");
+    assert_flat_state(&doc);
+    assert_every_step_valid(&doc);
+    let world = |p: [f64; 2]| common::world_at(&doc, p);
+    let (head, tail, centre) = (world([1.0, 0.0]), world([0.0, 1.0]), world([0.5, 0.5]));
+    assert!(tail.y > centre.y, "the tail points up: {tail} {centre}");
+    assert!(head.y < tail.y, "the head is turned down: {head} {tail}");
+    assert!((head.x - centre.x) * (tail.x - centre.x) < 0.0, "neck and tail on either side");
+    let wing_tips = [world([0.0, 0.0]), world([1.0, 1.0])];
+    assert!(wing_tips.iter().all(|w| w.y < centre.y), "the wings are folded down: {wing_tips:?} {centre}");
 }
