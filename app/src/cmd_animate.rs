@@ -1,5 +1,6 @@
 //! `kamiori animate`: the folding as a GIF or an APNG, each frame drawn by the 3D renderer (wgpu offscreen) with
-//! the camera of `kamiori render` (framed to the unfolded sheet), the moments from [`crate::animation`].
+//! the camera of `kamiori render` (each frame framed to the model as it stands), the moments from
+//! [`crate::animation`].
 //!
 //! The file is written beside the output as `OUT.part` and renamed at the end; Ctrl-C stops between frames and
 //! removes it. A progress bar shows on stderr when it is a terminal.
@@ -76,7 +77,11 @@ pub fn run(args: &AnimateArgs) -> Result<(), Failure> {
     offscreen.renderer_mut().pixels_per_point = line_scale(size);
     let mut draw = |model: &Model| -> Result<RgbaImage, Failure> {
         let scene = Scene::from_model(model, doc.paper(), doc.thickness());
-        offscreen.render(&scene, &Overlays::default(), &camera, size).map_err(|e| match e {
+        // Each frame framed to the model as it stands, as `kamiori render` frames it: the camera follows the
+        // paper as it folds smaller.
+        let (min, max) = scene.world_bounds();
+        let framed = Camera::named_box(&args.view, min.as_dvec3(), max.as_dvec3()).unwrap_or(camera);
+        offscreen.render(&scene, &Overlays::default(), &framed, size).map_err(|e| match e {
             RenderError::BadSize { .. } => Failure::BadInput(format!("--size {}: {e}", args.size)),
             other => Failure::Internal(other.to_string()),
         })

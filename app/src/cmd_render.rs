@@ -18,7 +18,11 @@ pub fn run(args: &RenderArgs) -> Result<(), Failure> {
         Some(n) => step_model(&doc, n).map_err(|m| Failure::BadInput(format!("{input}: {m}")))?,
     };
     let scene = Scene::from_model(&model, doc.paper(), doc.thickness());
-    let camera = Camera::named(&args.view, scene.sheet_min, scene.sheet_max).ok_or_else(|| {
+    let camera = {
+        let (min, max) = scene.world_bounds();
+        Camera::named_box(&args.view, min.as_dvec3(), max.as_dvec3())
+    }
+    .ok_or_else(|| {
         Failure::BadInput(format!("--view `{}` is not one of {}", args.view, Camera::VIEW_NAMES.join(", ")))
     })?;
     let mut offscreen = Offscreen::new().map_err(internal)?;

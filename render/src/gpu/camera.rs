@@ -7,6 +7,8 @@ use glam::{DMat4, DQuat, DVec2, DVec3, DVec4, Mat4};
 
 /// The framing leaves this fraction of the fitted extents free on each side.
 pub const FRAME_MARGIN: f64 = 0.06;
+/// Extra room around a folded model's box, a fraction of its half size, on top of the frame's margin.
+const MODEL_BOX_MARGIN: f64 = 0.06;
 /// Vertical field of view of the perspective views, in degrees.
 pub const FIELD_OF_VIEW_DEG: f64 = 35.0;
 /// Orbiting turns the view by this many radians per pixel of drag.
@@ -79,6 +81,34 @@ impl Camera {
             "iso" => Some(Self::iso(sheet_min, sheet_max)),
             _ => None,
         }
+    }
+
+    /// The named view (`top`, `bottom`, `iso`) that fits a box of the folded model in world space, so a folded
+    /// model fills the picture however small it has become; `None` for any other name.
+    pub fn named_box(view: &str, min: DVec3, max: DVec3) -> Option<Self> {
+        let mut camera = Self::named(view, min.truncate(), max.truncate())?;
+        camera.fit_box(min, max);
+        Some(camera)
+    }
+
+    /// Keeps the view's direction and projection and refits it to a world-space box (zoom 1).
+    fn fit_box(&mut self, min: DVec3, max: DVec3) {
+        let (min, max) = if min.cmple(max).all() && (max - min).is_finite() { (min, max) } else { return };
+        // A folded model's points (a tail, a head) reach the box's sides: a little more room than the sheet gets.
+        let half = (max - min) / 2.0 * (1.0 + MODEL_BOX_MARGIN);
+        let corners: Vec<DVec3> = (0..8)
+            .map(|k| {
+                let s = |bit: u32| if k & (1 << bit) == 0 { -1.0 } else { 1.0 };
+                DVec3::new(s(0) * half.x, s(1) * half.y, s(2) * half.z)
+            })
+            .collect();
+        let (right, up, back) = (self.right(), self.up(), self.rotation * DVec3::Z);
+        let fit_half = corners.iter().fold(DVec2::ZERO, |m, c| m.max(DVec2::new(c.dot(right).abs(), c.dot(up).abs())));
+        self.target = (min + max) / 2.0;
+        self.fit_half = fit_half.max(DVec2::splat(f64::MIN_POSITIVE));
+        self.fit_rise = corners.iter().map(|c| c.dot(back)).fold(0.0, f64::max);
+        self.zoom = 1.0;
+        self.depth_radius = DEPTH_REACH * (max - min).length().max(f64::MIN_POSITIVE);
     }
 
     /// The names [`Camera::named`] knows.
