@@ -417,3 +417,28 @@ fn the_flapping_bird_folds_from_the_bird_base_with_reverse_folds_and_wings_down(
     let wing_tips = [world([0.0, 0.0]), world([1.0, 1.0])];
     assert!(wing_tips.iter().all(|w| w.y < centre.y), "the wings are folded down: {wing_tips:?} {centre}");
 }
+
+#[test]
+fn a_rabbit_ear_folds_a_triangle_of_two_layers_into_a_point_lying_flat() {
+    for (toward, name) in [([1.0, 1.0], "toward (1, 1)"), ([0.0, 0.0], "toward (0, 0)")] {
+        let mut doc = replay(&script(&[("Fold in half", DIAGONAL)]));
+        let op = Op::RabbitEar { at: [0.7, 0.3], corner: [1.0, 0.0], toward };
+        doc.apply(op).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_flat_state(&doc);
+        assert_layer_order_valid(&doc.model().mesh, name);
+        // The corner (1, 0) of the sheet lands on the hypotenuse from (0, 0) to (1, 1), |AB| = 1 from its end.
+        let tip = common::world_at(&doc, [1.0, 0.0]);
+        assert!((tip.x - tip.y).abs() < 1e-9, "{name}: the point lies on the diagonal: {tip}");
+        let from_end = if toward[0] > 0.5 { tip.truncate().distance(glam::DVec2::ZERO) } else {
+            tip.truncate().distance(glam::DVec2::ONE)
+        };
+        assert!((from_end - 1.0).abs() < 1e-9, "{name}: the point lies |AB| from the far end: {tip}");
+        // Three bisectors and the perpendicular to the hypotenuse, through both layers.
+        let (m, v, _) = common::crease_counts(&doc);
+        assert!(m + v >= 8, "{name}: {m} mountains and {v} valleys");
+    }
+    // A square is no triangle.
+    let mut sheet = replay(&script(&[]));
+    let err = sheet.apply(Op::RabbitEar { at: [0.5, 0.5], corner: [1.0, 0.0], toward: [1.0, 1.0] }).expect_err("refused");
+    assert!(err.to_string().contains("triangular"), "{err}");
+}

@@ -1,6 +1,6 @@
 //! Property: random sequences of named folds on random bases keep the flat state valid or refuse cleanly. Each
 //! case starts from a plain square, a square folded in half, the preliminary base or the waterbomb base, and makes
-//! up to four named folds along random lines with random flaps. After every fold that is made, the model lies flat,
+//! up to four named folds (rabbit ears too) along random lines with random flaps. After every fold that is made, the model lies flat,
 //! every face keeps its sheet shape, Maekawa and Kawasaki hold at every folded vertex and the layer order (the
 //! faces' stack ranks) passes the flat-state checker; after every fold that is refused, the document is exactly
 //! as it was.
@@ -42,16 +42,15 @@ struct RandomFold {
 }
 
 fn random_fold() -> impl Strategy<Value = RandomFold> {
-    (0u8..9, (0.0..1.0f64, 0.0..1.0f64), 0.0..std::f64::consts::PI, (0.0..1.0f64, 0.0..1.0f64), 0u8..5, 0.02..0.3f64)
+    (0u8..10, (0.0..1.0f64, 0.0..1.0f64), 0.0..std::f64::consts::PI, (0.0..1.0f64, 0.0..1.0f64), 0u8..5, 0.02..0.3f64)
         .prop_map(|(kind, point, angle, at, layers, width)| RandomFold { kind, point, angle, at, layers, width })
 }
 
 /// The op of a random fold, its points placed in the model's top-view bounding box.
 fn op_of(fold: &RandomFold, doc: &Document) -> Op {
-    let (lo, hi) = doc.model().mesh.vertices().fold(
-        ([f64::MAX; 2], [f64::MIN; 2]),
-        |(lo, hi), (_, v)| ([lo[0].min(v.world.x), lo[1].min(v.world.y)], [hi[0].max(v.world.x), hi[1].max(v.world.y)]),
-    );
+    let (lo, hi) = doc.model().mesh.vertices().fold(([f64::MAX; 2], [f64::MIN; 2]), |(lo, hi), (_, v)| {
+        ([lo[0].min(v.world.x), lo[1].min(v.world.y)], [hi[0].max(v.world.x), hi[1].max(v.world.y)])
+    });
     let place = |(u, v): (f64, f64)| [lo[0] + u * (hi[0] - lo[0]), lo[1] + v * (hi[1] - lo[1])];
     let p = place(fold.point);
     let (from, to) = (p, [p[0] + fold.angle.cos(), p[1] + fold.angle.sin()]);
@@ -71,6 +70,7 @@ fn op_of(fold: &RandomFold, doc: &Document) -> Op {
         5 => Op::Sink { from, to, at, kind: SinkKind::Closed },
         6 => Op::Pleat { from, to, at, width },
         7 => Op::Crimp { from, to, at, width, kind: ReverseKind::Inside },
+        8 => Op::RabbitEar { at, corner: from, toward: to },
         _ => Op::Valley { from, to, at, layers: FlapLayers::Named(NamedLayers::All) },
     }
 }

@@ -52,7 +52,9 @@ pub fn fold_named(mesh: &mut Mesh, pins: &[DVec2], fold: &NamedFold, step: usize
         NamedFold::Squash { at, from, to } => crate::named::squash::squash(mesh, pins, at, from, to, step),
         NamedFold::Petal { at, from, to } => crate::named::petal::petal(mesh, pins, at, from, to, step),
         NamedFold::Sink { line, at, kind } => sink(mesh, pins, line, at, kind, step),
-        NamedFold::RabbitEar { .. } => Err(NamedFoldError::NotThisFold("this named fold is not built yet".into())),
+        NamedFold::RabbitEar { at, corner, toward } => {
+            crate::named::rabbit_ear::rabbit_ear(mesh, pins, at, corner, toward, step)
+        }
     }
 }
 

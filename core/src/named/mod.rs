@@ -16,6 +16,7 @@ pub mod line;
 mod motion;
 mod order;
 mod petal;
+mod rabbit_ear;
 mod squash;
 
 use serde::{Deserialize, Serialize};
