@@ -49,7 +49,8 @@
 pub mod geometry;
 // Floor 2: the mesh
 pub mod mesh;
-// Floor 3: operations on the mesh, bottom to top: layers, crease, fold, contact, solver
+// Floor 3: operations on the mesh, bottom to top: layers, crease, fold, contact, solver, named, collapse
+pub mod collapse;
 pub mod contact;
 pub mod crease;
 pub mod flat;
@@ -67,6 +68,7 @@ pub mod script;
 // Floor 6: files
 pub mod io;
 
+pub use collapse::{CollapseError, Collapsed, collapse, flat_state_count};
 pub use contact::{Contact, crosses};
 pub use crease::{CreaseError, CutReport, Layers, cut};
 pub use document::Document;

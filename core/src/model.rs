@@ -5,6 +5,7 @@ use std::collections::BTreeSet;
 use glam::{DVec2, DVec3};
 use thiserror::Error;
 
+use crate::collapse::{CollapseError, collapse};
 use crate::contact::{Contact, check_sweep};
 use crate::crease::{CreaseError, cut};
 use crate::fold::{FoldError, FoldPlan, Rotation, flips, landing, plan_fold, rotate};
@@ -41,6 +42,8 @@ pub struct OpReport {
     pub notes: Vec<String>,
     /// For a drag: how far the material point stayed from its target.
     pub drag_shortfall: Option<f64>,
+    /// For a collapse: how many flat states its pattern has (where the layer solver ran).
+    pub flat_states: Option<usize>,
 }
 
 /// A drag whose result is not rigid to [`DRAG_RIGID`] is retried with a nearer goal at most this many times (each
@@ -136,6 +139,11 @@ impl Model {
             }
             Op::Drag { at, to } => self.drag(finite2(at, "`at`")?, finite3(to)?, cx)?,
             Op::Settle { steps } => self.settle(steps.unwrap_or(cx.params.max_settle_steps), cx)?,
+            Op::Collapse { percent, state } => {
+                let done = collapse(&mut self.mesh, percent, state, cx.params)?;
+                self.velocities.iter_mut().for_each(|v| *v = DVec3::ZERO);
+                OpReport { notes: done.notes, flat_states: done.states, ..OpReport::default() }
+            }
             _ => {
                 let fold = named_fold(op)?;
                 let pins: Vec<DVec2> = self.pins.iter().map(|p| p.sheet).collect();
@@ -396,4 +404,6 @@ pub enum OpError {
     Mesh(#[from] MeshError),
     #[error(transparent)]
     Named(#[from] NamedFoldError),
+    #[error(transparent)]
+    Collapse(#[from] CollapseError),
 }

@@ -98,6 +98,14 @@ pub enum Op {
     },
     /// Pleat: valley on the line, mountain on its parallel `width` toward `at` (a zig-zag).
     Pleat { from: [f64; 2], to: [f64; 2], at: [f64; 2], width: f64 },
+    /// Every crease with a planned assignment folds together toward it: `percent` of the way (100: flat with
+    /// its layers solved, in flat state `state`, numbered from 0).
+    Collapse {
+        #[serde(default = "full_percent")]
+        percent: f64,
+        #[serde(default, skip_serializing_if = "is_zero")]
+        state: usize,
+    },
 }
 
 /// The screen axis a turn-over flips about.
@@ -133,6 +141,7 @@ impl Op {
             Op::RabbitEar { .. } => "rabbit_ear",
             Op::Crimp { .. } => "crimp",
             Op::Pleat { .. } => "pleat",
+            Op::Collapse { .. } => "collapse",
         }
     }
 
@@ -167,6 +176,12 @@ fn is_top(l: &Layers) -> bool {
 }
 fn is_flap(l: &FlapLayers) -> bool {
     *l == FlapLayers::FLAP
+}
+fn full_percent() -> f64 {
+    100.0
+}
+fn is_zero(n: &usize) -> bool {
+    *n == 0
 }
 fn is_false(b: &bool) -> bool {
     !*b

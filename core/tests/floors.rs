@@ -16,7 +16,7 @@ use std::path::{Path, PathBuf};
 const FLOORS: &[(&str, &[&str])] = &[
     ("geometry: points, lines, polygons, arrangements, every tolerance", &["geometry"]),
     ("the mesh: ids, assignments, invariants, picks", &["mesh"]),
-    ("operations on the mesh", &["flat", "layers", "crease", "fold", "contact", "solver", "named"]),
+    ("operations on the mesh", &["flat", "layers", "crease", "fold", "contact", "solver", "named", "collapse"]),
     ("one op and the model that applies it", &["op", "model"]),
     ("the sheet, the history as a script, the document", &["paper", "script", "document"]),
     ("files", &["io"]),

@@ -135,3 +135,11 @@ pub const FLAT_PARALLEL_EPS: f64 = 1e-9;
 /// Named folds: two directions whose unit vectors' dot product is within this of 1 (or angles this close, in
 /// radians) are one direction.
 pub const SAME_DIRECTION_EPS: f64 = 1e-6;
+
+/// Collapse: a vertex whose alternate sector angles differ by more than this (radians) breaks Kawasaki's theorem.
+/// About the error of a pattern drawn to four or five digits.
+pub const KAWASAKI_EPS_RAD: f64 = 1e-4;
+
+/// Collapse: a state on the way whose faces are further than this (times the sheet size) from their sheet shape
+/// after the closing solve is not rigid: the paper cannot go that far with every crease at its share of the way.
+pub const COLLAPSE_RIGID: f64 = 1e-4;

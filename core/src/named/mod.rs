@@ -22,7 +22,7 @@ use serde::{Deserialize, Serialize};
 
 pub use error::NamedFoldError;
 pub use kinds::{NamedFold, fold_named};
-pub use order::flat_input;
+pub use order::{flat_input, ranks_from_pairs};
 
 /// Which layers a valley or mountain fold moves (DESIGN.md section 3b).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
