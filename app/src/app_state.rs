@@ -5,6 +5,7 @@
 use std::borrow::Cow;
 
 use glam::{DVec2, DVec3};
+use kamiori_core::document::Change;
 use kamiori_core::{Document, Layers, Model, Op, OpContext, PaperSpec, SolverMode};
 use kamiori_render::gpu::{Circle, Overlays};
 
@@ -104,7 +105,24 @@ pub struct AppState {
     /// A file offered beside the document (see [`FileOffer`]).
     pub offer: Option<FileOffer>,
     last_time_s: f64,
+    /// The fold slider (collapse of the sheet's planned creases).
+    pub collapse: CollapseSlider,
 }
+
+/// The fold slider's state: where it stands, whether a drag is open (one transaction), and the flat states.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CollapseSlider {
+    /// 0–100.
+    pub percent: f64,
+    pub dragging: bool,
+    /// The flat state shown at 100 % (from 0).
+    pub state: usize,
+    /// How many flat states the pattern has, once known (at 100 %).
+    pub states: Option<usize>,
+}
+
+/// The title of the step a collapse makes.
+pub const COLLAPSE_STEP_TITLE: &str = "Collapse";
 
 impl AppState {
     /// The app on a document; undo stops at the document as it comes (an opened file's steps stay).
@@ -132,6 +150,73 @@ impl AppState {
             recovery: None,
             offer: None,
             last_time_s: 0.0,
+            collapse: CollapseSlider::default(),
+        }
+    }
+
+    /// Whether the sheet carries planned creases (an imported crease pattern): the fold slider is shown then.
+    pub fn has_planned_creases(&self) -> bool {
+        self.doc.model().mesh.edges().any(|(_, e)| e.planned.is_some())
+    }
+
+    /// The fold slider moved to `percent`: the open drag's collapse is replaced (one transaction, live).
+    pub fn collapse_to(&mut self, percent: f64) {
+        if self.recovery.is_some() {
+            self.say(RECOVERY_FIRST);
+            return;
+        }
+        self.viewing_step = None;
+        self.collapse.percent = percent.clamp(0.0, 100.0);
+        self.collapse.dragging = true;
+        let op = Op::Collapse { percent: self.collapse.percent, state: self.collapse.state };
+        let changes = [Change::BeginStep(COLLAPSE_STEP_TITLE.into()), Change::Op(op)];
+        match self.doc.update(&changes) {
+            Ok(()) => self.touch(),
+            Err(e) => self.say(capitalise(&e.to_string())),
+        }
+    }
+
+    /// The fold slider let go: the drag becomes one undo step; at 100 % the flat states are counted, and what
+    /// the collapse had to say (where a pattern fails) goes to the message bar.
+    pub fn collapse_release(&mut self) {
+        if !self.collapse.dragging {
+            return;
+        }
+        self.collapse.dragging = false;
+        if self.doc.commit() {
+            self.doc_changed();
+        }
+        self.report_collapse();
+    }
+
+    /// Steps to flat state `state` (from 0): the last collapse step is replaced by one at 100 % in that state.
+    pub fn collapse_state(&mut self, state: usize) {
+        let last_is_collapse = self.doc.steps().last().is_some_and(|s| {
+            s.title == COLLAPSE_STEP_TITLE && s.ops.len() == 1 && matches!(s.ops[0], Op::Collapse { .. })
+        });
+        if last_is_collapse && self.doc.can_undo() {
+            self.doc.undo();
+        }
+        self.collapse.state = state;
+        self.collapse.percent = 100.0;
+        self.commit(vec![Op::Collapse { percent: 100.0, state }], COLLAPSE_STEP_TITLE, CommitKind::Other);
+        self.report_collapse();
+    }
+
+    fn report_collapse(&mut self) {
+        let mut mesh = self.doc.model().mesh.clone();
+        match kamiori_core::collapse(&mut mesh, self.collapse.percent, self.collapse.state, self.doc.params()) {
+            Ok(done) => {
+                if done.states.is_some() {
+                    self.collapse.states = done.states;
+                }
+                if !done.notes.is_empty() {
+                    self.say(capitalise(&done.notes.join("; ")));
+                } else if let (Some(n), true) = (done.states, self.collapse.percent >= 100.0) {
+                    self.say(format!("Flat state {} of {n}", self.collapse.state + 1));
+                }
+            }
+            Err(e) => self.say(capitalise(&e.to_string())),
         }
     }
 
@@ -153,6 +238,7 @@ impl AppState {
     /// reframed.
     pub fn replace_document(&mut self, mut doc: Document) {
         doc.mark_undo_floor();
+        self.collapse = CollapseSlider::default();
         self.doc = doc;
         self.tools = Tools::default();
         self.preview = Preview::default();

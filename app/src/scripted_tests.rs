@@ -307,3 +307,42 @@ fn a_tap_on_another_crease_of_the_selected_face_makes_it_the_axis() {
         other => panic!("expected a fold about the named axis, got {other:?}: {:?}", app.message),
     }
 }
+
+/// The bird base sample's sheet (its planned creases, no steps) in the app.
+fn bird_base_sheet() -> AppState {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../assets/scripts/collapse-bird-base.json"))
+        .expect("sample");
+    let mut script = Script::parse(&text).expect("parses");
+    script.steps.clear();
+    AppState::new(Document::from_script(&script).expect("replays"), VIEWPORT, free())
+}
+
+#[test]
+fn the_fold_slider_collapses_live_and_lets_go_as_one_undo_step() {
+    use crate::ui::{UiCommand, apply};
+    let mut app = bird_base_sheet();
+    assert!(app.has_planned_creases());
+    assert!(!app.can_undo());
+    // A drag from 0 to 100 % in steps: the model follows live, the history waits for the release.
+    let mut lifted = 0.0f64;
+    for p in [10.0, 30.0, 50.0, 70.0, 90.0, 100.0] {
+        apply(&mut app, UiCommand::CollapseTo(p));
+        assert!(app.doc().in_transaction());
+        let z = app.doc().model().mesh.vertices().map(|(_, v)| v.world.z.abs()).fold(0.0, f64::max);
+        if p < 100.0 {
+            assert!(z > 0.0, "the paper is off the table at {p} %");
+        }
+        lifted = lifted.max(z);
+    }
+    assert!(lifted > 0.05);
+    apply(&mut app, UiCommand::CollapseRelease);
+    assert!(!app.doc().in_transaction());
+    assert_eq!(app.doc().steps().len(), 1, "one step");
+    assert_eq!(app.doc().steps()[0].ops, vec![Op::Collapse { percent: 100.0, state: 0 }]);
+    let mesh = &app.doc().model().mesh;
+    assert!(mesh.vertices().all(|(_, v)| v.world.z.abs() < 1e-9), "flat at 100 %");
+    assert!(app.collapse.states.is_some_and(|n| n >= 1));
+    app.undo();
+    assert!(app.doc().steps().is_empty(), "one undo takes the whole drag back");
+    assert!(app.doc().model().mesh.vertices().all(|(_, v)| (v.world - v.sheet.extend(0.0)).length() < 1e-12));
+}

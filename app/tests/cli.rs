@@ -358,3 +358,54 @@ fn the_diagrams_pdf_opens_in_pdftoppm_page_by_page() {
     }
     assert!(!PathBuf::from(format!("{}-3.png", prefix.display())).exists(), "two pages");
 }
+
+/// The collapse sample (Oriedita's bird base, MIT) replays headless: FOLD with the layer order of the flat
+/// state, and a picture.
+#[test]
+fn collapse_sample_folds_and_renders() {
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/scripts/collapse-bird-base.json");
+    let fold = scratch("collapse.fold");
+    assert_ok(&kamiori(&["fold", utf8(&script), "-o", utf8(&fold)]));
+    let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&fold).expect("written")).expect("json");
+    let frames = json["file_frames"].as_array().expect("frames");
+    assert_eq!(frames.len(), 2);
+    assert!(frames[1]["faceOrders"].as_array().is_some_and(|o| !o.is_empty()), "the flat frame has its layer order");
+    let png = scratch("collapse.png");
+    assert_ok(&kamiori(&["render", utf8(&script), "-o", utf8(&png), "--size", "64x64", "--view", "iso"]));
+    assert!(png.exists());
+}
+
+/// A crease pattern opened from a corpus file, then collapsed by a script: the script carries the imported sheet.
+#[test]
+fn a_corpus_crease_pattern_collapses_from_a_script() {
+    let imported = kamiori_core::import_cp(&std::fs::read_to_string(bird_base()).expect("corpus")).expect("imports");
+    let mut script = kamiori_core::Script::new(imported.paper);
+    script.version = 2;
+    script.steps.push(kamiori_core::ScriptStep {
+        title: "Collapse".into(),
+        ops: vec![kamiori_core::Op::Collapse { percent: 100.0, state: 0 }],
+    });
+    let path = write("imported-collapse.json", &script.to_json());
+    let fold = scratch("imported-collapse.fold");
+    let out = kamiori(&["fold", utf8(&path), "-o", utf8(&fold)]);
+    assert_ok(&out);
+    assert!(out.stderr.is_empty(), "a flat-foldable pattern has nothing to say: {}", String::from_utf8_lossy(&out.stderr));
+}
+
+/// Four mountains through the centre cannot lie flat: the fold goes as far as it can and `note:` lines say which
+/// vertex fails; a flat state that does not exist is the error line.
+#[test]
+fn a_pattern_that_cannot_fold_flat_says_where_on_the_command_line() {
+    let script = r#"{ "format": "kamiori-script", "version": 2,
+      "paper": { "shape": "square", "creases": [
+        { "from": [0.5, 0.0], "to": [0.5, 1.0], "assignment": "M" },
+        { "from": [0.0, 0.5], "to": [1.0, 0.5], "assignment": "M" } ] },
+      "steps": [ { "title": "Collapse", "ops": [ { "op": "collapse" } ] } ] }"#;
+    let path = write("maekawa.json", script);
+    let out = kamiori(&["fold", utf8(&path), "-o", utf8(&scratch("maekawa.fold"))]);
+    assert_ok(&out);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.lines().any(|l| l.starts_with("note:") && l.contains("Maekawa") && l.contains("(0.5000, 0.5000)")), "{stderr}");
+    let bad = write("no-state.json", &std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/scripts/collapse-bird-base.json")).expect("sample").replace(r#"{ "op": "collapse" }"#, r#"{ "op": "collapse", "state": 7 }"#));
+    assert_bad_input(&kamiori(&["fold", utf8(&bad), "-o", utf8(&scratch("no-state.fold"))]), &bad, "there is no flat state 7");
+}

@@ -75,6 +75,13 @@ impl Document {
 
     /// Replays a script. The error names the step and op (from 1) that failed.
     pub fn from_script(script: &Script) -> Result<Self, ScriptError> {
+        Self::from_script_with_notes(script).map(|(doc, _)| doc)
+    }
+
+    /// [`Self::from_script`], with what the ops had to say (a collapse that cannot lie flat says where), each
+    /// as `step S, op O (name): note`.
+    pub fn from_script_with_notes(script: &Script) -> Result<(Self, Vec<String>), ScriptError> {
+        let mut notes = Vec::new();
         let mut doc = Self::new(script.paper.clone())?;
         doc.script.version = script.version;
         doc.script.solver = script.solver;
@@ -83,16 +90,17 @@ impl Document {
         for (s, step) in script.steps.iter().enumerate() {
             doc.begin_step(&step.title);
             for (o, op) in step.ops.iter().enumerate() {
-                doc.apply(op.clone()).map_err(|source| ScriptError::Failed {
+                let report = doc.apply(op.clone()).map_err(|source| ScriptError::Failed {
                     step: s + 1,
                     op: o + 1,
                     name: op.name(),
                     source,
                 })?;
+                notes.extend(report.notes.iter().map(|n| format!("step {}, op {} ({}): {n}", s + 1, o + 1, op.name())));
             }
         }
         doc.flush_implicit();
-        Ok(doc)
+        Ok((doc, notes))
     }
 
     /// The model as it is now.

@@ -114,6 +114,25 @@ fn rabbit_ear_counts_our_states_and_accepts_our_orders() {
         write_fold(&path, &input, &order.face_orders(&input), solution.states, true);
         files.push(path);
     }
+    // The flat states collapse leaves (corpus crease patterns collapsed to 100 %), read off the mesh as the named
+    // folds' are: Rabbit Ear must find the stack-rank order among the states of that folded sheet.
+    for name in ["re-randlett-flapping-bird.fold", "re-crane-cp.fold"] {
+        let Some(path) = flat_cp::corpus_file(name) else { continue };
+        let (mut doc, _) = kamiori_core::read_document_with_notes(&std::fs::read_to_string(path).expect("reads"))
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        doc.apply(kamiori_core::Op::Collapse { percent: 100.0, state: 0 }).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let mesh = &doc.model().mesh;
+        let input = kamiori_core::named::flat_input(mesh);
+        let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
+        let order = kamiori_core::flat::LayerOrder::from_pairs(
+            kamiori_core::flat::overlapping_pairs(&input).into_iter().map(|(f, g)| (f, g, stacks[f] > stacks[g])),
+        );
+        kamiori_core::flat::check(&input, &order).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let solution = solve(&input, &SolveOptions::default()).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let path = dir.join(format!("collapsed-{}.fold", name.trim_end_matches(".fold")));
+        write_fold(&path, &input, &order.face_orders(&input), solution.states, true);
+        files.push(path);
+    }
     let installed = checker_dir().join("node_modules/rabbit-ear/package.json").exists();
     let node = Command::new("node").arg("--version").output().is_ok_and(|o| o.status.success());
     if !installed || !node {

@@ -47,6 +47,12 @@ pub enum UiCommand {
     Playback(Option<(usize, instructions::Shown)>),
     /// A line for the message bar.
     Say(String),
+    /// The fold slider moved (percent, live: one transaction while dragging).
+    CollapseTo(f64),
+    /// The fold slider let go: the drag becomes one undo step.
+    CollapseRelease,
+    /// Show flat state n (from 0) of the collapsed pattern.
+    CollapseState(usize),
 }
 
 /// The file windows.
@@ -368,6 +374,9 @@ pub fn apply(app: &mut AppState, command: UiCommand) -> Option<PathBuf> {
             app.revision += 1;
         }
         UiCommand::Say(text) => app.say(text),
+        UiCommand::CollapseTo(percent) => app.collapse_to(percent),
+        UiCommand::CollapseRelease => app.collapse_release(),
+        UiCommand::CollapseState(state) => app.collapse_state(state),
     }
     None
 }

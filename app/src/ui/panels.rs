@@ -108,6 +108,10 @@ pub fn tools_panel(ui: &mut Ui, app: &AppState, out: &mut Vec<UiCommand>) {
     if right {
         out.push(UiCommand::Rotate(-90.0));
     }
+    if app.has_planned_creases() {
+        ui.separator();
+        collapse_bar(ui, app, out);
+    }
     ui.separator();
     ui.label("Solver");
     let s = app.doc().solver();
@@ -117,6 +121,38 @@ pub fn tools_panel(ui: &mut Ui, app: &AppState, out: &mut Vec<UiCommand>) {
     }
     if f {
         out.push(UiCommand::Solver(SolverMode::Furuta2006));
+    }
+}
+
+/// The fold slider of a sheet with planned creases (0–100 %, live while dragged, one undo step on release) and,
+/// once flat with several layer orders, a stepper through them: "◀ 2 / 144 ▶".
+pub fn collapse_bar(ui: &mut Ui, app: &AppState, out: &mut Vec<UiCommand>) {
+    ui.label("Fold the pattern");
+    let mut percent = app.collapse.percent;
+    ui.spacing_mut().slider_width = ui.available_width() - 52.0;
+    let slider = egui::Slider::new(&mut percent, 0.0..=100.0).suffix(" %").fixed_decimals(0);
+    let response = ui.add_sized(Vec2::new(ui.available_width(), TARGET_PT), slider);
+    if response.changed() {
+        out.push(UiCommand::CollapseTo(percent));
+    }
+    if response.drag_stopped() || (response.changed() && !response.dragged()) {
+        out.push(UiCommand::CollapseRelease);
+    }
+    if let (Some(n), true) = (app.collapse.states, app.collapse.percent >= 100.0) {
+        let state = app.collapse.state.min(n.saturating_sub(1));
+        let w = (ui.available_width() - 2.0 * ui.spacing().item_spacing.x) / 3.0;
+        ui.horizontal(|ui| {
+            let back = Button::new(RichText::new("◀").size(16.0)).min_size(Vec2::new(w, TARGET_PT));
+            if ui.add_enabled(state > 0, back).clicked() {
+                out.push(UiCommand::CollapseState(state - 1));
+            }
+            ui.add_sized(Vec2::new(w, TARGET_PT), egui::Label::new(RichText::new(format!("{} / {n}", state + 1))));
+            let next = Button::new(RichText::new("▶").size(16.0)).min_size(Vec2::new(w, TARGET_PT));
+            if ui.add_enabled(state + 1 < n, next).clicked() {
+                out.push(UiCommand::CollapseState(state + 1));
+            }
+        });
+        ui.label(RichText::new("Flat states (layer orders)").small());
     }
 }
 

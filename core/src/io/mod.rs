@@ -70,8 +70,8 @@ pub fn read_document_with_notes(text: &str) -> Result<(Document, Vec<String>), F
         Format::Json => {
             let value: Value = serde_json::from_str(text).map_err(|e| FoldFormatError::Json(e.to_string()))?;
             if value.get("format").and_then(Value::as_str) == Some(SCRIPT_FORMAT) {
-                let replayed = Script::from_value(&value).and_then(|script| Document::from_script(&script));
-                return Ok((replayed.map_err(FoldFormatError::FoldScript)?, Vec::new()));
+                let replayed = Script::from_value(&value).and_then(|script| Document::from_script_with_notes(&script));
+                return replayed.map_err(FoldFormatError::FoldScript);
             }
             if let Some(embedded) = value.get(SCRIPT_KEY) {
                 return Ok((Document::from_script(&Script::from_value(embedded)?)?, Vec::new()));
