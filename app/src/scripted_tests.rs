@@ -310,8 +310,9 @@ fn a_tap_on_another_crease_of_the_selected_face_makes_it_the_axis() {
 
 /// The bird base sample's sheet (its planned creases, no steps) in the app.
 fn bird_base_sheet() -> AppState {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../assets/scripts/collapse-bird-base.json"))
-        .expect("sample");
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../assets/scripts/collapse-bird-base.json"))
+            .expect("sample");
     let mut script = Script::parse(&text).expect("parses");
     script.steps.clear();
     AppState::new(Document::from_script(&script).expect("replays"), VIEWPORT, free())

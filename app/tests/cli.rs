@@ -366,7 +366,8 @@ fn collapse_sample_folds_and_renders() {
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/scripts/collapse-bird-base.json");
     let fold = scratch("collapse.fold");
     assert_ok(&kamiori(&["fold", utf8(&script), "-o", utf8(&fold)]));
-    let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&fold).expect("written")).expect("json");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&fold).expect("written")).expect("json");
     let frames = json["file_frames"].as_array().expect("frames");
     assert_eq!(frames.len(), 2);
     assert!(frames[1]["faceOrders"].as_array().is_some_and(|o| !o.is_empty()), "the flat frame has its layer order");
@@ -389,7 +390,11 @@ fn a_corpus_crease_pattern_collapses_from_a_script() {
     let fold = scratch("imported-collapse.fold");
     let out = kamiori(&["fold", utf8(&path), "-o", utf8(&fold)]);
     assert_ok(&out);
-    assert!(out.stderr.is_empty(), "a flat-foldable pattern has nothing to say: {}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.stderr.is_empty(),
+        "a flat-foldable pattern has nothing to say: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
 }
 
 /// Four mountains through the centre cannot lie flat: the fold goes as far as it can and `note:` lines say which
@@ -405,7 +410,21 @@ fn a_pattern_that_cannot_fold_flat_says_where_on_the_command_line() {
     let out = kamiori(&["fold", utf8(&path), "-o", utf8(&scratch("maekawa.fold"))]);
     assert_ok(&out);
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(stderr.lines().any(|l| l.starts_with("note:") && l.contains("Maekawa") && l.contains("(0.5000, 0.5000)")), "{stderr}");
-    let bad = write("no-state.json", &std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/scripts/collapse-bird-base.json")).expect("sample").replace(r#"{ "op": "collapse" }"#, r#"{ "op": "collapse", "state": 7 }"#));
-    assert_bad_input(&kamiori(&["fold", utf8(&bad), "-o", utf8(&scratch("no-state.fold"))]), &bad, "there is no flat state 7");
+    assert!(
+        stderr.lines().any(|l| l.starts_with("note:") && l.contains("Maekawa") && l.contains("(0.5000, 0.5000)")),
+        "{stderr}"
+    );
+    let bad = write(
+        "no-state.json",
+        &std::fs::read_to_string(
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/scripts/collapse-bird-base.json"),
+        )
+        .expect("sample")
+        .replace(r#"{ "op": "collapse" }"#, r#"{ "op": "collapse", "state": 7 }"#),
+    );
+    assert_bad_input(
+        &kamiori(&["fold", utf8(&bad), "-o", utf8(&scratch("no-state.fold"))]),
+        &bad,
+        "there is no flat state 7",
+    );
 }
