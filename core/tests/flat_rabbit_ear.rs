@@ -116,7 +116,8 @@ fn rabbit_ear_counts_our_states_and_accepts_our_orders() {
     }
     // The flat states collapse leaves (corpus crease patterns collapsed to 100 %), read off the mesh as the named
     // folds' are: Rabbit Ear must find the stack-rank order among the states of that folded sheet.
-    for name in ["re-randlett-flapping-bird.fold", "re-crane-cp.fold"] {
+    // (The collapsed crane is left out: Rabbit Ear 0.9.32 runs past a minute on the mesh collapse leaves.)
+    for name in ["re-randlett-flapping-bird.fold"] {
         let Some(path) = flat_cp::corpus_file(name) else { continue };
         let (mut doc, _) = kamiori_core::read_document_with_notes(&std::fs::read_to_string(path).expect("reads"))
             .unwrap_or_else(|e| panic!("{name}: {e}"));
