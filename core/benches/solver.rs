@@ -1,4 +1,5 @@
-//! Solver and creasing speed: one step of each solver mode on N×N crease grids and on a crane-sized model,
+//! Solver and creasing speed: one step of each solver mode on N×N crease grids and on a crane-sized model (the
+//! `furuta2006` step also in its scalar reference),
 //! one crease cut through the crane-sized model, and a whole pinned pull (what the app's live pull preview runs
 //! on every pointer move).
 
@@ -75,6 +76,19 @@ fn solver_steps(c: &mut Criterion) {
         group.throughput(Throughput::Elements(solver.spring_count() as u64));
         group.bench_function(BenchmarkId::from_parameter(name), |b| {
             b.iter(|| black_box(solver.step(&mut positions, &mut velocities, &fixed, None)))
+        });
+    }
+    group.finish();
+    // The scalar reference the lanes are tested against (what `furuta_step` cost before the lanes).
+    let mut group = c.benchmark_group("furuta_step_scalar");
+    for (name, mesh) in &models {
+        let mut positions = mesh.world_positions();
+        let mut velocities = vec![DVec3::ZERO; positions.len()];
+        let fixed = vec![false; positions.len()];
+        let mut solver = FurutaSolver::new(mesh, FurutaParams::default());
+        group.throughput(Throughput::Elements(solver.spring_count() as u64));
+        group.bench_function(BenchmarkId::from_parameter(name), |b| {
+            b.iter(|| black_box(solver.step_scalar(&mut positions, &mut velocities, &fixed, None)))
         });
     }
     group.finish();

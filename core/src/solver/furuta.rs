@@ -5,6 +5,7 @@
 
 use glam::DVec3;
 
+use super::lanes::{LaneParams, SpringLanes};
 use super::{DragTarget, StepStats};
 use crate::mesh::Mesh;
 
@@ -35,12 +36,12 @@ impl Default for FurutaParams {
 
 /// One spring between two corners of a face (local corner indices).
 #[derive(Clone, Copy, Debug)]
-struct Spring {
-    a: u16,
-    b: u16,
-    rest: f64,
+pub(super) struct Spring {
+    pub(super) a: u16,
+    pub(super) b: u16,
+    pub(super) rest: f64,
     /// k times the rest length, kept to save a multiplication per spring and step.
-    k_rest: f64,
+    pub(super) k_rest: f64,
 }
 
 /// A face's corners and springs, as ranges into the solver's flat arrays.
@@ -62,6 +63,10 @@ pub struct FurutaSolver {
     springs: Vec<Spring>,
     forces: Vec<DVec3>,
     params: FurutaParams,
+    /// The same springs as structure-of-arrays lanes, faces of one corner count side by side ([`super::lanes`]).
+    lanes: SpringLanes,
+    /// Per face corner (as `corners`), the force its face's springs put on it; the padding lanes' slots after them.
+    face_forces: Vec<DVec3>,
 }
 
 impl FurutaSolver {
@@ -84,7 +89,16 @@ impl FurutaSolver {
                 }
             }
         }
-        Self { faces, corners, springs, forces: vec![DVec3::ZERO; mesh.vertex_count()], params }
+        let lanes = SpringLanes::new(
+            faces.iter().map(|f| {
+                let range = f.first_spring as usize..(f.first_spring + f.springs) as usize;
+                (f.first_corner, &corners[f.first_corner as usize..][..f.corners as usize], &springs[range])
+            }),
+            LOCAL_CORNERS,
+            corners.len() as u32,
+        );
+        let face_forces = vec![DVec3::ZERO; corners.len() + LOCAL_CORNERS];
+        Self { faces, corners, springs, forces: vec![DVec3::ZERO; mesh.vertex_count()], params, lanes, face_forces }
     }
 
     pub fn spring_count(&self) -> usize {
@@ -92,7 +106,41 @@ impl FurutaSolver {
     }
 
     /// One explicit Euler step of equations (1)-(3). Held vertices keep their place and have no velocity.
+    ///
+    /// The springs run as structure-of-arrays lanes ([`super::lanes`], 4 faces at a time, AVX where the CPU has
+    /// it); the forces are summed in the order [`FurutaSolver::step_scalar`] sums them, so both give the same result.
     pub fn step(
+        &mut self,
+        positions: &mut [DVec3],
+        velocities: &mut [DVec3],
+        fixed: &[bool],
+        drag: Option<&DragTarget>,
+    ) -> StepStats {
+        let p = self.params;
+        let weight = DVec3::new(0.0, 0.0, -p.mass * p.gravity);
+        let stiffness = LaneParams { k: p.k, damping: p.damping };
+        let mut residual = self.lanes.face_forces(positions, velocities, stiffness, &mut self.face_forces);
+        self.forces.clear();
+        self.forces.resize(positions.len(), weight);
+        // Into the vertices face by face, in the scalar step's order (large faces summed straight in, in turn).
+        for face in &self.faces {
+            let range = face.first_corner as usize..(face.first_corner + face.corners) as usize;
+            if range.len() > LOCAL_CORNERS {
+                let springs = &self.springs[face.first_spring as usize..(face.first_spring + face.springs) as usize];
+                let corners = &self.corners[range];
+                residual =
+                    residual.max(accumulate_global(springs, corners, positions, velocities, &mut self.forces, p));
+                continue;
+            }
+            for (&c, f) in self.corners[range.clone()].iter().zip(&self.face_forces[range]) {
+                self.forces[c as usize] += *f;
+            }
+        }
+        self.integrate(positions, velocities, fixed, drag, residual)
+    }
+
+    /// [`FurutaSolver::step`] spring by spring in plain scalar code: the reference the lanes are tested against.
+    pub fn step_scalar(
         &mut self,
         positions: &mut [DVec3],
         velocities: &mut [DVec3],
@@ -130,6 +178,19 @@ impl FurutaSolver {
                 self.forces[c as usize] += f[k];
             }
         }
+        self.integrate(positions, velocities, fixed, drag, residual)
+    }
+
+    /// The drag's pull, then equations (2) and (3) for every vertex from the summed forces.
+    fn integrate(
+        &mut self,
+        positions: &mut [DVec3],
+        velocities: &mut [DVec3],
+        fixed: &[bool],
+        drag: Option<&DragTarget>,
+        residual: f64,
+    ) -> StepStats {
+        let p = self.params;
         if let Some(d) = drag {
             let pull = (d.target - d.current(positions)) * p.drag_k;
             for c in 0..3 {
@@ -179,4 +240,63 @@ fn accumulate_global(
         forces[j] -= force;
     }
     residual
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{Document, Layers, Op, PaperSpec};
+
+    /// A square sheet creased along `lines` random lines (triangles, quads and larger faces), flat in the plane.
+    fn random_sheet(lines: usize, random: &mut impl FnMut() -> f64) -> Mesh {
+        let mut doc = Document::new(PaperSpec::default()).expect("square");
+        for _ in 0..lines {
+            let (from, to) = ([random() * 0.8 + 0.1, -0.1], [random() * 0.8 + 0.1, 1.1]);
+            let (from, to) = if random() < 0.5 { (from, to) } else { ([from[1], from[0]], [to[1], to[0]]) };
+            // A crease that the sheet refuses (too close to another) is skipped: any sheet will do.
+            let _ = doc.apply(Op::Crease { from, to, layers: Layers::All });
+        }
+        doc.model().mesh.clone()
+    }
+
+    /// The lanes (AVX where the CPU has it, and the portable build) against the scalar reference, over random
+    /// sheets with random positions, velocities, held vertices and a drag, 40 steps each. The tolerance is zero: the
+    /// lanes do the scalar step's operations in its order, so every position and velocity agrees to the last bit.
+    #[test]
+    fn the_spring_lanes_step_as_the_scalar_reference_does() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut random = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut sizes = std::collections::BTreeSet::new();
+        for sheet in 0..12 {
+            let mesh = random_sheet(1 + sheet % 7, &mut random);
+            sizes.extend(mesh.faces().map(|(_, f)| f.vertices.len()));
+            let mut positions = mesh.world_positions();
+            for p in &mut positions {
+                *p += DVec3::new(random(), random(), random()) * 0.05;
+            }
+            let velocities: Vec<DVec3> =
+                (0..positions.len()).map(|_| DVec3::new(random(), random(), random()) * 0.01).collect();
+            let fixed: Vec<bool> = (0..positions.len()).map(|_| random() < 0.1).collect();
+            let face = mesh.face_ids().next().expect("a face");
+            let drag = DragTarget::new(&mesh, face, mesh.face_sheet(face)[0], DVec3::new(0.2, 0.3, 0.4));
+            for wide in [true, false] {
+                let mut lanes = FurutaSolver::new(&mesh, FurutaParams { gravity: 0.01, ..FurutaParams::default() });
+                let mut scalar = FurutaSolver::new(&mesh, lanes.params);
+                lanes.lanes.avx &= wide;
+                let (mut x, mut v, mut xs, mut vs) = (positions.clone(), velocities.clone(), positions.clone(), velocities.clone());
+                for step in 0..40 {
+                    let a = lanes.step(&mut x, &mut v, &fixed, drag.as_ref());
+                    let b = scalar.step_scalar(&mut xs, &mut vs, &fixed, drag.as_ref());
+                    assert_eq!(a, b, "sheet {sheet}, step {step}");
+                    assert_eq!((&x, &v), (&xs, &vs), "sheet {sheet}, step {step}, avx {}", lanes.lanes.avx);
+                }
+            }
+        }
+        assert!(sizes.len() >= 2 && sizes.contains(&3) && sizes.contains(&4), "the sheets should mix faces: {sizes:?}");
+    }
 }

@@ -9,6 +9,7 @@
 //!   Folds themselves are exact rigid rotations (see [`crate::fold`]), so the solver only settles after them.
 
 mod furuta;
+mod lanes;
 mod rigid;
 
 pub use furuta::{FurutaParams, FurutaSolver};

@@ -29,10 +29,6 @@ impl Default for RigidParams {
     }
 }
 
-/// Rotation-extraction iterations per hinge and step. Warm-started from the last step, one is enough: the
-/// projection itself iterates.
-const HINGE_ROTATION_ITERATIONS: usize = 1;
-
 /// A face's vertices and its sheet shape.
 #[derive(Clone, Debug)]
 struct FaceShape {
@@ -46,6 +42,8 @@ struct Hinge {
     verts: [usize; 4],
     rest: [DVec3; 4],
     rotation: DQuat,
+    /// `rotation` as a matrix, kept so each step builds it once (after the update) instead of twice.
+    matrix: DMat3,
     stiffness: f64,
 }
 
@@ -56,6 +54,15 @@ impl Hinge {
         let centre = world.iter().copied().sum::<DVec3>() / 4.0;
         self.rest = world.map(|p| p - centre);
         self.rotation = DQuat::IDENTITY;
+        self.matrix = DMat3::from_quat(DQuat::IDENTITY);
+    }
+
+    /// One warm-started rotation-extraction step (one is enough: the projection itself iterates) toward the best rotation of the moment matrix `a`.
+    fn turn_toward(&mut self, a: &DMat3) {
+        if let Some(q) = extract_rotation_from(a, self.rotation, &self.matrix) {
+            self.rotation = q;
+            self.matrix = DMat3::from_quat(q);
+        }
     }
 }
 
@@ -156,7 +163,8 @@ fn build_hinges(mesh: &Mesh, crease_memory: f64) -> Vec<Hinge> {
         if stiffness <= 0.0 {
             continue;
         }
-        let mut hinge = Hinge { verts, rest: [DVec3::ZERO; 4], rotation: DQuat::IDENTITY, stiffness };
+        let (rest, rotation, matrix) = ([DVec3::ZERO; 4], DQuat::IDENTITY, DMat3::IDENTITY);
+        let mut hinge = Hinge { verts, rest, rotation, matrix, stiffness };
         hinge.remember(&positions);
         hinges.push(hinge);
     }
@@ -275,8 +283,8 @@ fn match_hinge(positions: &mut [DVec3], fixed: &[bool], hinge: &mut Hinge, held:
         let q = hinge.rest[k] - r0;
         a += DMat3::from_cols(x * q.x, x * q.y, x * q.z);
     }
-    hinge.rotation = extract_rotation(&a, hinge.rotation, HINGE_ROTATION_ITERATIONS);
-    let r = DMat3::from_quat(hinge.rotation);
+    hinge.turn_toward(&a);
+    let r = hinge.matrix;
     for (k, &v) in hinge.verts.iter().enumerate() {
         if !fixed[v] {
             positions[v] += (c + r * (hinge.rest[k] - r0) - positions[v]) * hinge.stiffness;
@@ -294,31 +302,42 @@ fn match_free_hinge(positions: &mut [DVec3], hinge: &mut Hinge) {
         a.y_axis += *xk * q.y;
         a.z_axis += *xk * q.z;
     }
-    hinge.rotation = extract_rotation(&a, hinge.rotation, HINGE_ROTATION_ITERATIONS);
-    let r = DMat3::from_quat(hinge.rotation);
+    hinge.turn_toward(&a);
+    let r = hinge.matrix;
     for ((&v, xk), q) in hinge.verts.iter().zip(&x).zip(&hinge.rest) {
         positions[v] = *xk + (c + r * *q - *xk) * hinge.stiffness;
     }
 }
 
 /// Müller et al. 2016, "A Robust Method to Extract the Rotational Part of Deformations", warm-started.
+#[cfg(test)]
 fn extract_rotation(a: &DMat3, mut q: DQuat, iterations: usize) -> DQuat {
     for _ in 0..iterations {
-        let r = DMat3::from_quat(q);
+        match extract_rotation_from(a, q, &DMat3::from_quat(q)) {
+            Some(next) => q = next,
+            None => break,
+        }
+    }
+    q
+}
+
+/// One iteration of [`extract_rotation`] from `q` (whose matrix is `r`); `None` once it has converged.
+#[inline]
+fn extract_rotation_from(a: &DMat3, q: DQuat, r: &DMat3) -> Option<DQuat> {
+    {
         let omega = r.x_axis.cross(a.x_axis) + r.y_axis.cross(a.y_axis) + r.z_axis.cross(a.z_axis);
         let denom =
             (r.x_axis.dot(a.x_axis) + r.y_axis.dot(a.y_axis) + r.z_axis.dot(a.z_axis)).abs() + ROTATION_DENOM_EPS;
         let omega = omega / denom;
         let w = omega.length();
         if w < ROTATION_CONVERGED_RAD {
-            break;
+            return None;
         }
         // Turn by omega; the half-angle quaternion to first order is exact enough inside the iteration and needs no
         // trigonometry (the step is clamped so a large first turn cannot overshoot).
         let half = omega * (0.5 * (1.0f64).min(1.0 / w));
-        q = (DQuat::from_xyzw(half.x, half.y, half.z, 1.0) * q).normalize();
+        Some((DQuat::from_xyzw(half.x, half.y, half.z, 1.0) * q).normalize())
     }
-    q
 }
 
 #[cfg(test)]
