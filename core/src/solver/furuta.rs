@@ -107,8 +107,9 @@ impl FurutaSolver {
 
     /// One explicit Euler step of equations (1)-(3). Held vertices keep their place and have no velocity.
     ///
-    /// The springs run as structure-of-arrays lanes ([`super::lanes`], 4 faces at a time, AVX where the CPU has
-    /// it); the forces are summed in the order [`FurutaSolver::step_scalar`] sums them, so both give the same result.
+    /// Where the CPU has AVX the springs run as structure-of-arrays lanes ([`super::lanes`], 4 faces at a time),
+    /// the forces summed in the order [`FurutaSolver::step_scalar`] sums them, so both give the same result;
+    /// elsewhere this is [`FurutaSolver::step_scalar`].
     pub fn step(
         &mut self,
         positions: &mut [DVec3],
@@ -119,7 +120,10 @@ impl FurutaSolver {
         let p = self.params;
         let weight = DVec3::new(0.0, 0.0, -p.mass * p.gravity);
         let stiffness = LaneParams { k: p.k, damping: p.damping };
-        let mut residual = self.lanes.face_forces(positions, velocities, stiffness, &mut self.face_forces);
+        let Some(mut residual) = self.lanes.face_forces(positions, velocities, stiffness, &mut self.face_forces)
+        else {
+            return self.step_scalar(positions, velocities, fixed, drag);
+        };
         self.forces.clear();
         self.forces.resize(positions.len(), weight);
         // Into the vertices face by face, in the scalar step's order (large faces summed straight in, in turn).
@@ -259,9 +263,9 @@ mod tests {
         doc.model().mesh.clone()
     }
 
-    /// The lanes (AVX where the CPU has it, and the portable build) against the scalar reference, over random
-    /// sheets with random positions, velocities, held vertices and a drag, 40 steps each. The tolerance is zero: the
-    /// lanes do the scalar step's operations in its order, so every position and velocity agrees to the last bit.
+    /// The lanes (AVX, where the CPU has it) against the scalar reference, over random sheets with random positions,
+    /// velocities, held vertices and a drag, 40 steps each. The tolerance is zero: the lanes do the scalar step's
+    /// operations in its order, so every position and velocity agrees to the last bit.
     #[test]
     fn the_spring_lanes_step_as_the_scalar_reference_does() {
         let mut seed = 0x9e37_79b9_7f4a_7c15u64;
@@ -284,18 +288,20 @@ mod tests {
             let fixed: Vec<bool> = (0..positions.len()).map(|_| random() < 0.1).collect();
             let face = mesh.face_ids().next().expect("a face");
             let drag = DragTarget::new(&mesh, face, mesh.face_sheet(face)[0], DVec3::new(0.2, 0.3, 0.4));
-            for wide in [true, false] {
-                let mut lanes = FurutaSolver::new(&mesh, FurutaParams { gravity: 0.01, ..FurutaParams::default() });
-                let mut scalar = FurutaSolver::new(&mesh, lanes.params);
-                lanes.lanes.avx &= wide;
-                let (mut x, mut v, mut xs, mut vs) = (positions.clone(), velocities.clone(), positions.clone(), velocities.clone());
-                for step in 0..40 {
-                    let a = lanes.step(&mut x, &mut v, &fixed, drag.as_ref());
-                    let b = scalar.step_scalar(&mut xs, &mut vs, &fixed, drag.as_ref());
-                    assert_eq!(a, b, "sheet {sheet}, step {step}");
-                    assert_eq!((&x, &v), (&xs, &vs), "sheet {sheet}, step {step}, avx {}", lanes.lanes.avx);
-                }
+            let mut lanes = FurutaSolver::new(&mesh, FurutaParams { gravity: 0.01, ..FurutaParams::default() });
+            let mut scalar = FurutaSolver::new(&mesh, lanes.params);
+            let (mut x, mut v) = (positions.clone(), velocities.clone());
+            let (mut xs, mut vs) = (positions.clone(), velocities.clone());
+            for step in 0..40 {
+                let a = lanes.step(&mut x, &mut v, &fixed, drag.as_ref());
+                let b = scalar.step_scalar(&mut xs, &mut vs, &fixed, drag.as_ref());
+                assert_eq!(a, b, "sheet {sheet}, step {step}");
+                assert_eq!((&x, &v), (&xs, &vs), "sheet {sheet}, step {step}");
             }
+        }
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            assert!(FurutaSolver::new(&random_sheet(2, &mut random), FurutaParams::default()).lanes.available());
         }
         assert!(sizes.len() >= 2 && sizes.contains(&3) && sizes.contains(&4), "the sheets should mix faces: {sizes:?}");
     }

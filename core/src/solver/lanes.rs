@@ -6,9 +6,8 @@
 //! operation for operation (no fused multiply-adds, the same order), so the lanes give the scalar step's forces to
 //! the last bit; the caller sums them into the vertices in the scalar order.
 //!
-//! The lane code is plain Rust over `[f64; LANES]` that the compiler turns into vector instructions: SSE2 (two
-//! lanes per instruction) on any x86-64, AVX (four) where the CPU has it, found at run time; elsewhere (the
-//! browser's wasm) whatever the target has.
+//! The lanes are AVX intrinsics (four f64 lanes), used where the CPU has AVX (found at run time); elsewhere (an
+//! x86-64 without AVX, the browser's wasm) the solver steps spring by spring, the scalar reference.
 
 use glam::DVec3;
 
@@ -17,6 +16,7 @@ use super::furuta::Spring;
 /// Faces stepped side by side.
 pub(super) const LANES: usize = 4;
 
+/// One f64 per lane.
 type Lanes = [f64; LANES];
 
 /// The spring constants the lanes need.
@@ -46,9 +46,9 @@ struct Group {
 #[derive(Clone, Debug)]
 pub(super) struct SpringLanes {
     groups: Vec<Group>,
-    /// Whether the CPU runs AVX (checked once, when built; tests turn it off to run the portable build).
+    /// Whether the CPU runs AVX (checked once, when built).
     #[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
-    pub(super) avx: bool,
+    avx: bool,
 }
 
 /// The most corners a face in the lanes may have (the solver steps larger faces spring by spring).
@@ -105,22 +105,30 @@ impl SpringLanes {
         Self { groups, avx: wide_lanes_available() }
     }
 
+    /// Whether [`SpringLanes::face_forces`] can run here (the CPU has AVX); otherwise the solver steps spring by spring.
+    #[cfg(test)]
+    pub(super) fn available(&self) -> bool {
+        self.avx
+    }
+
     /// Every face's spring forces on its corners, written to `out` at the face's corner slots (equation (1), the
-    /// sum over its springs in the scalar order); returns the largest spring strain.
+    /// sum over its springs in the scalar order); returns the largest spring strain. Only where
+    /// [`SpringLanes::available`]; `None` elsewhere.
     pub(super) fn face_forces(
         &self,
         positions: &[DVec3],
         velocities: &[DVec3],
         p: LaneParams,
         out: &mut [DVec3],
-    ) -> f64 {
+    ) -> Option<f64> {
         #[cfg(target_arch = "x86_64")]
         if self.avx {
             // SAFETY: `avx` is true only when the CPU reported AVX at run time (`wide_lanes_available`).
             #[allow(unsafe_code)]
-            return unsafe { all_faces_avx(&self.groups, positions, velocities, p, out) };
+            return Some(unsafe { avx::all_faces(&self.groups, positions, velocities, p, out) });
         }
-        all_faces(&self.groups, positions, velocities, p, out)
+        let _ = (positions, velocities, p, out);
+        None
     }
 }
 
@@ -136,84 +144,103 @@ fn wide_lanes_available() -> bool {
     }
 }
 
-/// [`all_faces`] compiled for AVX.
+/// The lanes in AVX intrinsics (safe to call inside functions compiled for AVX).
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx")]
-fn all_faces_avx(groups: &[Group], positions: &[DVec3], velocities: &[DVec3], p: LaneParams, out: &mut [DVec3]) -> f64 {
-    all_faces(groups, positions, velocities, p, out)
-}
+mod avx {
+    use std::arch::x86_64::{
+        __m256d, _CMP_GT_OQ, _mm256_add_pd, _mm256_and_pd, _mm256_andnot_pd, _mm256_cmp_pd, _mm256_div_pd,
+        _mm256_max_pd, _mm256_mul_pd, _mm256_set_pd, _mm256_set1_pd, _mm256_setzero_pd, _mm256_sqrt_pd,
+        _mm256_sub_pd,
+    };
 
-#[inline(always)]
-fn all_faces(groups: &[Group], positions: &[DVec3], velocities: &[DVec3], p: LaneParams, out: &mut [DVec3]) -> f64 {
-    let mut residual = [0.0f64; LANES];
-    for g in groups {
-        for chunk in 0..g.out.len() {
-            let r = chunk_forces(g, chunk, positions, velocities, p, out);
-            for l in 0..LANES {
-                residual[l] = residual[l].max(r[l]);
+    use glam::DVec3;
+
+    use super::{Group, LANES, LaneParams, MAX_CORNERS};
+
+    /// Every group's chunks; the largest strain.
+    #[target_feature(enable = "avx")]
+    pub(super) fn all_faces(
+        groups: &[Group],
+        positions: &[DVec3],
+        velocities: &[DVec3],
+        p: LaneParams,
+        out: &mut [DVec3],
+    ) -> f64 {
+        let mut residual = _mm256_setzero_pd();
+        for g in groups {
+            for chunk in 0..g.out.len() {
+                residual = chunk_forces(g, chunk, positions, velocities, p, out, residual);
             }
         }
+        let lanes: [f64; LANES] = bytemuck::cast(residual);
+        lanes.into_iter().fold(0.0, f64::max)
     }
-    residual.into_iter().fold(0.0, f64::max)
-}
 
-/// Three coordinates of [`LANES`] points.
-type LaneVec = [Lanes; 3];
-
-/// The springs of one chunk of faces: their corners' forces written out, the lanes' largest strains returned.
-#[inline(always)]
-fn chunk_forces(
-    g: &Group,
-    chunk: usize,
-    positions: &[DVec3],
-    velocities: &[DVec3],
-    p: LaneParams,
-    out: &mut [DVec3],
-) -> Lanes {
-    let n = g.corners;
-    let verts = &g.verts[chunk * n..][..n];
-    let (mut x, mut v) = ([[[0.0; LANES]; 3]; MAX_CORNERS], [[[0.0; LANES]; 3]; MAX_CORNERS]);
-    let mut f: [LaneVec; MAX_CORNERS] = [[[0.0; LANES]; 3]; MAX_CORNERS];
-    for (k, lanes) in verts.iter().enumerate() {
-        for l in 0..LANES {
-            let (q, w) = (positions[lanes[l] as usize], velocities[lanes[l] as usize]);
-            (x[k][0][l], x[k][1][l], x[k][2][l]) = (q.x, q.y, q.z);
-            (v[k][0][l], v[k][1][l], v[k][2][l]) = (w.x, w.y, w.z);
+    /// The springs of one chunk of faces: their corners' forces written out; `residual` raised to their strains.
+    #[target_feature(enable = "avx")]
+    #[inline]
+    fn chunk_forces(
+        g: &Group,
+        chunk: usize,
+        positions: &[DVec3],
+        velocities: &[DVec3],
+        p: LaneParams,
+        out: &mut [DVec3],
+        mut residual: __m256d,
+    ) -> __m256d {
+        let n = g.corners;
+        let verts = &g.verts[chunk * n..][..n];
+        let zero = _mm256_setzero_pd();
+        let (mut x, mut v, mut f) = ([[zero; 3]; MAX_CORNERS], [[zero; 3]; MAX_CORNERS], [[zero; 3]; MAX_CORNERS]);
+        for (k, lanes) in verts.iter().enumerate() {
+            let q = lanes.map(|c| positions[c as usize]);
+            let w = lanes.map(|c| velocities[c as usize]);
+            // _mm256_set_pd takes the lanes high to low.
+            x[k] = [
+                _mm256_set_pd(q[3].x, q[2].x, q[1].x, q[0].x),
+                _mm256_set_pd(q[3].y, q[2].y, q[1].y, q[0].y),
+                _mm256_set_pd(q[3].z, q[2].z, q[1].z, q[0].z),
+            ];
+            v[k] = [
+                _mm256_set_pd(w[3].x, w[2].x, w[1].x, w[0].x),
+                _mm256_set_pd(w[3].y, w[2].y, w[1].y, w[0].y),
+                _mm256_set_pd(w[3].z, w[2].z, w[1].z, w[0].z),
+            ];
         }
-    }
-    let np = g.pairs.len();
-    let (rest, k_rest) = (&g.rest[chunk * np..][..np], &g.k_rest[chunk * np..][..np]);
-    let mut residual = [0.0f64; LANES];
-    for ((&[a, b], rest), k_rest) in g.pairs.iter().zip(rest).zip(k_rest) {
-        let (a, b) = (a as usize % MAX_CORNERS, b as usize % MAX_CORNERS);
-        let mut force = [[0.0f64; LANES]; 3];
-        for l in 0..LANES {
-            // spring_force in furuta.rs, lane by lane: the same operations in the same order.
-            let (rx, ry, rz) = (x[b][0][l] - x[a][0][l], x[b][1][l] - x[a][1][l], x[b][2][l] - x[a][2][l]);
-            let (dx, dy, dz) = (v[b][0][l] - v[a][0][l], v[b][1][l] - v[a][1][l], v[b][2][l] - v[a][2][l]);
-            let len = (rx * rx + ry * ry + rz * rz).sqrt();
-            let stretch = if len > 0.0 { p.k - k_rest[l] / len } else { 0.0 };
-            force[0][l] = rx * stretch + dx * p.damping;
-            force[1][l] = ry * stretch + dy * p.damping;
-            force[2][l] = rz * stretch + dz * p.damping;
-            residual[l] = residual[l].max((len - rest[l]).abs());
-        }
-        for d in 0..3 {
-            for l in 0..LANES {
-                f[a][d][l] += force[d][l];
+        let (k, damping, sign) = (_mm256_set1_pd(p.k), _mm256_set1_pd(p.damping), _mm256_set1_pd(-0.0));
+        let np = g.pairs.len();
+        let (rest, k_rest) = (&g.rest[chunk * np..][..np], &g.k_rest[chunk * np..][..np]);
+        for ((&[a, b], rest), k_rest) in g.pairs.iter().zip(rest).zip(k_rest) {
+            let (a, b) = (a as usize % MAX_CORNERS, b as usize % MAX_CORNERS);
+            let (rest, k_rest): (__m256d, __m256d) = (bytemuck::cast(*rest), bytemuck::cast(*k_rest));
+            // spring_force in furuta.rs, four lanes at once: the same operations in the same order.
+            let r = [0, 1, 2].map(|d| _mm256_sub_pd(x[b][d], x[a][d]));
+            let dv = [0, 1, 2].map(|d| _mm256_sub_pd(v[b][d], v[a][d]));
+            let square = _mm256_add_pd(
+                _mm256_add_pd(_mm256_mul_pd(r[0], r[0]), _mm256_mul_pd(r[1], r[1])),
+                _mm256_mul_pd(r[2], r[2]),
+            );
+            let len = _mm256_sqrt_pd(square);
+            // k - kL/|r| where |r| > 0, else 0 (the mask's false lanes are +0).
+            let stretch = _mm256_and_pd(
+                _mm256_cmp_pd::<_CMP_GT_OQ>(len, zero),
+                _mm256_sub_pd(k, _mm256_div_pd(k_rest, len)),
+            );
+            // max(strain, residual) keeps the residual where the strain is NaN, as f64::max does.
+            let strain = _mm256_andnot_pd(sign, _mm256_sub_pd(len, rest));
+            residual = _mm256_max_pd(strain, residual);
+            for d in 0..3 {
+                let force = _mm256_add_pd(_mm256_mul_pd(r[d], stretch), _mm256_mul_pd(dv[d], damping));
+                f[a][d] = _mm256_add_pd(f[a][d], force);
+                f[b][d] = _mm256_sub_pd(f[b][d], force);
             }
         }
-        for d in 0..3 {
-            for l in 0..LANES {
-                f[b][d][l] -= force[d][l];
-            }
-        }
-    }
-    for l in 0..LANES {
-        let first = g.out[chunk][l] as usize;
         for (k, fk) in f.iter().enumerate().take(n) {
-            out[first + k] = DVec3::new(fk[0][l], fk[1][l], fk[2][l]);
+            let [fx, fy, fz]: [[f64; LANES]; 3] = fk.map(bytemuck::cast);
+            for (l, &first) in g.out[chunk].iter().enumerate() {
+                out[first as usize + k] = DVec3::new(fx[l], fy[l], fz[l]);
+            }
         }
+        residual
     }
-    residual
 }
