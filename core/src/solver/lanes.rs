@@ -29,6 +29,7 @@ pub(super) struct LaneParams {
 /// The faces of one corner count, [`LANES`] to a chunk (the last chunk padded with copies of its first face,
 /// whose forces go to a padding slot).
 #[derive(Clone, Debug)]
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
 struct Group {
     corners: usize,
     /// The springs of a face of this many corners, as local corner pairs (every pair, in the scalar step's order).
