@@ -146,7 +146,7 @@ impl Failure {
 /// Reads a fold script, a Kamiori FOLD file or a crease pattern (.cp, .opx, foreign FOLD) into a document; what
 /// a crease-pattern import left out is said on stderr as `note:` lines.
 pub fn load_document(path: &Path) -> Result<Document, Failure> {
-    let text = std::fs::read_to_string(path).map_err(|e| Failure::BadInput(format!("{}: {e}", path.display())))?;
+    let text = crate::platform::read_text(path).map_err(Failure::BadInput)?;
     document_from_text(path, &text)
 }
 

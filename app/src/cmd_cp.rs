@@ -52,7 +52,7 @@ fn render_failure(input: &Path, e: CpRenderError) -> Failure {
 /// stands, folded forms unfolded).
 fn load_crease_pattern(path: &Path, step: Option<usize>) -> Result<CreasePattern, Failure> {
     let bad = |what: String| Failure::BadInput(format!("{}: {what}", path.display()));
-    let text = std::fs::read_to_string(path).map_err(|e| bad(e.to_string()))?;
+    let text = crate::platform::read_text(path).map_err(Failure::BadInput)?;
     if sniff(&text) == import::Format::Json {
         let value: serde_json::Value = serde_json::from_str(&text).map_err(|e| bad(format!("not JSON: {e}")))?;
         if !fold_file::is_kamiori_json(&value) {

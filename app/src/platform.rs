@@ -32,10 +32,17 @@ impl Clock {
     }
 }
 
-/// Reads a text file; the error names the file.
+/// Reads a text file; the error names the file. A file over [`MAX_FILE_BYTES`] is refused before it is read.
+///
+/// [`MAX_FILE_BYTES`]: kamiori_core::limits::MAX_FILE_BYTES
 #[cfg(not(target_arch = "wasm32"))]
 pub fn read_text(path: &Path) -> Result<String, String> {
-    std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))
+    use kamiori_core::limits::{MAX_FILE_BYTES, check};
+    let named = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+    let len = std::fs::metadata(path).map_err(|e| named(&e))?.len();
+    check("bytes", usize::try_from(len).unwrap_or(usize::MAX), MAX_FILE_BYTES)
+        .map_err(|e| named(&format!("the file is {e}")))?;
+    std::fs::read_to_string(path).map_err(|e| named(&e))
 }
 
 /// In the browser files come in through the file picker and drag-and-drop (`web_files`), never by path.

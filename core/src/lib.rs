@@ -26,7 +26,7 @@
 //! and files, radians inside. A valley fold angle is positive, a mountain negative, relative to the front.
 //!
 //! ## Layout: floors, each importing only from the floors below
-//! 1. [`geometry`]: plane and space geometry, one module per algorithm (lines, polygons, segment crossing in the
+//! 1. [`limits`] (every input limit, named once) and [`geometry`]: plane and space geometry, one module per algorithm (lines, polygons, segment crossing in the
 //!    plane and in space, convex splitting, the planar arrangement of segments, unfolding), and
 //!    [`geometry::tolerance`], which names every tolerance of the core.
 //! 2. [`mesh`]: the [`Mesh`] of convex faces, its ids and id-indexed collections ([`Faces`], [`Edges`],
@@ -45,8 +45,9 @@
 //! `core/tests/floors.rs` checks the order (run `cargo test -p kamiori-core --test floors`). Each error enum lives
 //! beside the code that raises it; all are re-exported here.
 
-// Floor 1: geometry
+// Floor 1: the input limits, geometry
 pub mod geometry;
+pub mod limits;
 // Floor 2: the mesh
 pub mod mesh;
 // Floor 3: operations on the mesh, bottom to top: layers, crease, fold, contact, solver
@@ -77,6 +78,7 @@ pub use io::{
     SheetBounds, import_cp, import_fold, import_opx, is_kamiori_json, read_document, read_document_with_notes, sniff,
     to_fold,
 };
+pub use limits::TooLarge;
 pub use layers::{Stacking, face_orders, stacking};
 pub use mesh::pick::{Hit, pick_top};
 pub use mesh::{

@@ -11,6 +11,7 @@ use crate::fold::{FoldError, FoldPlan, Rotation, flips, landing, plan_fold, rota
 use crate::geometry::in_convex;
 use crate::geometry::tolerance::{DRAG_REACHED, DRAG_RIGID, PIN_PICK_RADIUS, WELD_EPS};
 use crate::layers::{Stacking, restack, stacking};
+use crate::limits::{self, MAX_FACES, MAX_SETTLE_STEPS, TooLarge};
 use crate::mesh::pick::pick_top;
 use crate::mesh::{FaceId, Mesh, MeshError};
 use crate::named::{NamedFold, NamedFoldError, fold_named};
@@ -109,6 +110,7 @@ impl Model {
                 if !angle.is_finite() {
                     return Err(FoldError::BadAngle.into());
                 }
+                let angle = limits::clamp_fold_angle(angle);
                 if unfold {
                     // Folded and returned: the paper must have been able to make the fold.
                     check_sweep(&self.mesh, &plan, angle.to_radians())?;
@@ -135,7 +137,11 @@ impl Model {
                 OpReport::default()
             }
             Op::Drag { at, to } => self.drag(finite2(at, "`at`")?, finite3(to)?, cx)?,
-            Op::Settle { steps } => self.settle(steps.unwrap_or(cx.params.max_settle_steps), cx)?,
+            Op::Settle { steps } => {
+                let steps = steps.unwrap_or(cx.params.max_settle_steps);
+                limits::check("settle steps", steps, MAX_SETTLE_STEPS)?;
+                self.settle(steps, cx)?
+            }
             _ => {
                 let fold = named_fold(op)?;
                 let pins: Vec<DVec2> = self.pins.iter().map(|p| p.sheet).collect();
@@ -144,6 +150,8 @@ impl Model {
                 OpReport::default()
             }
         };
+        // Checked after the op (which splits each face at most once): the next op starts from a bounded mesh.
+        limits::check("faces", self.mesh.face_count(), MAX_FACES)?;
         self.velocities.resize(self.mesh.vertex_count(), DVec3::ZERO);
         self.refresh_pins();
         Ok(report)
@@ -396,4 +404,6 @@ pub enum OpError {
     Mesh(#[from] MeshError),
     #[error(transparent)]
     Named(#[from] NamedFoldError),
+    #[error(transparent)]
+    TooLarge(#[from] TooLarge),
 }

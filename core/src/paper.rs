@@ -7,6 +7,7 @@ use thiserror::Error;
 use crate::geometry::arrangement::{self, ArrangeError, Segment};
 use crate::geometry::tolerance::{IMPORT_WELD_EPS, OUTLINE_AREA_EPS, OUTLINE_STRAIGHT_EPS};
 use crate::geometry::{bounds, cross2, segments_touch, signed_area};
+use crate::limits::{self, MAX_CREASE_LINES, MAX_OUTLINE_POINTS, TooLarge};
 use crate::mesh::{Assignment, Mesh};
 
 /// Why a `paper` spec describes no sheet.
@@ -34,6 +35,8 @@ pub enum PaperError {
     NoFace,
     #[error("paper creases: lines meet so nearly at one point or along one line that a face has no area")]
     CreasesDegenerate,
+    #[error("paper: {0}")]
+    TooLarge(#[from] TooLarge),
 }
 
 /// The `paper` object of a fold script.
@@ -223,6 +226,7 @@ impl PaperSpec {
         let Some(creases) = &self.creases else {
             return Ok(Mesh::from_outline(&outline));
         };
+        limits::check("paper creases", creases.len(), MAX_CREASE_LINES)?;
         let mut segments = Vec::with_capacity(creases.len());
         for (i, c) in creases.iter().enumerate() {
             let (a, b) = (DVec2::from(c.from), DVec2::from(c.to));
@@ -250,6 +254,7 @@ impl PaperSpec {
             Err(ArrangeError::FaceWithHole { source }) => Err(PaperError::CreaseFaceWithHole(source)),
             Err(ArrangeError::OpenBorder { .. }) => Err(PaperError::NoFace),
             Err(ArrangeError::Degenerate { .. }) => Err(PaperError::CreasesDegenerate),
+            Err(ArrangeError::TooLarge(e)) => Err(PaperError::TooLarge(e)),
         }
     }
 }
@@ -260,6 +265,7 @@ fn rectangle(w: f64, h: f64) -> Vec<DVec2> {
 
 /// Checks a polygon is simple with area, drops collinear corners and orients it counter-clockwise.
 fn simple_polygon(points: &[[f64; 2]]) -> Result<Vec<DVec2>, PaperError> {
+    limits::check("polygon points", points.len(), MAX_OUTLINE_POINTS)?;
     if points.iter().flatten().any(|c| !c.is_finite()) {
         return Err(PaperError::NotFinite);
     }

@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use thiserror::Error;
 
+use crate::limits::{self, MAX_SCRIPT_OPS, TooLarge};
 use crate::model::OpError;
 use crate::op::Op;
 use crate::paper::{PaperError, PaperSpec};
@@ -26,6 +27,8 @@ pub enum ScriptError {
     BadOp { step: usize, op: usize, message: String },
     #[error("step {step} op {op} ({name}): {source}")]
     Failed { step: usize, op: usize, name: &'static str, source: OpError },
+    #[error(transparent)]
+    TooLarge(#[from] TooLarge),
 }
 
 /// The `format` every fold script carries.
@@ -106,6 +109,9 @@ impl Script {
         };
         let steps = obj.get("steps").ok_or_else(|| ScriptError::Field("missing `steps`".into()))?;
         let steps = steps.as_array().ok_or_else(|| ScriptError::Field("`steps` must be an array".into()))?;
+        limits::check("script steps", steps.len(), MAX_SCRIPT_OPS)?;
+        let ops = steps.iter().filter_map(|s| s.get("ops").and_then(Value::as_array)).map(Vec::len).sum();
+        limits::check("script ops", ops, MAX_SCRIPT_OPS)?;
         let steps: Vec<ScriptStep> =
             steps.iter().enumerate().map(|(i, s)| parse_step(i + 1, s)).collect::<Result<_, _>>()?;
         for (s, step) in steps.iter().enumerate() {

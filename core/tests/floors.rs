@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 /// (on lower floors, or earlier on its own floor), never from the ones after it. A new top-level module must be
 /// added here, at the lowest place its imports allow.
 const FLOORS: &[(&str, &[&str])] = &[
-    ("geometry: points, lines, polygons, arrangements, every tolerance", &["geometry"]),
+    ("the input limits; geometry: points, lines, polygons, arrangements, every tolerance", &["limits", "geometry"]),
     ("the mesh: ids, assignments, invariants, picks", &["mesh"]),
     ("operations on the mesh", &["flat", "layers", "crease", "fold", "contact", "solver", "named"]),
     ("one op and the model that applies it", &["op", "model"]),

@@ -10,6 +10,7 @@ use super::crossing::proper_crossing;
 use super::lines::{cross2, segment_distance};
 use super::polygon::{bounds, signed_area};
 use super::tolerance::{CONVEX_EPS, IMPORT_WELD_EPS, STRAIGHT_TURN_EPS};
+use crate::limits::{self, MAX_ARRANGEMENT_PIECES, TooLarge};
 
 /// What a segment is, as far as the arrangement cares: the outline's own kind, and which of two coincident
 /// pieces stays. The mesh's `Assignment` is one; the arrangement carries the kind through untouched.
@@ -68,6 +69,8 @@ pub enum ArrangeError {
     OpenBorder { source: Option<usize> },
     /// Lines meet so nearly at one point, or so nearly along one line, that a face comes out without area.
     Degenerate { source: Option<usize> },
+    /// The lines cross so often that the pieces would pass [`MAX_ARRANGEMENT_PIECES`].
+    TooLarge(TooLarge),
 }
 
 /// The sheet as the mesh needs it: points, border / crease / facet edges, convex counter-clockwise faces.
@@ -116,7 +119,7 @@ pub fn build_sheet<K: LineKind>(
         .map(|i| Segment { a: outline[i], b: outline[(i + 1) % n], assignment: K::BORDER, source: usize::MAX })
         .collect();
     segments.extend_from_slice(creases);
-    let (mut graph, mut dropped) = arrange(&segments, weld);
+    let (mut graph, mut dropped) = arrange(&segments, weld)?;
     dropped.outside = graph.retain_edges(|g, e| inside_or_on(outline, g.midpoint(e), weld));
     dropped.dangling = graph.prune_dangling().0;
     dropped.islands = graph.drop_islands();
@@ -182,7 +185,7 @@ fn is_convex_face(points: &[DVec2], face: &[usize], size: f64) -> bool {
 
 /// The outer boundary of the region that border segments enclose, counter-clockwise, or why there is none.
 pub fn border_outline<K: LineKind>(borders: &[Segment<K>], weld: f64) -> Result<Vec<DVec2>, ArrangeError> {
-    let (mut graph, _) = arrange(borders, weld);
+    let (mut graph, _) = arrange(borders, weld)?;
     let (_, first_dangling) = graph.prune_dangling();
     let cycles = graph.face_cycles();
     let outer = cycles
@@ -207,7 +210,8 @@ pub fn border_outline<K: LineKind>(borders: &[Segment<K>], weld: f64) -> Result<
 
 /// Splits every segment where others cross or touch it, welds points closer than `weld`, and keeps one edge of
 /// each set of coincident pieces (border first, then M/V, U, F). Zero-length pieces and duplicates are counted.
-pub fn arrange<K: LineKind>(segments: &[Segment<K>], weld: f64) -> (Graph<K>, Dropped) {
+/// More than [`MAX_ARRANGEMENT_PIECES`] pieces is refused as soon as the count passes it.
+pub fn arrange<K: LineKind>(segments: &[Segment<K>], weld: f64) -> Result<(Graph<K>, Dropped), ArrangeError> {
     let mut dropped = Dropped::default();
     let segs: Vec<Segment<K>> = segments
         .iter()
@@ -237,6 +241,8 @@ pub fn arrange<K: LineKind>(segments: &[Segment<K>], weld: f64) -> (Graph<K>, Dr
                 cuts.push(x);
             }
         }
+        limits::check("crease pieces (lines split where they cross)", pieces.len() + cuts.len(), MAX_ARRANGEMENT_PIECES)
+            .map_err(ArrangeError::TooLarge)?;
         cuts.sort_by(|x, y| x.0.total_cmp(&y.0));
         let ids: Vec<usize> = cuts.iter().map(|&(_, p)| welder.id(p)).collect();
         for w in ids.windows(2) {
@@ -263,7 +269,7 @@ pub fn arrange<K: LineKind>(segments: &[Segment<K>], weld: f64) -> (Graph<K>, Dr
             }
         }
     }
-    (graph, dropped)
+    Ok((graph, dropped))
 }
 
 fn same_ends(ends: [usize; 2], a: usize, b: usize) -> bool {

@@ -7,6 +7,7 @@ use glam::DVec2;
 use thiserror::Error;
 
 use crate::geometry::UnfoldError;
+use crate::limits::TooLarge;
 use crate::mesh::{Assignment, Mesh, pattern_folds};
 
 /// One segment of a crease pattern, in sheet space.
@@ -66,6 +67,8 @@ pub enum CreasePatternError {
     FoldedWithoutFaces { what: &'static str },
     #[error("it is a folded form that cannot be unfolded into a crease pattern: {0}")]
     Unfold(#[from] UnfoldError),
+    #[error(transparent)]
+    TooLarge(#[from] TooLarge),
 }
 
 impl CreasePattern {

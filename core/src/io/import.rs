@@ -19,6 +19,7 @@ use super::crease_pattern::CreasePatternError;
 use crate::geometry::arrangement::{self, ArrangeError, Dropped, Segment, SheetEdgeKind};
 use crate::geometry::tolerance::IMPORT_WELD_EPS;
 use crate::geometry::{bounds, cross2, segment_distance};
+use crate::limits::{self, MAX_CREASE_LINES, TooLarge};
 use crate::mesh::Assignment;
 use crate::paper::{PaperError, PaperShape, PaperSpec, PlannedCrease};
 
@@ -71,6 +72,7 @@ pub(super) fn finish(parsed: Parsed, y: YAxis) -> Result<Imported, ImportError> 
     if lines.is_empty() {
         return Err(ImportError::NoLines);
     }
+    limits::check("crease lines", lines.len(), MAX_CREASE_LINES)?;
     let is_border = |l: &RawLine| l.assignment == Assignment::Border;
     let framing: Vec<&RawLine> = if lines.iter().any(is_border) {
         lines.iter().filter(|l| is_border(l)).collect()
@@ -159,6 +161,7 @@ fn arrange_error(e: ArrangeError, lines: &[RawLine]) -> ImportError {
             None => ImportError::BorderNotClosed,
         },
         ArrangeError::Degenerate { source } => ImportError::Degenerate { near: source.and_then(at) },
+        ArrangeError::TooLarge(e) => ImportError::TooLarge(e),
     }
 }
 
@@ -260,4 +263,6 @@ pub enum ImportError {
         near.map(|at| format!("{at}: ")).unwrap_or_default()
     )]
     Degenerate { near: Option<Origin> },
+    #[error(transparent)]
+    TooLarge(#[from] TooLarge),
 }

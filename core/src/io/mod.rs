@@ -18,6 +18,7 @@ pub use import::{ImportError, Imported, Origin, RawLine};
 pub use opx::import_opx;
 
 use crate::document::Document;
+use crate::limits::{self, MAX_FILE_BYTES, TooLarge};
 use crate::paper::PaperError;
 use crate::script::{SCRIPT_FORMAT, Script, ScriptError};
 
@@ -34,6 +35,8 @@ pub enum FoldFormatError {
     FoldScript(ScriptError),
     #[error(transparent)]
     Import(#[from] ImportError),
+    #[error("the file is {0}")]
+    TooLarge(TooLarge),
 }
 
 /// The kinds of text a document opens from, told apart by content.
@@ -66,6 +69,7 @@ pub fn read_document(text: &str) -> Result<Document, FoldFormatError> {
 
 /// [`read_document`], with the notes of a crease-pattern import (what was left out, how the outline was found).
 pub fn read_document_with_notes(text: &str) -> Result<(Document, Vec<String>), FoldFormatError> {
+    limits::check("bytes", text.len(), MAX_FILE_BYTES).map_err(FoldFormatError::TooLarge)?;
     let imported = match sniff(text) {
         Format::Json => {
             let value: Value = serde_json::from_str(text).map_err(|e| FoldFormatError::Json(e.to_string()))?;

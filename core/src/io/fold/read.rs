@@ -6,6 +6,7 @@ use serde_json::{Map, Value};
 use crate::geometry::tolerance::FLAT_Z_EPS;
 use crate::geometry::{UnfoldError, bounds3, unfold};
 use crate::io::crease_pattern::{CreaseLine, CreasePattern, CreasePatternError};
+use crate::limits::{self, MAX_CREASE_LINES, MAX_FACES, MAX_FOLD_FRAMES, MAX_FOLD_VERTICES};
 use crate::mesh::Assignment;
 
 impl CreasePattern {
@@ -37,12 +38,14 @@ struct Frames<'a> {
 }
 
 impl<'a> Frames<'a> {
-    fn new(key: &'a Map<String, Value>) -> Self {
+    fn new(key: &'a Map<String, Value>) -> Result<Self, CreasePatternError> {
         let mut maps = vec![Some(key)];
         if let Some(list) = key.get("file_frames").and_then(Value::as_array) {
+            // Following `frame_parent` is linear in the frames: their count is held so reading stays fast.
+            limits::check("FOLD frames", list.len(), MAX_FOLD_FRAMES)?;
             maps.extend(list.iter().map(Value::as_object));
         }
-        Self { maps }
+        Ok(Self { maps })
     }
 
     /// A frame's value for `key`, following `frame_parent` while `frame_inherit` is true (FOLD 1.1 section 4).
@@ -75,7 +78,7 @@ impl<'a> Frames<'a> {
 
 /// See [`CreasePattern::from_fold_json`].
 fn read(value: &Value) -> Result<CreasePattern, CreasePatternError> {
-    let frames = Frames::new(value.as_object().ok_or(CreasePatternError::NotAnObject)?);
+    let frames = Frames::new(value.as_object().ok_or(CreasePatternError::NotAnObject)?)?;
     let key = parse_frame(&frames, 0)?;
     if !frames.is_folded_form(0) && is_flat(&key.coords) {
         return build(&key, &flat_positions(&key.coords));
@@ -147,6 +150,7 @@ fn index_of(v: &Value) -> Option<usize> {
 
 fn parse_coords(value: &Value) -> Result<Vec<DVec3>, CreasePatternError> {
     const KEY: &str = "vertices_coords";
+    limits::check("FOLD vertices", list(value, KEY)?.len(), MAX_FOLD_VERTICES)?;
     let point = |v: &Value| -> Option<DVec3> {
         let nums: Vec<f64> = v.as_array()?.iter().map(Value::as_f64).collect::<Option<_>>()?;
         let p = match nums[..] {
@@ -186,6 +190,7 @@ fn parse_indices(
 
 fn parse_edges(value: &Value, vertex_count: usize) -> Result<Vec<[usize; 2]>, CreasePatternError> {
     const KEY: &str = "edges_vertices";
+    limits::check("FOLD edges", list(value, KEY)?.len(), MAX_CREASE_LINES)?;
     list(value, KEY)?
         .iter()
         .enumerate()
@@ -198,6 +203,7 @@ fn parse_edges(value: &Value, vertex_count: usize) -> Result<Vec<[usize; 2]>, Cr
 
 fn parse_faces(value: &Value, vertex_count: usize) -> Result<Vec<Vec<usize>>, CreasePatternError> {
     const KEY: &str = "faces_vertices";
+    limits::check("FOLD faces", list(value, KEY)?.len(), MAX_FACES)?;
     list(value, KEY)?
         .iter()
         .enumerate()
