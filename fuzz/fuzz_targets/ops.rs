@@ -1,0 +1,4 @@
+#![no_main]
+//! `cargo fuzz run ops`: see fuzz/src/bodies.rs.
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| kamiori_fuzz::ops(data));

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Runs Kamiori's cargo-fuzz targets (fuzz/): `tools/fuzz.sh TARGET SECONDS`, or `tools/fuzz.sh all SECONDS` for
+# each in turn (default: all, 60 s each). Installs cargo-fuzz when it is missing; needs the nightly toolchain.
+# Each target's corpus (fuzz/corpus/TARGET, kept between runs, ignored by git) is seeded from the corpus of real
+# crease patterns (../shared/corpus) and the sample scripts (assets/scripts). Crashes land in
+# fuzz/artifacts/TARGET; the run stops at the first. Extra arguments after SECONDS go to libFuzzer.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+target=${1:-all}
+seconds=${2:-60}
+shift $(( $# > 2 ? 2 : $# ))
+extra=("$@")
+targets=(script fold cp opx ops)
+
+if ! cargo +nightly fuzz --version >/dev/null 2>&1; then
+    echo "installing cargo-fuzz" >&2
+    cargo +nightly install cargo-fuzz --locked
+fi
+
+seed() { # TARGET: copies the seed files into fuzz/corpus/TARGET
+    local dir=fuzz/corpus/$1
+    mkdir -p "$dir"
+    case $1 in
+        script) cp assets/scripts/*.json "$dir"/ ;;
+        fold) cp ../shared/corpus/fold/*.fold "$dir"/ 2>/dev/null || true ;;
+        cp) cp ../shared/corpus/cp/*.cp "$dir"/ 2>/dev/null || true ;;
+        opx) cp ../shared/corpus/cp/*.opx "$dir"/ 2>/dev/null || true ;;
+        # The SVG reader lands from another branch: seed ../shared/corpus/svg/*.svg here with its target.
+        ops) printf '\x00\x00\x64\xff\x64\x02\x80\xb4\x80\x80\x0a\x00\x00\x00\x00\x0b\x00\x00\x00\x00' > "$dir/half-fold" ;;
+    esac
+}
+
+run() { # TARGET
+    seed "$1"
+    echo "== fuzzing $1 for ${seconds}s" >&2
+    cargo +nightly fuzz run "$1" "fuzz/corpus/$1" -- -max_total_time="$seconds" -timeout=10 \
+        -rss_limit_mb=2048 -max_len=262144 ${extra[@]+"${extra[@]}"}
+}
+
+if [ "$target" = all ]; then
+    for t in "${targets[@]}"; do run "$t"; done
+else
+    run "$target" "$@"
+fi
