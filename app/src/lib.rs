@@ -24,6 +24,8 @@ pub mod input_script;
 pub mod platform;
 #[cfg(test)]
 mod scripted_tests;
+#[cfg(test)]
+mod monkey_tests;
 mod tools;
 mod ui;
 mod view;
