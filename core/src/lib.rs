@@ -72,6 +72,7 @@ pub use crease::{CreaseError, CutReport, Layers, cut};
 pub use document::Document;
 pub use fold::{FoldError, FoldPlan, Rotation, plan_fold, rotate};
 pub use geometry::UnfoldError;
+pub use geometry::axioms::{AxiomError, FoldLine, axiom_fold, axiom_folds};
 pub use io::{
     CreaseLine, CreasePattern, CreasePatternError, FoldFormatError, Format, ImportError, Imported, Origin, SCRIPT_KEY,
     SheetBounds, import_cp, import_fold, import_opx, is_kamiori_json, read_document, read_document_with_notes, sniff,

@@ -2,11 +2,13 @@
 //! explicitly. Knows nothing of meshes or paper.
 
 pub mod arrangement;
+pub mod axioms;
 mod convex;
 mod crossing;
 mod face_map;
 mod lines;
 mod polygon;
+pub mod roots;
 pub mod segments3;
 pub mod tolerance;
 mod unfold;

@@ -135,3 +135,15 @@ pub const FLAT_PARALLEL_EPS: f64 = 1e-9;
 /// Named folds: two directions whose unit vectors' dot product is within this of 1 (or angles this close, in
 /// radians) are one direction.
 pub const SAME_DIRECTION_EPS: f64 = 1e-6;
+
+/// Huzita–Justin axioms: points closer than this (times the sheet size) are one point, a point this close to a line
+/// lies on it, and a fold line that brings each point this close to its target solves the axiom.
+pub const AXIOM_EPS: f64 = 1e-9;
+
+/// Huzita–Justin axioms: lines whose unit directions have a cross product below this are parallel.
+pub const AXIOM_PARALLEL_SINE: f64 = 1e-9;
+
+/// Real roots of a polynomial (axiom 6's cubic): a leading coefficient below this times the largest is zero, a value
+/// below this times the sum of the terms' sizes at a turning point is a double root there, and roots closer than this
+/// (relative) are one.
+pub const POLY_ROOT_EPS: f64 = 1e-12;
