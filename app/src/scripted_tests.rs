@@ -100,7 +100,7 @@ fn a_pen_stroke_across_a_creased_sheet_makes_the_crease_it_previewed_snapped_to_
 
     app.handle(event(1, PointerKind::Pen, Phase::Up, px(&app, 0.5, 1.0), t + 0.016));
     let last = app.doc().steps().last().and_then(|s| s.ops.last()).expect("an op");
-    assert_eq!(*last, Op::Crease { from: [0.5, 0.0], to: [0.5, 1.0], layers: Layers::All });
+    assert_eq!(*last, Op::crease([0.5, 0.0], [0.5, 1.0], Layers::All));
     // The old crease is split where the new one crosses it; every other crease is new.
     let on_old = |c: &[DVec2; 2]| c[0].y == 0.5 && c[1].y == 0.5;
     let made: Vec<[DVec2; 2]> = crease_ends(app.doc()).into_iter().filter(|c| !on_old(c)).collect();

@@ -21,8 +21,8 @@ use kamiori_core::{Contact, Document, Layers, Mesh, Op, PaperSpec};
 fn stacked(n: usize, extra: &[f64], folds: usize) -> Mesh {
     let mut doc = Document::new(PaperSpec::default()).expect("square");
     for t in (1..n).map(|i| i as f64 / n as f64).chain(extra.iter().copied()) {
-        doc.apply(Op::Crease { from: [t, -0.1], to: [t, 1.1], layers: Layers::All }).expect("vertical");
-        doc.apply(Op::Crease { from: [-0.1, t], to: [1.1, t], layers: Layers::All }).expect("horizontal");
+        doc.apply(Op::crease([t, -0.1], [t, 1.1], Layers::All)).expect("vertical");
+        doc.apply(Op::crease([-0.1, t], [1.1, t], Layers::All)).expect("horizontal");
     }
     let (mut w, mut h) = (1.0, 1.0);
     for k in 0..folds {

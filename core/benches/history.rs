@@ -23,8 +23,8 @@ fn grid() -> Document {
     let mut doc = Document::new(PaperSpec::default()).expect("square");
     for i in 1..N {
         let t = i as f64 / N as f64;
-        doc.apply(Op::Crease { from: [t, -0.1], to: [t, 1.1], layers: Layers::All }).expect("vertical");
-        doc.apply(Op::Crease { from: [-0.1, t], to: [1.1, t], layers: Layers::All }).expect("horizontal");
+        doc.apply(Op::crease([t, -0.1], [t, 1.1], Layers::All)).expect("vertical");
+        doc.apply(Op::crease([-0.1, t], [1.1, t], Layers::All)).expect("horizontal");
     }
     doc.mark_undo_floor();
     doc

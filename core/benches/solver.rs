@@ -15,8 +15,8 @@ fn grid(n: usize) -> Document {
     let mut doc = Document::new(PaperSpec::default()).expect("square");
     for i in 1..n {
         let t = i as f64 / n as f64;
-        doc.apply(Op::Crease { from: [t, -0.1], to: [t, 1.1], layers: Layers::All }).expect("vertical");
-        doc.apply(Op::Crease { from: [-0.1, t], to: [1.1, t], layers: Layers::All }).expect("horizontal");
+        doc.apply(Op::crease([t, -0.1], [t, 1.1], Layers::All)).expect("vertical");
+        doc.apply(Op::crease([-0.1, t], [1.1, t], Layers::All)).expect("horizontal");
     }
     doc
 }
@@ -24,8 +24,8 @@ fn grid(n: usize) -> Document {
 /// About 300 faces in several layers: a 16×16 grid with both diagonals, folded in half twice.
 fn crane_sized() -> Document {
     let mut doc = grid(16);
-    doc.apply(Op::Crease { from: [0.0, 0.0], to: [1.0, 1.0], layers: Layers::All }).expect("diagonal");
-    doc.apply(Op::Crease { from: [0.0, 1.0], to: [1.0, 0.0], layers: Layers::All }).expect("diagonal");
+    doc.apply(Op::crease([0.0, 0.0], [1.0, 1.0], Layers::All)).expect("diagonal");
+    doc.apply(Op::crease([0.0, 1.0], [1.0, 0.0], Layers::All)).expect("diagonal");
     let axis = Some([[0.0, 0.5], [1.0, 0.5]]);
     doc.apply(Op::Fold { at: [0.3, 0.95], angle: 180.0, axis, layers: Layers::All, unfold: false }).expect("fold");
     let axis = Some([[0.5, 0.0], [0.5, 1.0]]);

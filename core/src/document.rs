@@ -552,7 +552,7 @@ mod tests {
     use crate::{Layers, PaperSpec};
 
     fn crease(from: [f64; 2], to: [f64; 2]) -> Op {
-        Op::Crease { from, to, layers: Layers::All }
+        Op::crease(from, to, Layers::All)
     }
 
     fn fold(at: [f64; 2], angle: f64) -> Op {

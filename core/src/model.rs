@@ -8,8 +8,9 @@ use thiserror::Error;
 use crate::contact::{Contact, check_sweep};
 use crate::crease::{CreaseError, cut};
 use crate::fold::{FoldError, FoldPlan, Rotation, flips, landing, plan_fold, rotate};
+use crate::geometry::axioms::{AxiomError, FoldLine, axiom_fold, axiom_folds};
 use crate::geometry::in_convex;
-use crate::geometry::tolerance::{DRAG_REACHED, DRAG_RIGID, PIN_PICK_RADIUS, WELD_EPS};
+use crate::geometry::tolerance::{AXIOM_EPS, DRAG_REACHED, DRAG_RIGID, PIN_PICK_RADIUS, WELD_EPS};
 use crate::layers::{Stacking, restack, stacking};
 use crate::mesh::pick::pick_top;
 use crate::mesh::{FaceId, Mesh, MeshError};
@@ -99,8 +100,9 @@ impl Model {
     /// Applies one op. On error the model may be half-changed: callers apply to a copy (see `Document::apply`).
     pub fn apply(&mut self, op: &Op, cx: OpContext) -> Result<OpReport, OpError> {
         let report = match *op {
-            Op::Crease { from, to, layers } => {
-                cut(&mut self.mesh, DVec2::from(from), DVec2::from(to), layers, cx.step)?;
+            Op::Crease { layers, .. } => {
+                let [from, to] = self.crease_stroke(op)?;
+                cut(&mut self.mesh, from, to, layers, cx.step)?;
                 OpReport::default()
             }
             Op::Fold { at, angle, axis, layers, unfold } => {
@@ -147,6 +149,49 @@ impl Model {
         self.velocities.resize(self.mesh.vertex_count(), DVec3::ZERO);
         self.refresh_pins();
         Ok(report)
+    }
+
+    /// The stroke a crease op cuts along: its `from`-`to`, or its axiom's line, running past the paper's edges.
+    pub fn crease_stroke(&self, op: &Op) -> Result<[DVec2; 2], OpError> {
+        let Op::Crease { from, to, axiom, points, lines, solution, .. } = op else {
+            return Err(OpError::CreaseFields("only a crease has a stroke"));
+        };
+        match (axiom, from, to) {
+            (None, Some(from), Some(to)) if points.is_empty() && lines.is_empty() && solution.is_none() => {
+                Ok([DVec2::from(*from), DVec2::from(*to)])
+            }
+            (None, Some(_), Some(_)) => Err(OpError::CreaseFields("`points`, `lines` and `solution` need an `axiom`")),
+            (None, _, _) => Err(OpError::CreaseFields("a crease needs `from` and `to`, or an `axiom`")),
+            (Some(_), None, None) => {
+                let points: Vec<DVec2> = points.iter().map(|&p| DVec2::from(p)).collect();
+                let lines: Vec<[DVec2; 2]> = lines.iter().map(|&[a, b]| [DVec2::from(a), DVec2::from(b)]).collect();
+                let eps = AXIOM_EPS * self.mesh.size();
+                let line = axiom_fold(*axiom.as_ref().unwrap_or(&0), &points, &lines, solution.unwrap_or(0), eps)?;
+                Ok(self.across_paper(&line))
+            }
+            (Some(_), _, _) => {
+                Err(OpError::CreaseFields("a crease with an `axiom` takes `points` and `lines`, not `from` and `to`"))
+            }
+        }
+    }
+
+    /// Every line axiom `axiom` gives for these world points and lines, in `geometry::axioms`' order.
+    pub fn axiom_lines(&self, axiom: u64, points: &[DVec2], lines: &[[DVec2; 2]]) -> Result<Vec<FoldLine>, OpError> {
+        Ok(axiom_folds(axiom, points, lines, AXIOM_EPS * self.mesh.size())?)
+    }
+
+    /// A stroke along `line` (top view) that runs past the paper's edges on both sides.
+    pub fn across_paper(&self, line: &FoldLine) -> [DVec2; 2] {
+        let positions: Vec<DVec2> = self.mesh.world_positions().iter().map(|p| p.truncate()).collect();
+        let low = positions.iter().fold(DVec2::INFINITY, |m, p| m.min(*p));
+        let high = positions.iter().fold(DVec2::NEG_INFINITY, |m, p| m.max(*p));
+        let (centre, reach) = if positions.is_empty() {
+            (DVec2::ZERO, self.mesh.size())
+        } else {
+            ((low + high) * 0.5, (high - low).length() + self.mesh.size())
+        };
+        let foot = line.point + line.dir * (centre - line.point).dot(line.dir);
+        [foot - line.dir * reach, foot + line.dir * reach]
     }
 
     fn fold(&mut self, plan: &FoldPlan, angle_rad: f64, cx: OpContext) -> Result<(), OpError> {
@@ -396,4 +441,8 @@ pub enum OpError {
     Mesh(#[from] MeshError),
     #[error(transparent)]
     Named(#[from] NamedFoldError),
+    #[error(transparent)]
+    Axiom(#[from] AxiomError),
+    #[error("{0}")]
+    CreaseFields(&'static str),
 }

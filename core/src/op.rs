@@ -9,12 +9,24 @@ use crate::named::{FlapLayers, ReverseKind, SinkKind};
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "op", rename_all = "snake_case", deny_unknown_fields)]
 pub enum Op {
-    /// The plane through the stroke (containing the view direction) cuts the faces under it.
+    /// The plane through the stroke (containing the view direction) cuts the faces under it. With `axiom` (version
+    /// 2) the stroke is instead the line Huzita–Justin axiom 1–7 gives for `points` and `lines` (solution number
+    /// `solution`, default 0, in `geometry::axioms`' order), across the whole paper.
     Crease {
-        from: [f64; 2],
-        to: [f64; 2],
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        from: Option<[f64; 2]>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        to: Option<[f64; 2]>,
         #[serde(default = "layers_all", skip_serializing_if = "is_all")]
         layers: Layers,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        axiom: Option<u64>,
+        #[serde(default, skip_serializing_if = "Vec::is_empty")]
+        points: Vec<[f64; 2]>,
+        #[serde(default, skip_serializing_if = "Vec::is_empty")]
+        lines: Vec<[[f64; 2]; 2]>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        solution: Option<usize>,
     },
     /// Touch the topmost face under `at` and turn it about a crease by `angle` (positive toward the viewer).
     Fold {
@@ -112,6 +124,31 @@ pub enum TurnAxis {
 }
 
 impl Op {
+    /// A crease along the stroke `from`-`to` (version 1).
+    pub fn crease(from: [f64; 2], to: [f64; 2], layers: Layers) -> Op {
+        Op::Crease {
+            from: Some(from),
+            to: Some(to),
+            layers,
+            axiom: None,
+            points: Vec::new(),
+            lines: Vec::new(),
+            solution: None,
+        }
+    }
+
+    /// A crease on solution `solution` of Huzita–Justin axiom `axiom` for these points and lines (version 2).
+    pub fn axiom_crease(
+        axiom: u64,
+        points: Vec<[f64; 2]>,
+        lines: Vec<[[f64; 2]; 2]>,
+        solution: usize,
+        layers: Layers,
+    ) -> Op {
+        let solution = (solution > 0).then_some(solution);
+        Op::Crease { from: None, to: None, layers, axiom: Some(axiom), points, lines, solution }
+    }
+
     /// The op's name as scripts spell it.
     pub fn name(&self) -> &'static str {
         match self {
@@ -139,6 +176,7 @@ impl Op {
     /// The first fold-script version that has this op.
     pub fn version(&self) -> u64 {
         match self {
+            Op::Crease { axiom: Some(_), .. } => 2,
             Op::Crease { .. }
             | Op::Fold { .. }
             | Op::TurnOver { .. }

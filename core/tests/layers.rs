@@ -111,7 +111,7 @@ fn a_top_flap_bound_to_uncreased_layers_under_it_cannot_fold_alone() {
     let mut doc = square_with(&[
         crease([0.0, 0.5], [1.0, 0.5]),
         fold([0.5, 0.9], 180.0),
-        Op::Crease { from: [0.0, 0.0], to: [0.5, 0.5], layers: Layers::Top },
+        Op::crease([0.0, 0.0], [0.5, 0.5], Layers::Top),
     ]);
     let axis = Some([[0.0, 0.0], [0.5, 0.5]]);
     let err = doc
@@ -213,7 +213,7 @@ fn a_flap_too_wide_for_the_gap_under_a_leaning_layer_is_refused() {
 fn roof_with_a_strip() -> (Document, Option<[[f64; 2]; 2]>) {
     let mut doc = under_a_roof(0.2);
     let y = 0.5 - 0.25 * std::f64::consts::FRAC_1_SQRT_2;
-    doc.apply(Op::Crease { from: [-0.1, y], to: [1.1, y], layers: Layers::Top }).expect("crease the roof");
+    doc.apply(Op::crease([-0.1, y], [1.1, y], Layers::Top)).expect("crease the roof");
     (doc, Some([[0.0, y], [1.0, y]]))
 }
 

@@ -21,7 +21,7 @@ fn layers() -> impl Strategy<Value = Layers> {
 
 fn op() -> impl Strategy<Value = Op> {
     prop_oneof![
-        3 => (point(), point(), layers()).prop_map(|(from, to, layers)| Op::Crease { from, to, layers }),
+        3 => (point(), point(), layers()).prop_map(|(from, to, layers)| Op::crease(from, to, layers)),
         3 => (point(), angle(), layers()).prop_map(|(at, angle, layers)| Op::Fold { at, angle, axis: None, layers, unfold: false }),
         1 => Just(Op::TurnOver { axis: kamiori_core::TurnAxis::Vertical }),
         1 => (-180.0f64..180.0).prop_map(|degrees| Op::RotateModel { degrees }),

@@ -147,7 +147,7 @@ fn crossing_creases_share_a_vertex_and_split_both_neighbours() {
 
 #[test]
 fn layers_top_creases_only_the_upper_layer() {
-    let top = Op::Crease { from: [0.3, 0.0], to: [0.3, 0.5], layers: Layers::Top };
+    let top = Op::crease([0.3, 0.0], [0.3, 0.5], Layers::Top);
     let doc = square_with(&[crease([0.0, 0.5], [1.0, 0.5]), fold([0.5, 0.9], 180.0), top]);
     let mesh = &doc.model().mesh;
     let new: Vec<_> = mesh.edges().filter(|(_, e)| e.born_step == Some(2)).collect();

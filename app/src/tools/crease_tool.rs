@@ -70,7 +70,7 @@ fn finish(cx: &ToolContext, start: &Snapped, end: &Snapped) -> Vec<ToolCommand> 
         out.push(ToolCommand::Message("That stroke crosses no paper it could crease.".into()));
         return out;
     }
-    let op = Op::Crease { from: xy(start.world), to: xy(end.world), layers: cx.layers };
+    let op = Op::crease(xy(start.world), xy(end.world), cx.layers);
     out.push(ToolCommand::Commit { ops: vec![op], title: CREASE_STEP_TITLE.into(), kind: CommitKind::Crease });
     out
 }

@@ -167,7 +167,7 @@ mod tests {
     fn pinned_paper_follows_the_pull_live_and_the_commit_finishes_it() {
         // A sheet creased in half, held by a finger on the bottom half; the top half is pulled up toward the viewer.
         let mut doc = Document::new(PaperSpec::default()).expect("sheet");
-        doc.apply(Op::Crease { from: [0.0, 0.5], to: [1.0, 0.5], layers: Layers::All }).expect("crease");
+        doc.apply(Op::crease([0.0, 0.5], [1.0, 0.5], Layers::All)).expect("crease");
         let view = TopView { px_per_unit: 400.0, origin_px: DVec2::new(0.0, 400.0) };
         let held = [HeldPin { world: DVec3::new(0.5, 0.2, 0.0) }];
         let cx = context(&doc, &view, &held);

@@ -392,7 +392,7 @@ mod tests {
 
     fn folded_strip() -> Mesh {
         let mut doc = Document::new(PaperSpec::default()).expect("square");
-        doc.apply(Op::Crease { from: [-0.1, 0.75], to: [1.1, 0.75], layers: crate::Layers::All }).expect("crease");
+        doc.apply(Op::crease([-0.1, 0.75], [1.1, 0.75], crate::Layers::All)).expect("crease");
         assert!(Contact::new(&doc.model().mesh, 0.001).is_none());
         doc.apply(Op::Fold { at: [0.5, 0.9], angle: 180.0, axis: None, layers: crate::Layers::Top, unfold: false })
             .expect("fold");
@@ -485,8 +485,8 @@ mod tests {
     fn four_layers() -> Mesh {
         let mut doc = Document::new(PaperSpec::default()).expect("square");
         for t in [0.25, 0.5, 0.75] {
-            doc.apply(Op::Crease { from: [t, -0.1], to: [t, 1.1], layers: crate::Layers::All }).expect("crease");
-            doc.apply(Op::Crease { from: [-0.1, t], to: [1.1, t], layers: crate::Layers::All }).expect("crease");
+            doc.apply(Op::crease([t, -0.1], [t, 1.1], crate::Layers::All)).expect("crease");
+            doc.apply(Op::crease([-0.1, t], [1.1, t], crate::Layers::All)).expect("crease");
         }
         for (at, axis) in [([0.5, 0.9], [[0.0, 0.5], [1.0, 0.5]]), ([0.9, 0.25], [[0.5, 0.0], [0.5, 0.5]])] {
             let op = Op::Fold { at, angle: 180.0, axis: Some(axis), layers: crate::Layers::All, unfold: false };

@@ -233,12 +233,8 @@ fn axiom_6(p1: DVec2, p2: DVec2, l1: FoldLine, l2: FoldLine, eps: f64) -> Option
     let beta = pp.dot(d1);
     let c12 = cross2(d1, d2);
     let ch = cross2(h, d2);
-    let cubic = [
-        k * h.length_squared() - 2.0 * alpha * ch,
-        -2.0 * (alpha * c12 + beta * ch),
-        k + ch - 2.0 * beta * c12,
-        c12,
-    ];
+    let cubic =
+        [k * h.length_squared() - 2.0 * alpha * ch, -2.0 * (alpha * c12 + beta * ch), k + ch - 2.0 * beta * c12, c12];
     let roots = match real_roots(&cubic) {
         Roots::Some(roots) => roots,
         Roots::Everywhere => return None,

@@ -21,7 +21,7 @@ pub fn square_with(ops: &[Op]) -> Document {
 }
 
 pub fn crease(from: [f64; 2], to: [f64; 2]) -> Op {
-    Op::Crease { from, to, layers: kamiori_core::Layers::All }
+    Op::crease(from, to, kamiori_core::Layers::All)
 }
 
 pub fn fold(at: [f64; 2], angle: f64) -> Op {

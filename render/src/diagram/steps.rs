@@ -74,10 +74,11 @@ pub fn symbols_for_ops(work: &mut Document, ops: &[Op]) -> Result<Vec<Symbol>, (
         let fail = |e: kamiori_core::OpError| (o, e.to_string());
         let size = work.model().mesh.size();
         match op {
-            Op::Crease { from, to, .. } => {
+            Op::Crease { .. } => {
                 let edges_before = work.model().mesh.edge_count();
+                let [from, to] = work.model().crease_stroke(op).map_err(fail)?;
                 work.apply(op.clone()).map_err(fail)?;
-                let line = new_crease_line(work.model(), edges_before, DVec2::from(*from), DVec2::from(*to));
+                let line = new_crease_line(work.model(), edges_before, from, to);
                 symbols.extend(line.map(|line| Symbol::Crease { line }));
             }
             Op::Fold { at, angle, axis, layers, unfold } => {
