@@ -15,7 +15,7 @@ use crate::input::{
 };
 use crate::tools::crease_tool::CREASE_STEP_TITLE;
 use crate::tools::{
-    CommitKind, CreaseTool, DragTool, FoldTool, HeldPin, PinTool, Preview, ToolCommand, ToolContext, ToolKind, xy,
+    AxiomTool, CommitKind, CreaseTool, DragTool, FoldTool, HeldPin, PinTool, Preview, ToolCommand, ToolContext, ToolKind, xy,
 };
 use crate::view::cast;
 
@@ -32,11 +32,20 @@ pub struct Settings {
     pub nudge_view: bool,
     /// Folds return flat after folding: fold-and-unfold, to precrease.
     pub unfold: bool,
+    /// The Huzita–Justin axiom (1 to 7) the axiom tool makes.
+    pub axiom: u8,
 }
 
 impl Default for Settings {
     fn default() -> Self {
-        Self { active: ToolKind::Fold, layers: Layers::All, pins_stay: false, nudge_view: true, unfold: false }
+        Self {
+            active: ToolKind::Fold,
+            layers: Layers::All,
+            pins_stay: false,
+            nudge_view: true,
+            unfold: false,
+            axiom: 1,
+        }
     }
 }
 
@@ -54,6 +63,7 @@ struct Tools {
     fold: FoldTool,
     pin: PinTool,
     drag: DragTool,
+    axiom: AxiomTool,
 }
 
 /// A file offered beside the document, to open with a tap (in the browser: the file a link names, when a
@@ -276,6 +286,12 @@ impl AppState {
                     self.tools.drag = next;
                     out
                 }
+                ToolKind::Axiom => {
+                    let tool = std::mem::take(&mut self.tools.axiom).for_axiom(self.settings.axiom);
+                    let (next, out) = tool.handle(g, &cx);
+                    self.tools.axiom = next;
+                    out
+                }
             }
         };
         for c in commands {
@@ -292,8 +308,13 @@ impl AppState {
     /// The pen creases; a finger folds once a pen has been seen (else it uses the active tool, as the mouse).
     fn tool_for(&self, kind: PointerKind) -> ToolKind {
         match kind {
+            PointerKind::Pen if self.settings.active == ToolKind::Axiom => ToolKind::Axiom,
             PointerKind::Pen => ToolKind::Crease,
-            PointerKind::Finger if self.pen_seen && self.settings.active == ToolKind::Crease => ToolKind::Fold,
+            PointerKind::Finger
+                if self.pen_seen && matches!(self.settings.active, ToolKind::Crease | ToolKind::Axiom) =>
+            {
+                ToolKind::Fold
+            }
             _ => self.settings.active,
         }
     }
@@ -429,6 +450,7 @@ impl AppState {
             self.viewing_step = None;
         }
         self.tools.fold = FoldTool::Idle;
+        self.tools.axiom = AxiomTool::default();
         self.preview = Preview::default();
         self.commit(vec![op], title, CommitKind::Other);
     }

@@ -307,3 +307,69 @@ fn a_tap_on_another_crease_of_the_selected_face_makes_it_the_axis() {
         other => panic!("expected a fold about the named axis, got {other:?}: {:?}", app.message),
     }
 }
+
+/// A pen tap (down and up in one place).
+fn pen_tap(app: &mut AppState, at: DVec2, time_s: f64) {
+    app.handle(event(7, PointerKind::Pen, Phase::Down, at, time_s));
+    app.handle(event(7, PointerKind::Pen, Phase::Up, at, time_s + 0.05));
+}
+
+/// Whether a crease of the model runs along the line through `a` in direction `dir` (world, top view).
+fn crease_along(doc: &Document, a: DVec2, dir: DVec2) -> bool {
+    let dir = dir.normalize();
+    crease_ends(doc).iter().any(|ends| ends.iter().all(|&p| (p - a).perp_dot(dir).abs() < 1e-9))
+}
+
+#[test]
+fn the_axiom_tool_shows_both_solutions_of_axiom_5_and_creases_the_one_tapped() {
+    let mut app = creased_in_half();
+    app.settings.active = crate::tools::ToolKind::Axiom;
+    app.settings.axiom = 5;
+    // p1 and p2: taps near the two bottom corners snap to them; l1: a tap on the crease y = 0.5.
+    pen_tap(&mut app, px(&app, 0.0, 0.0) + DVec2::new(6.0, 5.0), 0.0);
+    pen_tap(&mut app, px(&app, 1.0, 0.0) + DVec2::new(-5.0, 6.0), 1.0);
+    assert_eq!(app.overlays().snap_markers.len(), 2, "both points are marked");
+    assert_eq!(app.doc().steps().len(), 1, "nothing is made while picking");
+    pen_tap(&mut app, px(&app, 0.75, 0.5) + DVec2::new(0.0, 4.0), 2.0);
+    // (1, 0) swung about (0, 0) lands on y = 0.5 at 30° or 150°: the folds at 15° and 75°, both across the paper.
+    let shown = app.overlays().cut_preview;
+    let at = |deg: f64| DVec2::new(deg.to_radians().cos(), deg.to_radians().sin());
+    let on = |seg: &[DVec3; 2], deg: f64| seg.iter().all(|p| p.truncate().perp_dot(at(deg)).abs() < 1e-9);
+    assert!(shown.iter().any(|s| on(s, 15.0)) && shown.iter().any(|s| on(s, 75.0)), "both shown: {shown:?}");
+    assert!(shown.iter().all(|s| on(s, 15.0) || on(s, 75.0)));
+    // Tap the 75° line.
+    let on_75 = at(75.0) * 0.9;
+    pen_tap(&mut app, px(&app, on_75.x, on_75.y), 3.0);
+    let last = app.doc().steps().last().and_then(|s| s.ops.last()).expect("an op").clone();
+    let expected = Op::axiom_crease(5, vec![[0.0, 0.0], [1.0, 0.0]], vec![[[0.0, 0.5], [1.0, 0.5]]], 1, Layers::All);
+    match (&last, &expected) {
+        (Op::Crease { axiom, points, lines, solution, .. }, Op::Crease { lines: want_lines, .. }) => {
+            assert_eq!((*axiom, *solution), (Some(5), Some(1)));
+            assert_eq!(points, &[[0.0, 0.0], [1.0, 0.0]]);
+            let same = |a: &[[f64; 2]; 2], b: &[[f64; 2]; 2]| a == b || [a[1], a[0]] == *b;
+            assert!(same(&lines[0], &want_lines[0]), "the tapped crease: {lines:?}");
+        }
+        _ => panic!("expected an axiom crease, got {last:?}"),
+    }
+    assert!(crease_along(app.doc(), DVec2::ZERO, at(75.0)), "the crease landed on the 75° line");
+    assert!(!crease_along(app.doc(), DVec2::ZERO, at(15.0)), "and not on the other");
+    assert!(app.overlays().cut_preview.is_empty(), "the choice is cleared");
+    assert!(app.doc().script().to_json().contains("\"axiom\": 5"), "{}", app.doc().script().to_json());
+}
+
+#[test]
+fn the_axiom_tool_says_when_there_is_no_solution_and_starts_over() {
+    let mut app = creased_in_half();
+    app.settings.active = crate::tools::ToolKind::Axiom;
+    app.settings.axiom = 2;
+    pen_tap(&mut app, px(&app, 0.0, 0.0) + DVec2::new(4.0, 4.0), 0.0);
+    pen_tap(&mut app, px(&app, 0.0, 0.0) + DVec2::new(-3.0, 5.0), 1.0);
+    let said = app.message.as_ref().map(|m| m.text.clone()).unwrap_or_default();
+    assert!(said.contains("axiom 2 has infinitely many solutions"), "{said}");
+    assert_eq!(app.doc().steps().len(), 1, "nothing made");
+    // Starting over: two new taps give the perpendicular bisector x = 0.5, and a tap on it creases it.
+    pen_tap(&mut app, px(&app, 0.0, 1.0), 2.0);
+    pen_tap(&mut app, px(&app, 1.0, 1.0), 3.0);
+    pen_tap(&mut app, px(&app, 0.5, 0.8), 4.0);
+    assert!(crease_along(app.doc(), DVec2::new(0.5, 0.0), DVec2::Y), "{:?}", app.message);
+}

@@ -102,6 +102,28 @@ fn bad_scripts_exit_2_with_one_line_naming_file_step_and_op() {
 }
 
 #[test]
+fn axiom_creases_fold_through_the_command_line_and_a_missing_solution_exits_2() {
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("../assets/scripts/axiom-creases.json");
+    let out_path = scratch("axioms.fold");
+    let out = kamiori(&["fold", utf8(&script), "-o", utf8(&out_path)]);
+    assert_ok(&out);
+    let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&out_path).expect("written")).expect("json");
+    assert_eq!(json["file_frames"].as_array().map(Vec::len), Some(4), "one frame per step");
+    // The key frame holds the axiom creases: the diagonal, x = 0.5, y = 0.5 (folded: V) and axiom 5's line.
+    let assignments = json["edges_assignment"].as_array().expect("assignments");
+    assert!(assignments.iter().any(|a| a == "V"), "the last step folds along its axiom crease");
+    let svg = scratch("axioms.svg");
+    assert_ok(&kamiori(&["diagrams", utf8(&script), "-o", utf8(&svg)]));
+    assert!(std::fs::metadata(&svg).expect("diagrams written").len() > 0);
+    let bad = write(
+        "no-solution.json",
+        r#"{ "format": "kamiori-script", "version": 2, "steps": [ { "title": "a", "ops": [ { "op": "crease", "axiom": 5, "points": [[0, 0], [0.1, 0]], "lines": [[[0, 0.5], [1, 0.5]]] } ] } ] }"#,
+    );
+    let out = kamiori(&["fold", utf8(&bad), "-o", utf8(&scratch("x.fold"))]);
+    assert_bad_input(&out, &bad, "axiom 5 has no solution");
+}
+
+#[test]
 fn cp_draws_an_oriedita_crease_pattern_with_its_mountains_and_valleys() {
     let out_path = scratch("birdbase.png");
     let out =

@@ -277,3 +277,29 @@ fn axiom_creases_are_version_2_and_round_trip() {
     };
     assert!(doc.apply(both).is_err());
 }
+
+#[test]
+fn the_sample_script_creases_each_axiom_line_and_folds_along_the_last() {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../assets/scripts/axiom-creases.json"))
+        .expect("the sample");
+    let doc = replay(&text);
+    // Axiom 3: y = x; axiom 2: x = 0.5; axiom 5 through (0.5, 0) taking (1, 0) onto y = x (at (0.5, 0.5)): solution 0
+    // is y = x − 0.5 (45°; x = 0.5, the other landing at (0, 0), comes at 90°); axiom 7: y = 0.5.
+    let mesh = &doc.model().mesh;
+    let sheet_crease_on = |a: DVec2, b: DVec2| {
+        let dir = (b - a).normalize();
+        mesh.edges().any(|(_, e)| {
+            e.kind == kamiori_core::EdgeKind::Crease
+                && e.ends.iter().all(|&end| (mesh.vertex(end).sheet - a).perp_dot(dir).abs() < 1e-9)
+        })
+    };
+    for (a, b) in
+        [(v(0.0, 0.0), v(1.0, 1.0)), (v(0.5, 0.0), v(0.5, 1.0)), (v(0.5, 0.0), v(1.0, 0.5)), (v(0.0, 0.5), v(1.0, 0.5))]
+    {
+        assert!(sheet_crease_on(a, b), "a crease along {a}-{b}");
+    }
+    // The top edge came down onto the bottom.
+    let corner = common::world_at(&doc, [0.0, 1.0]);
+    assert!((corner.truncate() - v(0.0, 0.0)).length() < 1e-9, "{corner}");
+    assert_eq!(doc.script().version, 2);
+}

@@ -2,6 +2,7 @@
 //! (STYLE.md, after Graphite). A tool never changes the document itself: it previews, and on lift it asks for
 //! ops to be committed as one undo step. A cancelled gesture commits nothing.
 
+pub mod axiom_tool;
 pub mod crease_tool;
 pub mod drag_tool;
 pub mod fold_tool;
@@ -13,6 +14,7 @@ use kamiori_core::{FaceId, Layers, Model, Op, OpContext};
 
 use crate::view::ScreenView;
 
+pub use axiom_tool::AxiomTool;
 pub use crease_tool::CreaseTool;
 pub use drag_tool::DragTool;
 pub use fold_tool::FoldTool;
@@ -26,6 +28,8 @@ pub enum ToolKind {
     Pin,
     /// Pull the paper by a point (`Op::Drag`).
     Drag,
+    /// Crease on a Huzita–Justin axiom's line (the pen's, while chosen).
+    Axiom,
 }
 
 impl ToolKind {
@@ -35,6 +39,7 @@ impl ToolKind {
             ToolKind::Fold => "Fold",
             ToolKind::Pin => "Pin",
             ToolKind::Drag => "Pull",
+            ToolKind::Axiom => "Axiom",
         }
     }
 }

@@ -23,6 +23,8 @@ use panels::TARGET_PT;
 #[derive(Clone, Debug, PartialEq)]
 pub enum UiCommand {
     SetTool(ToolKind),
+    /// The axiom (1 to 7) the axiom tool makes.
+    SetAxiom(u8),
     SetLayers(Layers),
     PinsStay(bool),
     /// Folds return flat (precrease) or stay.
@@ -321,6 +323,7 @@ fn new_sheet_window(ctx: &egui::Context, st: &mut UiState, out: &mut Vec<UiComma
 pub fn apply(app: &mut AppState, command: UiCommand) -> Option<PathBuf> {
     match command {
         UiCommand::SetTool(kind) => app.settings.active = kind,
+        UiCommand::SetAxiom(n) => app.settings.axiom = n,
         UiCommand::SetLayers(layers) => app.settings.layers = layers,
         UiCommand::PinsStay(on) => app.settings.pins_stay = on,
         UiCommand::UnfoldAfterFold(on) => app.settings.unfold = on,

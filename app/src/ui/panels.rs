@@ -32,16 +32,40 @@ fn pair(ui: &mut Ui, a: (&str, bool), b: (&str, bool)) -> (bool, bool) {
     out
 }
 
+/// What axiom `n` folds, in a few words.
+fn axiom_hint(n: u8) -> &'static str {
+    match n {
+        1 => "1: through two points",
+        2 => "2: a point onto a point",
+        3 => "3: an edge onto an edge",
+        4 => "4: through a point, square to an edge",
+        5 => "5: through a point, a point onto an edge",
+        6 => "6: two points onto two edges",
+        _ => "7: a point onto an edge, square to an edge",
+    }
+}
+
 /// The left panel: tools, layers, pins, undo, the view and the model's turns, the solver.
 pub fn tools_panel(ui: &mut Ui, app: &AppState, out: &mut Vec<UiCommand>) {
     ui.add_space(6.0);
     ui.heading("Kamiori");
     ui.separator();
     ui.label("Tool (finger, mouse)");
-    for kind in [ToolKind::Fold, ToolKind::Crease, ToolKind::Pin, ToolKind::Drag] {
+    for kind in [ToolKind::Fold, ToolKind::Crease, ToolKind::Pin, ToolKind::Drag, ToolKind::Axiom] {
         if big(ui, kind.label(), app.settings.active == kind) {
             out.push(UiCommand::SetTool(kind));
         }
+    }
+    if app.settings.active == ToolKind::Axiom {
+        ui.horizontal_wrapped(|ui| {
+            for n in 1..=7u8 {
+                let chosen = app.settings.axiom == n;
+                if ui.add(Button::selectable(chosen, RichText::new(n.to_string()).size(16.0))).clicked() {
+                    out.push(UiCommand::SetAxiom(n));
+                }
+            }
+        });
+        ui.label(RichText::new(axiom_hint(app.settings.axiom)).small());
     }
     ui.label(RichText::new("A pen always creases.").small());
     ui.separator();
