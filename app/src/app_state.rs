@@ -15,7 +15,8 @@ use crate::input::{
 };
 use crate::tools::crease_tool::CREASE_STEP_TITLE;
 use crate::tools::{
-    AxiomTool, CommitKind, CreaseTool, DragTool, FoldTool, HeldPin, PinTool, Preview, ToolCommand, ToolContext, ToolKind, xy,
+    AxiomTool, CommitKind, CreaseTool, DragTool, FoldTool, HeldPin, PinTool, Preview, ToolCommand, ToolContext,
+    ToolKind, xy,
 };
 use crate::view::cast;
 

@@ -308,8 +308,9 @@ fn a_tap_on_another_crease_of_the_selected_face_makes_it_the_axis() {
     }
 }
 
-/// A pen tap (down and up in one place).
-fn pen_tap(app: &mut AppState, at: DVec2, time_s: f64) {
+/// A pen tap (down and up in one place): at the world point (x, y) of the table, nudged by `nudge` pixels.
+fn pen_tap(app: &mut AppState, x: f64, y: f64, nudge: DVec2, time_s: f64) {
+    let at = px(app, x, y) + nudge;
     app.handle(event(7, PointerKind::Pen, Phase::Down, at, time_s));
     app.handle(event(7, PointerKind::Pen, Phase::Up, at, time_s + 0.05));
 }
@@ -326,11 +327,11 @@ fn the_axiom_tool_shows_both_solutions_of_axiom_5_and_creases_the_one_tapped() {
     app.settings.active = crate::tools::ToolKind::Axiom;
     app.settings.axiom = 5;
     // p1 and p2: taps near the two bottom corners snap to them; l1: a tap on the crease y = 0.5.
-    pen_tap(&mut app, px(&app, 0.0, 0.0) + DVec2::new(6.0, 5.0), 0.0);
-    pen_tap(&mut app, px(&app, 1.0, 0.0) + DVec2::new(-5.0, 6.0), 1.0);
+    pen_tap(&mut app, 0.0, 0.0, DVec2::new(6.0, 5.0), 0.0);
+    pen_tap(&mut app, 1.0, 0.0, DVec2::new(-5.0, 6.0), 1.0);
     assert_eq!(app.overlays().snap_markers.len(), 2, "both points are marked");
     assert_eq!(app.doc().steps().len(), 1, "nothing is made while picking");
-    pen_tap(&mut app, px(&app, 0.75, 0.5) + DVec2::new(0.0, 4.0), 2.0);
+    pen_tap(&mut app, 0.75, 0.5, DVec2::new(0.0, 4.0), 2.0);
     // (1, 0) swung about (0, 0) lands on y = 0.5 at 30° or 150°: the folds at 15° and 75°, both across the paper.
     let shown = app.overlays().cut_preview;
     let at = |deg: f64| DVec2::new(deg.to_radians().cos(), deg.to_radians().sin());
@@ -339,7 +340,7 @@ fn the_axiom_tool_shows_both_solutions_of_axiom_5_and_creases_the_one_tapped() {
     assert!(shown.iter().all(|s| on(s, 15.0) || on(s, 75.0)));
     // Tap the 75° line.
     let on_75 = at(75.0) * 0.9;
-    pen_tap(&mut app, px(&app, on_75.x, on_75.y), 3.0);
+    pen_tap(&mut app, on_75.x, on_75.y, DVec2::ZERO, 3.0);
     let last = app.doc().steps().last().and_then(|s| s.ops.last()).expect("an op").clone();
     let expected = Op::axiom_crease(5, vec![[0.0, 0.0], [1.0, 0.0]], vec![[[0.0, 0.5], [1.0, 0.5]]], 1, Layers::All);
     match (&last, &expected) {
@@ -362,14 +363,14 @@ fn the_axiom_tool_says_when_there_is_no_solution_and_starts_over() {
     let mut app = creased_in_half();
     app.settings.active = crate::tools::ToolKind::Axiom;
     app.settings.axiom = 2;
-    pen_tap(&mut app, px(&app, 0.0, 0.0) + DVec2::new(4.0, 4.0), 0.0);
-    pen_tap(&mut app, px(&app, 0.0, 0.0) + DVec2::new(-3.0, 5.0), 1.0);
+    pen_tap(&mut app, 0.0, 0.0, DVec2::new(4.0, 4.0), 0.0);
+    pen_tap(&mut app, 0.0, 0.0, DVec2::new(-3.0, 5.0), 1.0);
     let said = app.message.as_ref().map(|m| m.text.clone()).unwrap_or_default();
     assert!(said.contains("axiom 2 has infinitely many solutions"), "{said}");
     assert_eq!(app.doc().steps().len(), 1, "nothing made");
     // Starting over: two new taps give the perpendicular bisector x = 0.5, and a tap on it creases it.
-    pen_tap(&mut app, px(&app, 0.0, 1.0), 2.0);
-    pen_tap(&mut app, px(&app, 1.0, 1.0), 3.0);
-    pen_tap(&mut app, px(&app, 0.5, 0.8), 4.0);
+    pen_tap(&mut app, 0.0, 1.0, DVec2::ZERO, 2.0);
+    pen_tap(&mut app, 1.0, 1.0, DVec2::ZERO, 3.0);
+    pen_tap(&mut app, 0.5, 0.8, DVec2::ZERO, 4.0);
     assert!(crease_along(app.doc(), DVec2::new(0.5, 0.0), DVec2::Y), "{:?}", app.message);
 }

@@ -107,7 +107,8 @@ fn axiom_creases_fold_through_the_command_line_and_a_missing_solution_exits_2() 
     let out_path = scratch("axioms.fold");
     let out = kamiori(&["fold", utf8(&script), "-o", utf8(&out_path)]);
     assert_ok(&out);
-    let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&out_path).expect("written")).expect("json");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out_path).expect("written")).expect("json");
     assert_eq!(json["file_frames"].as_array().map(Vec::len), Some(4), "one frame per step");
     // The key frame holds the axiom creases: the diagonal, x = 0.5, y = 0.5 (folded: V) and axiom 5's line.
     let assignments = json["edges_assignment"].as_array().expect("assignments");
