@@ -75,7 +75,7 @@ pub fn ops(data: &[u8]) {
         let c = |i: usize| f64::from(chunk[i]) / 200.0 - 0.1;
         let (p, q) = ([c(1), c(2)], [c(3), c(4)]);
         let op = match chunk[0] % 12 {
-            0 | 1 => Op::Crease { from: p, to: q, layers: if chunk[0] & 16 == 0 { Layers::All } else { Layers::Top } },
+            0 | 1 => Op::crease(p, q, if chunk[0] & 16 == 0 { Layers::All } else { Layers::Top }),
             2 | 3 => Op::Fold {
                 at: p,
                 angle: (f64::from(chunk[3]) - 128.0) * 1.5,

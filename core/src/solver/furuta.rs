@@ -258,7 +258,7 @@ mod tests {
             let (from, to) = ([random() * 0.8 + 0.1, -0.1], [random() * 0.8 + 0.1, 1.1]);
             let (from, to) = if random() < 0.5 { (from, to) } else { ([from[1], from[0]], [to[1], to[0]]) };
             // A crease that the sheet refuses (too close to another) is skipped: any sheet will do.
-            let _ = doc.apply(Op::Crease { from, to, layers: Layers::All });
+            let _ = doc.apply(Op::crease(from, to, Layers::All));
         }
         doc.model().mesh.clone()
     }
