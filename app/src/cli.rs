@@ -24,13 +24,24 @@ pub struct Cli {
 
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Open a fold script, a FOLD file or a crease pattern (.cp, .opx) in the app.
-    Open { file: PathBuf },
-    /// Replay a fold script headless and write FOLD (a crease pattern opens as a pre-creased sheet).
+    /// Open a fold script, a FOLD file or a crease pattern (.cp, .opx, Origami Simulator .svg) in the app.
+    Open {
+        file: PathBuf,
+        /// For a FOLD file with `file_frames`: open frame N (0 the key frame, N `file_frames[N-1]`); default the key
+        /// frame when it is a crease pattern, else the first crease-pattern frame, else the key frame unfolded.
+        #[arg(long, value_name = "N")]
+        frame: Option<usize>,
+    },
+    /// Replay a fold script headless and write FOLD (a crease pattern, .cp, .opx, .svg or FOLD, opens as a
+    /// pre-creased sheet).
     Fold {
         script: PathBuf,
         #[arg(short, long, value_name = "OUT.fold")]
         output: PathBuf,
+        /// For a FOLD file with `file_frames`: open frame N (0 the key frame, N `file_frames[N-1]`); default the key
+        /// frame when it is a crease pattern, else the first crease-pattern frame, else the key frame unfolded.
+        #[arg(long, value_name = "N")]
+        frame: Option<usize>,
     },
     /// Draw a crease pattern (PNG or SVG, by the output's extension).
     Cp(CpArgs),
@@ -83,8 +94,14 @@ pub struct AnimateArgs {
 /// Arguments of `kamiori cp`.
 #[derive(Debug, clap::Args)]
 pub struct CpArgs {
-    /// A fold script, a Kamiori FOLD file, any FOLD crease pattern, or an ORIPA / Oriedita .cp or .opx.
+    /// A fold script, a Kamiori FOLD file, any FOLD file, an ORIPA / Oriedita .cp or .opx, or an Origami
+    /// Simulator .svg.
     pub input: PathBuf,
+    /// For a FOLD file with `file_frames`: open frame N (0 the key frame, N `file_frames[N-1]`); default the key
+    /// frame when it is a crease pattern, else the first crease-pattern frame, else the key frame unfolded.
+    #[arg(long, value_name = "N")]
+    pub frame: Option<usize>,
+
     #[arg(short, long, value_name = "OUT.png|OUT.svg")]
     pub output: PathBuf,
     /// Image side in pixels (PNG).
@@ -104,8 +121,14 @@ pub struct CpArgs {
 /// Arguments of `kamiori render`.
 #[derive(Debug, clap::Args)]
 pub struct RenderArgs {
-    /// A fold script, a Kamiori FOLD file, or a crease pattern (.cp, .opx, FOLD) as a flat pre-creased sheet.
+    /// A fold script, a Kamiori FOLD file, or a crease pattern (.cp, .opx, .svg, FOLD) as a flat pre-creased
+    /// sheet.
     pub input: PathBuf,
+    /// For a FOLD file with `file_frames`: open frame N (0 the key frame, N `file_frames[N-1]`); default the key
+    /// frame when it is a crease pattern, else the first crease-pattern frame, else the key frame unfolded.
+    #[arg(long, value_name = "N")]
+    pub frame: Option<usize>,
+
     #[arg(short, long, value_name = "OUT.png")]
     pub output: PathBuf,
     /// The model as it was at the end of step N (from 1); default the final state.
@@ -143,26 +166,31 @@ impl Failure {
     }
 }
 
-/// Reads a fold script, a Kamiori FOLD file or a crease pattern (.cp, .opx, foreign FOLD) into a document; what
-/// a crease-pattern import left out is said on stderr as `note:` lines.
+/// Reads a fold script, a Kamiori FOLD file or a crease pattern (.cp, .opx, .svg, foreign FOLD) into a document;
+/// what a crease-pattern import left out is said on stderr as `note:` lines.
 pub fn load_document(path: &Path) -> Result<Document, Failure> {
-    let text = std::fs::read_to_string(path).map_err(|e| Failure::BadInput(format!("{}: {e}", path.display())))?;
-    document_from_text(path, &text)
+    load_document_at_frame(path, None)
 }
 
-/// [`load_document`] for text already read.
-pub fn document_from_text(path: &Path, text: &str) -> Result<Document, Failure> {
-    let (doc, notes) =
-        fold_file::read_document_with_notes(text).map_err(|e| Failure::BadInput(format!("{}: {e}", path.display())))?;
+/// [`load_document`] of one frame of a foreign FOLD file (`--frame`).
+pub fn load_document_at_frame(path: &Path, frame: Option<usize>) -> Result<Document, Failure> {
+    let text = std::fs::read_to_string(path).map_err(|e| Failure::BadInput(format!("{}: {e}", path.display())))?;
+    document_from_text(path, &text, frame)
+}
+
+/// [`load_document_at_frame`] for text already read.
+pub fn document_from_text(path: &Path, text: &str, frame: Option<usize>) -> Result<Document, Failure> {
+    let (doc, notes) = fold_file::read_document_at_frame(text, frame)
+        .map_err(|e| Failure::BadInput(format!("{}: {e}", path.display())))?;
     for note in notes {
         eprintln!("note: {}: {note}", path.display());
     }
     Ok(doc)
 }
 
-/// `kamiori fold SCRIPT -o OUT.fold`.
-pub fn run_fold(script: &Path, output: &Path) -> Result<(), Failure> {
-    let doc = load_document(script)?;
+/// `kamiori fold SCRIPT -o OUT.fold [--frame N]`.
+pub fn run_fold(script: &Path, output: &Path, frame: Option<usize>) -> Result<(), Failure> {
+    let doc = load_document_at_frame(script, frame)?;
     let json = serde_json::to_string_pretty(&fold_file::to_fold(&doc)).map_err(|e| Failure::Internal(e.to_string()))?;
     std::fs::write(output, json + "\n").map_err(|e| Failure::BadInput(format!("{}: {e}", output.display())))
 }

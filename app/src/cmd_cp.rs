@@ -19,7 +19,7 @@ enum Format {
 pub fn run(args: &CpArgs) -> Result<(), Failure> {
     let format = output_format(&args.output)?;
     let style: CpStyle = args.style.parse().map_err(|e| Failure::BadInput(format!("--style: {e}")))?;
-    let cp = load_crease_pattern(&args.input, args.step)?;
+    let cp = load_crease_pattern(&args.input, args.step, args.frame)?;
     let opts = CpOptions { size_px: args.size, style, transparent: args.transparent };
     let bytes = match format {
         Format::Png => render_png(&cp, &opts),
@@ -48,9 +48,9 @@ fn render_failure(input: &Path, e: CpRenderError) -> Failure {
 }
 
 /// The crease pattern of a fold script, a Kamiori FOLD file (at `step`, from 1, when given), an ORIPA / Oriedita
-/// .cp or .opx (opened as a sheet, so its creases show their planned M / V), or any other FOLD file (drawn as it
-/// stands, folded forms unfolded).
-fn load_crease_pattern(path: &Path, step: Option<usize>) -> Result<CreasePattern, Failure> {
+/// .cp or .opx or an Origami Simulator .svg (opened as a sheet, so its creases show their planned M / V), or any
+/// other FOLD file (drawn as it stands, folded forms unfolded; `frame` picks one of its frames).
+fn load_crease_pattern(path: &Path, step: Option<usize>, frame: Option<usize>) -> Result<CreasePattern, Failure> {
     let bad = |what: String| Failure::BadInput(format!("{}: {what}", path.display()));
     let text = std::fs::read_to_string(path).map_err(|e| bad(e.to_string()))?;
     if sniff(&text) == import::Format::Json {
@@ -61,10 +61,14 @@ fn load_crease_pattern(path: &Path, step: Option<usize>) -> Result<CreasePattern
                     "--step {n} needs a Kamiori fold script or FOLD file; this FOLD file records no steps"
                 )));
             }
-            return CreasePattern::from_fold_json(&value).map_err(|e| bad(e.to_string()));
+            let pattern = match frame {
+                Some(f) => CreasePattern::from_fold_frame(&value, f),
+                None => CreasePattern::from_fold_json(&value),
+            };
+            return pattern.map_err(|e| bad(e.to_string()));
         }
     }
-    let doc = document_from_text(path, &text)?;
+    let doc = document_from_text(path, &text, frame)?;
     pattern_at_step(&doc, step).map_err(bad)
 }
 

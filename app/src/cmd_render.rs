@@ -3,7 +3,7 @@
 use kamiori_core::Document;
 use kamiori_render::gpu::{Camera, Offscreen, Overlays, RenderError, Scene, save_png};
 
-use crate::cli::{Failure, RenderArgs, load_document};
+use crate::cli::{Failure, RenderArgs, load_document_at_frame};
 
 /// `kamiori render INPUT -o OUT.png [--step N] [--size WxH] [--view top|bottom|iso]`: the model at the end of
 /// step N (default: the final one) framed as the unfolded sheet, so every step of a script lines up.
@@ -12,7 +12,7 @@ pub fn run(args: &RenderArgs) -> Result<(), Failure> {
     let size = parse_size(&args.size).ok_or_else(|| {
         Failure::BadInput(format!("--size `{}` is not WIDTHxHEIGHT in pixels (e.g. 1024x768)", args.size))
     })?;
-    let doc = load_document(&args.input)?;
+    let doc = load_document_at_frame(&args.input, args.frame)?;
     let model = match args.step {
         None => std::borrow::Cow::Borrowed(doc.model()),
         Some(n) => step_model(&doc, n).map_err(|m| Failure::BadInput(format!("{input}: {m}")))?,

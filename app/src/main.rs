@@ -13,13 +13,13 @@ fn main() {
     give_mesa_a_runtime_dir();
     let args = Cli::parse();
     let result = match &args.command {
-        Some(Command::Fold { script, output }) => cli::run_fold(script, output),
+        Some(Command::Fold { script, output, frame }) => cli::run_fold(script, output, *frame),
         Some(Command::Cp(a)) => cmd_cp::run(a),
         Some(Command::Render(a)) => cmd_render::run(a),
         Some(Command::Diagrams(a)) => cmd_diagrams::run(a),
         Some(Command::Animate(a)) => animate(a),
-        Some(Command::Open { file }) => input_script(args.input_script.as_deref()).and_then(|input| {
-            let doc = cli::load_document(file)?;
+        Some(Command::Open { file, frame }) => input_script(args.input_script.as_deref()).and_then(|input| {
+            let doc = cli::load_document_at_frame(file, *frame)?;
             // The autosave goes beside the file: name it as it is wherever the app's folder goes.
             let file = std::path::absolute(file).unwrap_or_else(|_| file.clone());
             run_window(window::Launch::Document { doc: Box::new(doc), file: Some(file), input })

@@ -24,7 +24,7 @@ pub struct Inbox {
 }
 
 /// The kinds of file the picker offers.
-const ACCEPT: &str = ".json,.fold,.kamiori,.cp,.opx,application/json";
+const ACCEPT: &str = ".json,.fold,.kamiori,.cp,.opx,.svg,application/json,image/svg+xml";
 
 /// Reads a picked or dropped file's text into the inbox, then wakes the window.
 fn read_into(inbox: Rc<RefCell<Inbox>>, file: web_sys::File) {

@@ -358,3 +358,72 @@ fn the_diagrams_pdf_opens_in_pdftoppm_page_by_page() {
     }
     assert!(!PathBuf::from(format!("{}-3.png", prefix.display())).exists(), "two pages");
 }
+
+fn origami_simulator(file: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/fixtures/origami-simulator").join(file)
+}
+
+#[test]
+fn an_origami_simulator_svg_draws_folds_and_renders() {
+    let crane = origami_simulator("traditionalCrane.svg");
+    let png_path = scratch("crane-cp.png");
+    let out = kamiori(&["cp", utf8(&crane), "-o", utf8(&png_path), "--size", "256"]);
+    assert_ok(&out);
+    let (red, blue) = red_and_blue(&png_path);
+    assert!(red > 100 && blue > 100, "mountains and valleys drawn: {red} red, {blue} blue");
+    let fold_path = scratch("crane.fold");
+    assert_ok(&kamiori(&["fold", utf8(&crane), "-o", utf8(&fold_path)]));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&fold_path).expect("written")).expect("json");
+    let creases = &json["kamiori:script"]["paper"]["creases"];
+    let letters: String =
+        creases.as_array().expect("creases").iter().filter_map(|c| c["assignment"].as_str()).collect();
+    assert!(letters.contains('M') && letters.contains('V') && letters.contains('F'), "{letters}");
+    let render_path = scratch("crane-3d.png");
+    let out = kamiori(&["render", utf8(&crane), "-o", utf8(&render_path), "--size", "64x64"]);
+    // The offscreen renderer needs a GPU adapter; where there is none it is an internal failure (1), not bad input.
+    assert_ne!(out.status.code(), Some(2), "{}", String::from_utf8_lossy(&out.stderr));
+}
+
+#[test]
+fn frame_picks_a_fold_frame_and_is_refused_where_there_is_none() {
+    // A crease-pattern key frame and one folded frame with faces; frame 1 unfolds to the same square.
+    let fold = write(
+        "frames.fold",
+        r#"{ "vertices_coords": [[0,0],[1,0],[1,1],[0,1]], "edges_vertices": [[0,1],[1,2],[2,3],[3,0],[0,2]],
+             "edges_assignment": ["B","B","B","B","V"], "faces_vertices": [[0,1,2],[0,2,3]],
+             "file_frames": [ { "frame_classes": ["foldedForm"], "frame_parent": 0, "frame_inherit": true,
+                                "vertices_coords": [[0,0],[1,0],[1,1],[1,0]] } ] }"#,
+    );
+    let out_path = scratch("frame1.fold");
+    assert_ok(&kamiori(&["fold", utf8(&fold), "-o", utf8(&out_path), "--frame", "1"]));
+    let png_path = scratch("frame1.png");
+    assert_ok(&kamiori(&["cp", utf8(&fold), "-o", utf8(&png_path), "--frame", "1", "--size", "64"]));
+    let out = kamiori(&["cp", utf8(&fold), "-o", utf8(&png_path), "--frame", "2"]);
+    assert_bad_input(&out, &fold, "no frame 2: its frames are 0 (the key frame) to 1");
+    let out = kamiori(&["fold", utf8(&sample()), "-o", utf8(&out_path), "--frame", "1"]);
+    assert_bad_input(&out, &sample(), "only a FOLD file of another tool has frames");
+}
+
+#[test]
+fn invalid_fold_files_exit_2_with_one_line() {
+    let cases = [
+        (
+            "mismatch.fold",
+            r#"{ "vertices_coords": [[0,0],[1,0],[1,1]], "edges_vertices": [[0,1],[1,2],[2,0]], "edges_assignment": ["B","B"] }"#,
+            "`edges_assignment` has 2 entries for 3 edges",
+        ),
+        (
+            "missing-vertex.fold",
+            r#"{ "vertices_coords": [[0,0],[1,0],[1,1]], "edges_vertices": [[0,1],[1,2],[2,0]], "faces_vertices": [[0,1,5]] }"#,
+            "`faces_vertices[0]` names vertex 5, but there are 3 vertices",
+        ),
+    ];
+    for (name, text, expected) in cases {
+        let path = write(name, text);
+        let png_path = scratch("invalid.png");
+        assert_bad_input(&kamiori(&["cp", utf8(&path), "-o", utf8(&png_path)]), &path, expected);
+        let out_path = scratch("invalid-out.fold");
+        assert_bad_input(&kamiori(&["fold", utf8(&path), "-o", utf8(&out_path)]), &path, expected);
+    }
+}

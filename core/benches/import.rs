@@ -1,6 +1,7 @@
 //! Opening crease patterns as pre-creased sheets: parse, planarise, build the mesh (`fold_file::read_document`).
 //! The Kraft bird base (572 FOLD edges) is the largest real pattern in the shared corpus; the Oriedita bird base
-//! is a small one; the box-pleated pyramid (5304 edges, an unfolded 3D form) is a stress case.
+//! is a small one; the box-pleated pyramid (5304 edges, an unfolded 3D form) is a stress case; Origami
+//! Simulator's traditional crane and waterbomb tessellation are the corpus's largest SVGs (issue 13: <= 20 ms).
 
 use std::hint::black_box;
 use std::path::{Path, PathBuf};
@@ -19,7 +20,15 @@ fn corpus_file(entry: &str) -> Option<PathBuf> {
 
 fn import(c: &mut Criterion) {
     let mut group = c.benchmark_group("import");
-    for entry in ["fold/re-kraft-bird-base.fold", "cp/oe-birdbase.cp", "fold/os-BoxPleatPyramid.fold"] {
+    let entries = [
+        "fold/re-kraft-bird-base.fold",
+        "cp/oe-birdbase.cp",
+        "fold/os-BoxPleatPyramid.fold",
+        // The largest corpus SVG by bytes (11 kB, 88 elements) and by planarised edges (524).
+        "svg/os-traditionalCrane.svg",
+        "svg/os-waterbomb.svg",
+    ];
+    for entry in entries {
         let Some(path) = corpus_file(entry) else {
             eprintln!("skipped: {entry} is only in ../shared/corpus");
             continue;

@@ -39,8 +39,8 @@
 //! 4. [`op`] (the only way to change a document) and [`model`] ([`Model::apply`], one function per op).
 //! 5. [`paper`] (the sheet a document starts from), [`script`] (the history as a fold script) and [`document`]
 //!    ([`Document::apply`]: history, undo, redo).
-//! 6. [`io`]: file formats, text in and text out (core reads no files): opening any file ([`read_document`], told apart by [`sniff`]), FOLD out and in ([`io::fold`]), `.cp`
-//!    and `.opx`, crease patterns as 2D lines ([`CreasePattern`]).
+//! 6. [`io`]: file formats, text in and text out (core reads no files): opening any file ([`read_document`], told apart by [`sniff`]), FOLD out and in ([`io::fold`]), `.cp`,
+//!    `.opx` and Origami Simulator `.svg`, crease patterns as 2D lines ([`CreasePattern`]).
 //!
 //! `core/tests/floors.rs` checks the order (run `cargo test -p kamiori-core --test floors`). Each error enum lives
 //! beside the code that raises it; all are re-exported here.
@@ -74,8 +74,8 @@ pub use fold::{FoldError, FoldPlan, Rotation, plan_fold, rotate};
 pub use geometry::UnfoldError;
 pub use io::{
     CreaseLine, CreasePattern, CreasePatternError, FoldFormatError, Format, ImportError, Imported, Origin, SCRIPT_KEY,
-    SheetBounds, import_cp, import_fold, import_opx, is_kamiori_json, read_document, read_document_with_notes, sniff,
-    to_fold,
+    SheetBounds, import_cp, import_fold, import_opx, import_svg, is_kamiori_json, read_document,
+    read_document_at_frame, read_document_with_notes, sniff, to_fold,
 };
 pub use layers::{Stacking, face_orders, stacking};
 pub use mesh::pick::{Hit, pick_top};
@@ -118,7 +118,9 @@ pub mod error {
 }
 #[doc(hidden)]
 pub mod fold_file {
-    pub use crate::io::{SCRIPT_KEY, is_kamiori_json, read_document, read_document_with_notes, to_fold};
+    pub use crate::io::{
+        SCRIPT_KEY, is_kamiori_json, read_document, read_document_at_frame, read_document_with_notes, to_fold,
+    };
     pub use crate::mesh::{EdgeFold, edge_folds, pattern_folds, positions_in, stacks_in};
 }
 #[doc(hidden)]
@@ -130,5 +132,7 @@ pub mod crease_pattern {
 #[doc(hidden)]
 pub mod import {
     pub use crate::geometry::arrangement as planar;
-    pub use crate::io::{Format, Imported, RawLine, import_cp, import_fold, import_opx, sniff};
+    pub use crate::io::{
+        Format, Imported, RawLine, import_cp, import_fold, import_fold_frame, import_opx, import_svg, sniff,
+    };
 }

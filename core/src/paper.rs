@@ -61,13 +61,18 @@ pub struct PaperSpec {
     pub creases: Option<Vec<PlannedCrease>>,
 }
 
-/// One entry of `paper.creases`: `{ "from": [u, v], "to": [u, v], "assignment": "M" | "V" | "F" | "U" }`.
+/// One entry of `paper.creases`: `{ "from": [u, v], "to": [u, v], "assignment": "M" | "V" | "F" | "U" }`, and
+/// `"angle"` where the pattern folds it short of flat.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PlannedCrease {
     pub from: [f64; 2],
     pub to: [f64; 2],
     pub assignment: PlannedFold,
+    /// The planned fold angle in degrees (valley positive) where the pattern gives one short of ±180 (an
+    /// Origami Simulator SVG line's opacity, a FOLD `edges_foldAngle`); absent for a flat fold.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub angle: Option<f64>,
 }
 
 /// What a crease of the sheet is meant to become.

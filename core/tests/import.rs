@@ -39,7 +39,7 @@ fn manifest() -> Vec<Row> {
     let (dir, _) = corpus();
     let text = std::fs::read_to_string(dir.join("MANIFEST.md")).expect("MANIFEST.md");
     text.lines()
-        .filter(|l| l.starts_with("| cp/") || l.starts_with("| fold/"))
+        .filter(|l| l.starts_with("| cp/") || l.starts_with("| fold/") || l.starts_with("| svg/"))
         .map(|l| {
             let cols: Vec<&str> = l.split('|').map(str::trim).collect();
             let vef: Vec<usize> = cols[7].split('/').map(|n| n.parse().expect("count")).collect();
@@ -299,7 +299,9 @@ fn garbage_and_broken_patterns_are_refused_with_one_line() {
         ("hello\n", "not a fold script, a FOLD file or a crease pattern"),
         ("1 0 0 1 0\n2 0 0 x 1\n", "line 2"),
         ("1 0 0 1 0\n1 1 0 1 1\n", "does not close a sheet"),
-        ("<svg></svg>", "not an ORIPA .opx file"),
+        ("<svg></svg>", "SVG: no line has a crease-pattern stroke colour"),
+        ("<java class=\"java.beans.XMLDecoder\"><object", "XML: "),
+        ("<root/>", "not an SVG or ORIPA .opx file"),
         (r#"{ "file_spec": 1.1, "vertices_coords": [[0,0]] }"#, "edges_vertices"),
     ];
     for (text, expected) in cases {
@@ -307,4 +309,112 @@ fn garbage_and_broken_patterns_are_refused_with_one_line() {
         assert!(err.contains(expected), "{text:?}: `{err}` should say `{expected}`");
         assert_eq!(err.lines().count(), 1, "{err}");
     }
+}
+
+fn svg_rows() -> Vec<Row> {
+    manifest().into_iter().filter(|r| r.file.starts_with("svg/") && corpus_path(&r.file).exists()).collect()
+}
+
+/// Every SVG of the corpus opens; its sheet validates, is normalised, and has each kind of line the MANIFEST
+/// lists (cuts excepted: a sheet has no cuts). The MANIFEST's counts come from a planariser that neither welds
+/// near ends nor prunes dangling pieces, so they are printed beside ours, not compared.
+#[test]
+fn every_corpus_svg_opens_with_its_kinds_of_line() {
+    let (_, shared) = corpus();
+    assert_eq!(svg_rows().len(), if shared { 10 } else { 9 }, "MANIFEST.md's svg/ rows with their files");
+    for row in svg_rows() {
+        let text = std::fs::read_to_string(corpus_path(&row.file)).expect("reads");
+        let (doc, notes) = read_document_with_notes(&text).unwrap_or_else(|e| panic!("{}: {e}", row.file));
+        let mesh = &doc.model().mesh;
+        mesh.validate().unwrap_or_else(|e| panic!("{}: {e}", row.file));
+        let b = CreasePattern::from_mesh(mesh).bounds().expect("bounds");
+        assert!(b.min.length() < 1e-12 && (b.size() - 1.0).abs() < 1e-12, "{}: normalised, {b:?}", row.file);
+        let ours = assignment_counts(&doc);
+        for letter in row.assignments.keys().filter(|&&l| l != 'C') {
+            assert!(ours.get(letter).is_some_and(|&n| n > 0), "{}: no {letter} lines in {ours:?}", row.file);
+        }
+        eprintln!(
+            "{}: ours {:?} {ours:?}, MANIFEST {:?} {:?}; {notes:?}",
+            row.file,
+            pattern_counts(&doc),
+            row.vef,
+            row.assignments
+        );
+    }
+}
+
+/// Opacity is the fold angle: Lang's cardinal in Origami Simulator's library has creases at opacity 0.5 and 0.75.
+#[test]
+fn a_partly_opaque_svg_crease_keeps_its_fold_angle() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/fixtures/origami-simulator/langCardinal.svg");
+    let imported = kamiori_core::import_svg(&std::fs::read_to_string(path).expect("reads")).expect("imports");
+    let creases = imported.paper.creases.expect("creases");
+    let angles: Vec<f64> = creases.iter().filter_map(|c| c.angle).collect();
+    assert!(angles.iter().any(|a| a.abs() == 90.0) && angles.iter().any(|a| a.abs() == 135.0), "{angles:?}");
+    assert!(angles.iter().all(|a| a.abs() < 180.0), "{angles:?}");
+}
+
+/// Origami Simulator's whole library (its assets/ folder, 84 SVGs at the time of writing) when
+/// `KAMIORI_OS_ASSETS` names a checkout of it; the MIT fixtures copied from it in tests/fixtures otherwise.
+#[test]
+fn origami_simulator_crease_patterns_open() {
+    let dir = std::env::var_os("KAMIORI_OS_ASSETS")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/fixtures/origami-simulator"));
+    let mut files = Vec::new();
+    let mut stack = vec![dir.clone()];
+    while let Some(d) = stack.pop() {
+        for entry in std::fs::read_dir(&d).unwrap_or_else(|e| panic!("{}: {e}", d.display())).flatten() {
+            let p = entry.path();
+            if p.is_dir() {
+                stack.push(p);
+            } else if p.extension().is_some_and(|x| x == "svg") {
+                files.push(p);
+            }
+        }
+    }
+    files.sort();
+    assert!(!files.is_empty(), "no SVGs under {}", dir.display());
+    let mut failed = Vec::new();
+    for path in &files {
+        let text = std::fs::read_to_string(path).expect("reads");
+        match read_document_with_notes(&text) {
+            Ok((doc, notes)) => {
+                doc.model().mesh.validate().unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+                eprintln!("ok {}: {:?} {:?} {notes:?}", path.display(), pattern_counts(&doc), assignment_counts(&doc));
+            }
+            Err(e) => failed.push(format!("{}: {e}", path.display())),
+        }
+    }
+    assert!(failed.is_empty(), "{} of {} refused:\n{}", failed.len(), files.len(), failed.join("\n"));
+}
+
+/// Rabbit Ear's test FOLD files (its tests/files/fold, 90 at the time of writing) when `KAMIORI_RE_FOLDS` names
+/// a folder of them (GPL-3.0: not copied here): each opens, or is refused in one line.
+#[test]
+fn rabbit_ear_fold_files_open() {
+    let Some(dir) = std::env::var_os("KAMIORI_RE_FOLDS").map(PathBuf::from) else {
+        eprintln!("skipped: KAMIORI_RE_FOLDS is not set");
+        return;
+    };
+    let mut paths: Vec<PathBuf> = std::fs::read_dir(&dir).expect("folder").flatten().map(|e| e.path()).collect();
+    paths.sort();
+    for path in paths.iter().filter(|p| p.extension().is_some_and(|x| x == "fold")) {
+        let text = std::fs::read_to_string(path).expect("reads");
+        match read_document_with_notes(&text) {
+            Ok((doc, notes)) => {
+                doc.model().mesh.validate().unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+                eprintln!("ok {}: {:?} {notes:?}", name_of(path), pattern_counts(&doc));
+            }
+            Err(e) => {
+                let e = e.to_string();
+                assert_eq!(e.lines().count(), 1, "{e}");
+                eprintln!("REFUSED {}: {e}", name_of(path));
+            }
+        }
+    }
+}
+
+fn name_of(path: &Path) -> String {
+    path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default()
 }

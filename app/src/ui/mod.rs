@@ -63,7 +63,7 @@ pub enum FileAction {
 impl FileAction {
     fn title(self) -> &'static str {
         match self {
-            FileAction::Open => "Open a fold script, FOLD or crease pattern (.cp, .opx)",
+            FileAction::Open => "Open a fold script, FOLD or crease pattern (.cp, .opx, .svg)",
             FileAction::SaveScript => "Save the fold script (.json)",
             FileAction::SaveFold => "Save as FOLD (.fold)",
             FileAction::ExportCp => "Export the crease pattern (.png or .svg)",

@@ -47,6 +47,12 @@ pub const APPROACH_EPS: f64 = 1e-9;
 /// features are far above 1e-6.
 pub const IMPORT_WELD_EPS: f64 = 1e-8;
 
+/// [`IMPORT_WELD_EPS`] for SVG crease patterns: drawing tools round coordinates to a few decimals and write
+/// paths as relative steps, so ends meant to meet miss by up to about 3e-4 of the sheet (0.16 px on the
+/// 588-px traditional crane of Origami Simulator). A thousandth of the sheet (0.6 px there); Origami Simulator
+/// itself merges within 3 px.
+pub const SVG_WELD_EPS: f64 = 1e-3;
+
 /// A face corner whose turn is below this (times the sheet size squared) is straight: it is left out when a
 /// non-convex face is split into convex pieces, and put back on the piece's side afterwards.
 pub const STRAIGHT_TURN_EPS: f64 = 1e-12;

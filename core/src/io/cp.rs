@@ -48,7 +48,7 @@ pub(super) fn parse(text: &str) -> Result<Parsed, ImportError> {
             }
         };
         let (a, b) = (DVec2::new(coords[0], coords[1]), DVec2::new(coords[2], coords[3]));
-        parsed.lines.push(RawLine { a, b, assignment, at });
+        parsed.lines.push(RawLine { a, b, assignment, at, angle_deg: None });
     }
     if aux > 0 {
         parsed.notes.push(format!("{aux} auxiliary line(s) (type 0) were left out"));

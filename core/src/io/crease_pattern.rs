@@ -56,6 +56,8 @@ pub enum CreasePatternError {
     BadEntry { key: &'static str, index: usize, what: String },
     #[error("`{key}` has {len} entries for {edges} edges")]
     LengthMismatch { key: &'static str, len: usize, edges: usize },
+    #[error("it has no frame {frame}: its frames are 0 (the key frame) to {} (`file_frames`)", count - 1)]
+    NoFrame { frame: usize, count: usize },
     #[error("it has no edges to draw")]
     NoEdges,
     #[error("its edges have no extent (every vertex is at one point)")]

@@ -16,7 +16,7 @@ use glam::DVec2;
 use thiserror::Error;
 
 use super::crease_pattern::CreasePatternError;
-use crate::geometry::arrangement::{self, ArrangeError, Dropped, Segment, SheetEdgeKind};
+use crate::geometry::arrangement::{self, ArrangeError, Dropped, LineKind, Segment, SheetEdgeKind};
 use crate::geometry::tolerance::IMPORT_WELD_EPS;
 use crate::geometry::{bounds, cross2, segment_distance};
 use crate::mesh::Assignment;
@@ -29,6 +29,9 @@ pub struct RawLine {
     pub b: DVec2,
     pub assignment: Assignment,
     pub at: Origin,
+    /// The fold angle in degrees (valley positive) where the file gives one short of flat (an SVG line's
+    /// opacity, a FOLD edge's `edges_foldAngle`); `None` for a flat fold or none given.
+    pub angle_deg: Option<f64>,
 }
 
 /// ORIPA's line types, shared by `.cp` and `.opx`: `Some(None)` for 0 (an auxiliary line, left out), the
@@ -49,6 +52,9 @@ pub(super) fn oripa_line_type(kind: i64) -> Option<Option<Assignment>> {
 pub(super) struct Parsed {
     pub(super) lines: Vec<RawLine>,
     pub(super) notes: Vec<String>,
+    /// Take the convex hull for the sheet when the border lines do not close (a FOLD file whose outline has a
+    /// side assigned M or V, as some of Rabbit Ear's test files have), rather than refuse.
+    pub(super) hull_when_open: bool,
 }
 
 /// A crease pattern turned into paper: the spec that builds the pre-creased sheet, and notes on what was left out.
@@ -65,9 +71,14 @@ pub(super) enum YAxis {
     Down,
 }
 
-/// Normalises the lines, finds the outline and planarises the creases on it.
+/// Normalises the lines, finds the outline and planarises the creases on it, welding at [`IMPORT_WELD_EPS`].
 pub(super) fn finish(parsed: Parsed, y: YAxis) -> Result<Imported, ImportError> {
-    let Parsed { lines, mut notes } = parsed;
+    finish_welding(parsed, y, IMPORT_WELD_EPS)
+}
+
+/// [`finish`], welding points closer than `weld` (a fraction of the sheet's size).
+pub(super) fn finish_welding(parsed: Parsed, y: YAxis, weld: f64) -> Result<Imported, ImportError> {
+    let Parsed { lines, mut notes, hull_when_open } = parsed;
     if lines.is_empty() {
         return Err(ImportError::NoLines);
     }
@@ -86,20 +97,25 @@ pub(super) fn finish(parsed: Parsed, y: YAxis) -> Result<Imported, ImportError> 
         YAxis::Up => (p - lo) / size,
         YAxis::Down => DVec2::new(p.x - lo.x, hi.y - p.y) / size,
     };
-    let weld = IMPORT_WELD_EPS;
     let lines: Vec<RawLine> = lines.iter().map(|l| RawLine { a: to_sheet(l.a), b: to_sheet(l.b), ..*l }).collect();
     let long: Vec<usize> = (0..lines.len()).filter(|&i| lines[i].a.distance(lines[i].b) > weld).collect();
     if long.is_empty() {
         return Err(ImportError::AllZeroLength);
     }
-    let segment = |i: usize| Segment { a: lines[i].a, b: lines[i].b, assignment: lines[i].assignment, source: i };
-    let borders: Vec<Segment<Assignment>> =
-        long.iter().copied().filter(|&i| is_border(&lines[i])).map(segment).collect();
+    let segment = |i: usize| Segment { a: lines[i].a, b: lines[i].b, assignment: LineOf::of(&lines[i]), source: i };
+    let borders: Vec<Segment<LineOf>> = long.iter().copied().filter(|&i| is_border(&lines[i])).map(segment).collect();
     let outline = if borders.is_empty() {
         notes.push("the file has no border lines: the sheet is the convex hull of its lines".into());
         convex_hull(long.iter().flat_map(|&i| [lines[i].a, lines[i].b]).collect())
     } else {
-        arrangement::border_outline(&borders, weld).map_err(|e| arrange_error(e, &lines))?
+        match arrangement::border_outline(&borders, weld) {
+            Ok(outline) => outline,
+            Err(ArrangeError::OpenBorder { .. }) if hull_when_open => {
+                notes.push("the border lines do not close a sheet: the sheet is the convex hull of its lines".into());
+                convex_hull(long.iter().flat_map(|&i| [lines[i].a, lines[i].b]).collect())
+            }
+            Err(e) => return Err(arrange_error(e, &lines)),
+        }
     };
     // Border lines off the outline widened the first box: fit the outline itself to (0, 0)-(1, 1).
     let (lo, hi) = bounds(outline.iter().copied());
@@ -110,8 +126,8 @@ pub(super) fn finish(parsed: Parsed, y: YAxis) -> Result<Imported, ImportError> 
     let refit = |p: DVec2| (p - lo) / size;
     let outline: Vec<DVec2> = outline.into_iter().map(refit).collect();
     let lines: Vec<RawLine> = lines.iter().map(|l| RawLine { a: refit(l.a), b: refit(l.b), ..*l }).collect();
-    let segment = |i: usize| Segment { a: lines[i].a, b: lines[i].b, assignment: lines[i].assignment, source: i };
-    let borders: Vec<Segment<Assignment>> = borders.iter().map(|s| segment(s.source)).collect();
+    let segment = |i: usize| Segment { a: lines[i].a, b: lines[i].b, assignment: LineOf::of(&lines[i]), source: i };
+    let borders: Vec<Segment<LineOf>> = borders.iter().map(|s| segment(s.source)).collect();
     let spec = PaperSpec {
         shape: PaperShape::Polygon,
         points: Some(outline.iter().map(|p| p.to_array()).collect()),
@@ -127,8 +143,7 @@ pub(super) fn finish(parsed: Parsed, y: YAxis) -> Result<Imported, ImportError> 
     if cuts > 0 {
         notes.push(format!("{cuts} border or cut line(s) off the sheet's outline were left out (a sheet has no cuts)"));
     }
-    let creases: Vec<Segment<Assignment>> =
-        long.iter().copied().filter(|&i| !is_border(&lines[i])).map(segment).collect();
+    let creases: Vec<Segment<LineOf>> = long.iter().copied().filter(|&i| !is_border(&lines[i])).map(segment).collect();
     let sheet = arrangement::build_sheet(&ring, &creases, weld).map_err(|e| arrange_error(e, &lines))?;
     let dropped = Dropped { zero_length: lines.len() - long.len(), ..sheet.dropped };
     notes.extend(dropped_notes(&dropped));
@@ -136,9 +151,10 @@ pub(super) fn finish(parsed: Parsed, y: YAxis) -> Result<Imported, ImportError> 
         .edges
         .iter()
         .filter_map(|e| match e.kind {
-            SheetEdgeKind::Crease(a) => {
+            SheetEdgeKind::Crease(line) => {
                 let [p, q] = e.ends.map(|v| sheet.points[v].to_array());
-                Some(PlannedCrease { from: p, to: q, assignment: a.try_into().ok()? })
+                let assignment = line.assignment.try_into().ok()?;
+                Some(PlannedCrease { from: p, to: q, assignment, angle: line.angle_deg })
             }
             _ => None,
         })
@@ -163,7 +179,7 @@ fn arrange_error(e: ArrangeError, lines: &[RawLine]) -> ImportError {
 }
 
 /// Whether a border segment lies along the outline (both ends and its middle within `eps` of it).
-fn on_outline(outline: &[DVec2], s: &Segment<Assignment>, eps: f64) -> bool {
+fn on_outline(outline: &[DVec2], s: &Segment<LineOf>, eps: f64) -> bool {
     let n = outline.len();
     let near = |p: DVec2| (0..n).any(|i| segment_distance(p, outline[i], outline[(i + 1) % n]) <= eps);
     near(s.a) && near(s.b) && near((s.a + s.b) / 2.0)
@@ -209,6 +225,26 @@ fn convex_hull(mut points: Vec<DVec2>) -> Vec<DVec2> {
     hull
 }
 
+/// What the arrangement carries for a line of the file: its assignment and fold angle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct LineOf {
+    assignment: Assignment,
+    angle_deg: Option<f64>,
+}
+
+impl LineOf {
+    fn of(line: &RawLine) -> Self {
+        Self { assignment: line.assignment, angle_deg: line.angle_deg }
+    }
+}
+
+impl LineKind for LineOf {
+    const BORDER: Self = Self { assignment: Assignment::Border, angle_deg: None };
+    fn rank(self) -> u8 {
+        self.assignment.rank()
+    }
+}
+
 /// Where in a crease-pattern file a line came from: its text line (.cp, .opx), or its FOLD edge.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Origin {
@@ -230,8 +266,13 @@ impl std::fmt::Display for Origin {
 /// Why a crease pattern (.cp, .opx, a FOLD crease pattern without `kamiori:script`) could not become a sheet.
 #[derive(Debug, Error, PartialEq)]
 pub enum ImportError {
-    #[error("not a fold script, a FOLD file or a crease pattern (.cp, .opx): {0}")]
+    #[error("not a fold script, a FOLD file or a crease pattern (.cp, .opx, .svg): {0}")]
     Unrecognised(String),
+    /// The text starts like XML (an .svg or .opx) but is not well formed.
+    #[error("XML: {0}")]
+    Xml(String),
+    #[error("SVG: {0}")]
+    Svg(String),
     #[error("{at}: {what}")]
     BadLine { at: Origin, what: String },
     #[error("{0}")]

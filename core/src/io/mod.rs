@@ -1,5 +1,6 @@
 //! Floor 6: file formats, text in and text out. Opening a document from any text we read, told apart by content ([`sniff`]): fold scripts,
-//! FOLD files (Kamiori's own and other tools'), ORIPA / Oriedita `.cp` and `.opx` crease patterns; writing FOLD;
+//! FOLD files (Kamiori's own and other tools'), ORIPA / Oriedita `.cp` and `.opx` crease patterns, Origami
+//! Simulator `.svg` crease patterns; writing FOLD;
 //! crease patterns as plain 2D lines for the exporters.
 
 pub mod cp;
@@ -7,17 +8,22 @@ pub mod crease_pattern;
 pub mod fold;
 pub mod import;
 pub mod opx;
+pub mod svg;
+pub mod svg_path;
+pub mod svg_style;
 
 use serde_json::Value;
 use thiserror::Error;
 
 pub use cp::import_cp;
 pub use crease_pattern::{CreaseLine, CreasePattern, CreasePatternError, SheetBounds};
-pub use fold::{SCRIPT_KEY, import_fold, to_fold};
+pub use fold::{SCRIPT_KEY, import_fold, import_fold_frame, to_fold};
 pub use import::{ImportError, Imported, Origin, RawLine};
 pub use opx::import_opx;
+pub use svg::import_svg;
 
 use crate::document::Document;
+use crate::geometry::tolerance::SVG_WELD_EPS;
 use crate::paper::PaperError;
 use crate::script::{SCRIPT_FORMAT, Script, ScriptError};
 
@@ -34,6 +40,9 @@ pub enum FoldFormatError {
     FoldScript(ScriptError),
     #[error(transparent)]
     Import(#[from] ImportError),
+    /// A frame was asked of something that is not a foreign FOLD file.
+    #[error("frame {frame}: only a FOLD file of another tool has frames to choose from (this is {what})")]
+    NoFrames { frame: usize, what: &'static str },
 }
 
 /// The kinds of text a document opens from, told apart by content.
@@ -41,24 +50,25 @@ pub enum FoldFormatError {
 pub enum Format {
     /// JSON: a fold script, a Kamiori FOLD file, or a foreign FOLD crease pattern.
     Json,
-    /// XML: ORIPA's `.opx`.
-    Opx,
+    /// XML: an SVG crease pattern (Origami Simulator's colours) or ORIPA's `.opx`, told apart by the root.
+    Xml,
     /// Anything else is tried as lines of `type x1 y1 x2 y2` (`.cp`).
     Cp,
 }
 
 /// Tells the format by the first character that is not white space (or a byte-order mark): `{` or `[` is JSON,
-/// `<` is XML, anything else is read as `.cp`.
+/// `<` is XML (.svg or .opx), anything else is read as `.cp`.
 pub fn sniff(text: &str) -> Format {
     match text.trim_start_matches(['\u{feff}', ' ', '\t', '\r', '\n']).chars().next() {
         Some('{' | '[') => Format::Json,
-        Some('<') => Format::Opx,
+        Some('<') => Format::Xml,
         _ => Format::Cp,
     }
 }
 
 /// Opens a document from a file's text, telling the format by content ([`sniff`]): JSON is a fold script,
-/// a FOLD file Kamiori wrote (its script is replayed) or any other FOLD crease pattern; XML is ORIPA's `.opx`;
+/// a FOLD file Kamiori wrote (its script is replayed) or any other FOLD crease pattern; XML is ORIPA's `.opx`
+/// or an SVG crease pattern;
 /// anything else is tried as a `.cp`. Crease patterns open as a flat sheet that carries their creases.
 pub fn read_document(text: &str) -> Result<Document, FoldFormatError> {
     read_document_with_notes(text).map(|(doc, _)| doc)
@@ -66,22 +76,47 @@ pub fn read_document(text: &str) -> Result<Document, FoldFormatError> {
 
 /// [`read_document`], with the notes of a crease-pattern import (what was left out, how the outline was found).
 pub fn read_document_with_notes(text: &str) -> Result<(Document, Vec<String>), FoldFormatError> {
+    read_document_at_frame(text, None)
+}
+
+/// [`read_document_with_notes`] of one frame of a foreign FOLD file (0 the key frame, n `file_frames[n - 1]`;
+/// `None`: the frame [`CreasePattern::from_fold_json`] picks). A frame of anything else is refused.
+pub fn read_document_at_frame(text: &str, frame: Option<usize>) -> Result<(Document, Vec<String>), FoldFormatError> {
+    let no_frames = |what| frame.map_or(Ok(()), |frame| Err(FoldFormatError::NoFrames { frame, what }));
     let imported = match sniff(text) {
         Format::Json => {
             let value: Value = serde_json::from_str(text).map_err(|e| FoldFormatError::Json(e.to_string()))?;
             if value.get("format").and_then(Value::as_str) == Some(SCRIPT_FORMAT) {
+                no_frames("a fold script")?;
                 let replayed = Script::from_value(&value).and_then(|script| Document::from_script(&script));
                 return Ok((replayed.map_err(FoldFormatError::FoldScript)?, Vec::new()));
             }
             if let Some(embedded) = value.get(SCRIPT_KEY) {
+                no_frames("a Kamiori FOLD file: use its steps")?;
                 return Ok((Document::from_script(&Script::from_value(embedded)?)?, Vec::new()));
             }
-            fold::import_fold(&value)?
+            fold::import_fold_frame(&value, frame)?
         }
-        Format::Opx => opx::import_opx(text)?,
-        Format::Cp => cp::import_cp(text)?,
+        Format::Xml => {
+            no_frames("XML, an .svg or .opx crease pattern")?;
+            import_xml(text)?
+        }
+        Format::Cp => {
+            no_frames("a .cp crease pattern")?;
+            cp::import_cp(text)?
+        }
     };
     Ok((Document::new(imported.paper)?, imported.notes))
+}
+
+/// An XML crease pattern: ORIPA's `.opx` (java.beans XML), else an SVG.
+pub fn import_xml(text: &str) -> Result<Imported, ImportError> {
+    let doc = svg::parse_xml(text.trim_start_matches('\u{feff}'))?;
+    if opx::is_opx(&doc) {
+        import::finish(opx::parse(&doc)?, import::YAxis::Down)
+    } else {
+        import::finish_welding(svg::parse(&doc)?, import::YAxis::Down, SVG_WELD_EPS)
+    }
 }
 
 /// Whether a parsed JSON value is a fold script or a FOLD file Kamiori wrote (rather than a foreign FOLD file).

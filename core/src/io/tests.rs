@@ -158,7 +158,7 @@ fn reimporting_the_saved_creases_changes_nothing() {
 #[test]
 fn sniffing_tells_formats_by_content() {
     assert_eq!(sniff("\u{feff}  {\"a\": 1}"), Format::Json);
-    assert_eq!(sniff("<?xml version=\"1.0\"?>"), Format::Opx);
+    assert_eq!(sniff("<?xml version=\"1.0\"?>"), Format::Xml);
     assert_eq!(sniff("1 0 0 1 1"), Format::Cp);
     assert_eq!(sniff(""), Format::Cp);
 }

@@ -12,10 +12,23 @@ use super::crease_pattern::CreasePattern;
 use super::import::{ImportError, Imported, Origin, Parsed, RawLine, YAxis, finish};
 use crate::mesh::Assignment;
 
+/// The fold angle of a flat fold, in degrees.
+const FLAT_FOLD_DEG: f64 = 180.0;
+
 /// Reads any FOLD object that [`CreasePattern::from_fold_json`] draws (a folded form is unfolded first).
 pub fn import_fold(value: &Value) -> Result<Imported, ImportError> {
-    let pattern = CreasePattern::from_fold_json(value).map_err(ImportError::Fold)?;
-    let mut parsed = Parsed::default();
+    import_fold_frame(value, None)
+}
+
+/// [`import_fold`] of one frame (0 the key frame, n `file_frames[n - 1]`, see
+/// [`CreasePattern::from_fold_frame`]), or of the frame [`CreasePattern::from_fold_json`] picks.
+pub fn import_fold_frame(value: &Value, frame: Option<usize>) -> Result<Imported, ImportError> {
+    let pattern = match frame {
+        Some(f) => CreasePattern::from_fold_frame(value, f),
+        None => CreasePattern::from_fold_json(value),
+    }
+    .map_err(ImportError::Fold)?;
+    let mut parsed = Parsed { hull_when_open: true, ..Parsed::default() };
     let mut joins = 0;
     for (i, line) in pattern.lines.iter().enumerate() {
         let assignment = match line.assignment {
@@ -26,7 +39,10 @@ pub fn import_fold(value: &Value) -> Result<Imported, ImportError> {
             Assignment::Cut => Assignment::Border,
             a => a,
         };
-        parsed.lines.push(RawLine { a: line.a, b: line.b, assignment, at: Origin::Edge(i) });
+        let angle_deg = line
+            .fold_angle_deg
+            .filter(|a| matches!(assignment, Assignment::Mountain | Assignment::Valley) && a.abs() < FLAT_FOLD_DEG);
+        parsed.lines.push(RawLine { a: line.a, b: line.b, assignment, at: Origin::Edge(i), angle_deg });
     }
     if joins > 0 {
         parsed.notes.push(format!("{joins} join edge(s) (J) were left out"));

@@ -19,6 +19,23 @@ impl CreasePattern {
     pub fn from_fold_json(value: &serde_json::Value) -> Result<Self, CreasePatternError> {
         read(value)
     }
+
+    /// The crease pattern of one frame of a FOLD object: 0 is the key frame, n is `file_frames[n - 1]`. A
+    /// crease-pattern frame is drawn as it stands; a folded frame is unfolded through its `faces_vertices`.
+    pub fn from_fold_frame(value: &serde_json::Value, frame: usize) -> Result<Self, CreasePatternError> {
+        let frames = Frames::new(value.as_object().ok_or(CreasePatternError::NotAnObject)?);
+        if frame >= frames.maps.len() {
+            return Err(CreasePatternError::NoFrame { frame, count: frames.maps.len() });
+        }
+        if frames.maps[frame].is_none() {
+            return Err(bad("file_frames", frame - 1, "is not a FOLD object"));
+        }
+        let data = parse_frame(&frames, frame)?;
+        if !frames.is_folded_form(frame) && is_flat(&data.coords) {
+            return build(&data, &flat_positions(&data.coords));
+        }
+        unfold_frame(&frames, frame, &data)
+    }
 }
 
 /// The arrays of one frame that a crease pattern needs.
@@ -88,8 +105,13 @@ fn read(value: &Value) -> Result<CreasePattern, CreasePatternError> {
             }
         }
     }
+    unfold_frame(&frames, 0, &key)
+}
+
+/// A folded frame unfolded face by face into its sheet.
+fn unfold_frame(frames: &Frames, frame: usize, key: &FrameData) -> Result<CreasePattern, CreasePatternError> {
     let what = if is_flat(&key.coords) { "flat-folded form" } else { "3D folded form" };
-    let faces = match frames.get(0, "faces_vertices") {
+    let faces = match frames.get(frame, "faces_vertices") {
         Some(v) => parse_faces(v, key.coords.len())?,
         None => return Err(CreasePatternError::FoldedWithoutFaces { what }),
     };
@@ -107,18 +129,29 @@ fn read(value: &Value) -> Result<CreasePattern, CreasePatternError> {
             None => positions.push(DVec2::ZERO),
         }
     }
-    align_to_axes(&mut positions, &key);
-    build(&key, &positions)
+    align_to_axes(&mut positions, key);
+    build(key, &positions)
 }
 
 fn parse_frame(frames: &Frames, f: usize) -> Result<FrameData, CreasePatternError> {
     let required = |key: &'static str| frames.get(f, key).ok_or(CreasePatternError::Missing { key });
     let coords = parse_coords(required("vertices_coords")?)?;
-    let edges = parse_edges(required("edges_vertices")?, coords.len())?;
+    let faces = frames.get(f, "faces_vertices").map(|v| parse_faces(v, coords.len())).transpose()?;
+    let (edges, from_faces) = match (frames.get(f, "edges_vertices"), &faces) {
+        (Some(v), _) => (parse_edges(v, coords.len())?, false),
+        (None, Some(faces)) => (edges_of_faces(faces), true),
+        (None, None) => return Err(CreasePatternError::Missing { key: "edges_vertices" }),
+    };
     if edges.is_empty() {
         return Err(CreasePatternError::NoEdges);
     }
     let n = edges.len();
+    if from_faces {
+        // Edges found from the faces: a side of one face is the border, the rest say nothing of their fold.
+        let faces = faces.as_deref().unwrap_or_default();
+        let assignments = edges.iter().map(|e| (sides_on(faces, *e) == 1).then_some(Assignment::Border)).collect();
+        return Ok(FrameData { coords, edges, assignments, angles: vec![None; n] });
+    }
     let assignments = match frames.get(f, "edges_assignment") {
         Some(v) => per_edge(v, "edges_assignment", n, parse_assignment)?,
         None => vec![None; n],
@@ -128,6 +161,32 @@ fn parse_frame(frames: &Frames, f: usize) -> Result<FrameData, CreasePatternErro
         None => vec![None; n],
     };
     Ok(FrameData { coords, edges, assignments, angles })
+}
+
+/// The sides of the faces, each once (a FOLD file may give faces and no edges).
+fn edges_of_faces(faces: &[Vec<usize>]) -> Vec<[usize; 2]> {
+    let mut seen = std::collections::BTreeSet::new();
+    let mut edges = Vec::new();
+    for face in faces {
+        for (k, &a) in face.iter().enumerate() {
+            let b = face[(k + 1) % face.len()];
+            if a != b && seen.insert((a.min(b), a.max(b))) {
+                edges.push([a, b]);
+            }
+        }
+    }
+    edges
+}
+
+/// How many faces have `edge` as a side.
+fn sides_on(faces: &[Vec<usize>], [a, b]: [usize; 2]) -> usize {
+    let side = |f: &Vec<usize>| {
+        (0..f.len()).any(|k| {
+            let (p, q) = (f[k], f[(k + 1) % f.len()]);
+            (p, q) == (a, b) || (p, q) == (b, a)
+        })
+    };
+    faces.iter().filter(|f| side(f)).count()
 }
 
 fn list<'v>(value: &'v Value, key: &'static str) -> Result<&'v Vec<Value>, CreasePatternError> {
@@ -415,6 +474,52 @@ mod tests {
         assert!(b.min.length() < 1e-12 && b.max.distance(DVec2::ONE) < 1e-12, "{b:?}");
         let valley = cp.lines[6];
         assert!((valley.a.x - 0.5).abs() < 1e-12 && (valley.b.x - 0.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn edges_come_from_the_faces_when_the_file_has_none() {
+        let v =
+            json!({ "vertices_coords": [[0, 0], [1, 0], [1, 1], [0, 1]], "faces_vertices": [[0, 1, 2], [0, 2, 3]] });
+        let cp = read(&v).expect("draws");
+        assert_eq!(letters(&cp), "BBUBB");
+    }
+
+    #[test]
+    fn a_face_naming_a_missing_vertex_is_refused() {
+        let v = square(json!({ "faces_vertices": [[0, 1, 2], [0, 2, 7]] }));
+        let err = read(&v).expect_err("refused").to_string();
+        assert_eq!(err, "`faces_vertices[1]` names vertex 7, but there are 4 vertices");
+    }
+
+    #[test]
+    fn a_chosen_frame_is_read_and_a_missing_one_refused() {
+        let v = json!({
+            "vertices_coords": [[0, 0], [1, 0], [1, 1], [0, 1]],
+            "edges_vertices": [[0, 1], [1, 2], [2, 3], [3, 0], [0, 2]],
+            "edges_assignment": ["B", "B", "B", "B", "V"],
+            "faces_vertices": [[0, 1, 2], [0, 2, 3]],
+            "file_frames": [
+                { "frame_classes": ["creasePattern"], "frame_parent": 0, "frame_inherit": true,
+                  "vertices_coords": [[0, 0], [3, 0], [3, 3], [0, 3]] },
+                { "frame_classes": ["foldedForm"], "frame_parent": 0, "frame_inherit": true,
+                  "vertices_coords": [[0, 0], [1, 0], [1, 1], [1, 0]] },
+                7,
+            ],
+        });
+        let size = |frame| CreasePattern::from_fold_frame(&v, frame).map(|cp| cp.bounds().map(|b| b.size()));
+        assert_eq!(size(0), Ok(Some(1.0)));
+        assert_eq!(size(1), Ok(Some(3.0)));
+        let unfolded = size(2).expect("unfolds").expect("bounds");
+        assert!((unfolded - 1.0).abs() < 1e-12, "the folded frame unfolds to the unit square: {unfolded}");
+        assert_eq!(
+            size(3),
+            Err(CreasePatternError::BadEntry { key: "file_frames", index: 2, what: "is not a FOLD object".into() })
+        );
+        assert_eq!(size(4), Err(CreasePatternError::NoFrame { frame: 4, count: 4 }));
+        assert_eq!(
+            size(4).expect_err("refused").to_string(),
+            "it has no frame 4: its frames are 0 (the key frame) to 3 (`file_frames`)"
+        );
     }
 
     #[test]
