@@ -159,8 +159,39 @@ pub(super) fn finish_welding(parsed: Parsed, y: YAxis, weld: f64) -> Result<Impo
             _ => None,
         })
         .collect();
+    // The sheet's own border (with the points where creases meet it, as welded) is the outline, so that the
+    // creases end exactly on it when the paper is built again from this spec.
+    let welded = border_ring(&sheet).map(|ring| PaperSpec { points: Some(ring), ..spec.clone() });
+    let spec = welded.filter(|s| s.outline().is_ok()).unwrap_or(spec);
     let paper = PaperSpec { creases: Some(planned), ..spec };
     Ok(Imported { paper, notes })
+}
+
+/// The points of a sheet's border edges in order around it, or `None` unless they make one loop.
+fn border_ring<K>(sheet: &arrangement::PlanarSheet<K>) -> Option<Vec<[f64; 2]>> {
+    let borders: Vec<[usize; 2]> =
+        sheet.edges.iter().filter(|e| matches!(e.kind, SheetEdgeKind::Border)).map(|e| e.ends).collect();
+    let mut next: std::collections::HashMap<usize, Vec<usize>> = std::collections::HashMap::new();
+    for &[a, b] in &borders {
+        next.entry(a).or_default().push(b);
+        next.entry(b).or_default().push(a);
+    }
+    if borders.len() < 3 || next.values().any(|n| n.len() != 2) {
+        return None;
+    }
+    let start = borders[0][0];
+    let (mut prev, mut at) = (start, borders[0][1]);
+    let mut ring = vec![start];
+    while at != start {
+        ring.push(at);
+        let n = &next[&at];
+        let step = if n[0] == prev { n[1] } else { n[0] };
+        (prev, at) = (at, step);
+        if ring.len() > borders.len() {
+            return None;
+        }
+    }
+    (ring.len() == borders.len()).then(|| ring.iter().map(|&v| sheet.points[v].to_array()).collect())
 }
 
 fn arrange_error(e: ArrangeError, lines: &[RawLine]) -> ImportError {

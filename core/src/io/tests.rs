@@ -175,6 +175,28 @@ mod never_panics {
             .prop_map(|ls| ls.iter().map(|(t, a, b, c, d)| format!("{t} {a} {b} {c} {d}\n")).collect::<String>())
     }
 
+    /// An SVG of a few elements on a 4x4 lattice, each of a random kind, colour, opacity and transform.
+    fn svg_text() -> impl Strategy<Value = String> {
+        let n = || (0i32..5).prop_map(|i| i.to_string());
+        let colour = prop::sample::select(vec!["#000", "red", "#0000ff", "#ff0", "green", "#f0f", "#123", "none"]);
+        let element = (0usize..6, n(), n(), n(), n(), colour, prop::sample::select(vec!["1", "0.5", "x", "0"]))
+            .prop_map(|(kind, a, b, c, d, colour, op)| {
+                let style = format!("stroke=\"{colour}\" opacity=\"{op}\"");
+                match kind {
+                    0 => format!("<line x1=\"{a}\" y1=\"{b}\" x2=\"{c}\" y2=\"{d}\" {style}/>"),
+                    1 => format!("<path d=\"M{a} {b}L{c} {d}h1v-1z q1 1 2 0\" {style}/>"),
+                    2 => format!("<polyline points=\"{a},{b} {c},{d} {b},{a}\" {style}/>"),
+                    3 => format!("<polygon points=\"{a},{b} {c},{d} {d}\" {style}/>"),
+                    4 => format!("<rect x=\"{a}\" y=\"{b}\" width=\"{c}\" height=\"{d}\" {style}/>"),
+                    _ => format!("<g transform=\"rotate({a}) scale({c} {d})\"><line x2=\"{b}\" {style}/></g>"),
+                }
+            });
+        (prop::collection::vec(element, 0..12), any::<bool>()).prop_map(|(els, border)| {
+            let frame = if border { "<rect width=\"4\" height=\"4\" stroke=\"#000\"/>" } else { "" };
+            format!("<svg xmlns=\"http://www.w3.org/2000/svg\">{frame}{}</svg>", els.concat())
+        })
+    }
+
     proptest! {
         #![proptest_config(ProptestConfig {
             cases: std::env::var("PROPTEST_CASES").ok().and_then(|c| c.parse().ok()).unwrap_or(256),
@@ -186,6 +208,17 @@ mod never_panics {
         fn any_text_opens_or_is_refused_in_one_line(text in "[0-9 .eE+-]{0,40}(\n[0-9a-z <>/=\"{}.-]{0,40}){0,6}") {
             if let Err(e) = crate::io::read_document(&text) {
                 prop_assert_eq!(e.to_string().lines().count(), 1);
+            }
+        }
+
+        #[test]
+        fn any_svg_opens_to_a_valid_sheet_or_is_refused_in_one_line(text in svg_text()) {
+            match crate::io::read_document(&text) {
+                Ok(doc) => {
+                    let check = doc.model().mesh.validate();
+                    prop_assert!(check.is_ok(), "{text}: {:?}", check);
+                }
+                Err(e) => prop_assert_eq!(e.to_string().lines().count(), 1),
             }
         }
 
