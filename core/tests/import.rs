@@ -383,9 +383,16 @@ fn origami_simulator_crease_patterns_open() {
                 doc.model().mesh.validate().unwrap_or_else(|e| panic!("{}: {e}", path.display()));
                 eprintln!("ok {}: {:?} {:?} {notes:?}", path.display(), pattern_counts(&doc), assignment_counts(&doc));
             }
-            Err(e) => failed.push(format!("{}: {e}", path.display())),
+            Err(e) => {
+                assert_eq!(e.to_string().lines().count(), 1, "{e}");
+                failed.push(format!("{}: {e}", path.display()));
+            }
         }
     }
+    // Known refusals of the whole library: kirigami and pop-ups with holes cut out of the sheet (a sheet has no
+    // holes), and a curved pattern whose lines meet too nearly at one point.
+    let known = ["comet.svg", "triPerfTess.svg", "castlePopup.svg", "housePopup.svg"];
+    failed.retain(|f| !known.iter().any(|k| f.contains(&format!("/{k}:"))));
     assert!(failed.is_empty(), "{} of {} refused:\n{}", failed.len(), files.len(), failed.join("\n"));
 }
 

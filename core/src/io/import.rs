@@ -163,8 +163,26 @@ pub(super) fn finish_welding(parsed: Parsed, y: YAxis, weld: f64) -> Result<Impo
     // creases end exactly on it when the paper is built again from this spec.
     let welded = border_ring(&sheet).map(|ring| PaperSpec { points: Some(ring), ..spec.clone() });
     let spec = welded.filter(|s| s.outline().is_ok()).unwrap_or(spec);
-    let paper = PaperSpec { creases: Some(planned), ..spec };
-    Ok(Imported { paper, notes })
+    Ok(Imported { paper: fit_to_unit(PaperSpec { creases: Some(planned), ..spec }), notes })
+}
+
+/// Moves and scales a polygon sheet and its creases so the outline's box starts at (0, 0) with a longer side of 1
+/// (welding may have moved the border by up to the weld distance since the first fit).
+fn fit_to_unit(mut spec: PaperSpec) -> PaperSpec {
+    let Some(points) = &spec.points else { return spec };
+    let (lo, hi) = bounds(points.iter().map(|&p| DVec2::from(p)));
+    let size = (hi - lo).max_element();
+    if !size.is_finite() || size <= 0.0 {
+        return spec;
+    }
+    let fit = |p: [f64; 2]| ((DVec2::from(p) - lo) / size).to_array();
+    spec.points = spec.points.map(|ps| ps.into_iter().map(fit).collect());
+    if let Some(creases) = &mut spec.creases {
+        for c in creases.iter_mut() {
+            (c.from, c.to) = (fit(c.from), fit(c.to));
+        }
+    }
+    spec
 }
 
 /// The points of a sheet's border edges in order around it, or `None` unless they make one loop.
