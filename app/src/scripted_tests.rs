@@ -346,6 +346,8 @@ fn the_fold_slider_collapses_live_and_lets_go_as_one_undo_step() {
     app.undo();
     assert!(app.doc().steps().is_empty(), "one undo takes the whole drag back");
     assert!(app.doc().model().mesh.vertices().all(|(_, v)| (v.world - v.sheet.extend(0.0)).length() < 1e-12));
+}
+
 /// A pen tap (down and up in one place): at the world point (x, y) of the table, nudged by `nudge` pixels.
 fn pen_tap(app: &mut AppState, x: f64, y: f64, nudge: DVec2, time_s: f64) {
     let at = px(app, x, y) + nudge;

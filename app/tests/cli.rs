@@ -450,6 +450,8 @@ fn a_pattern_that_cannot_fold_flat_says_where_on_the_command_line() {
         &bad,
         "there is no flat state 7",
     );
+}
+
 fn origami_simulator(file: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/fixtures/origami-simulator").join(file)
 }

@@ -108,7 +108,7 @@ fn states_step_through_the_flat_states() {
 fn sheet(creases: &[([f64; 2], [f64; 2], PlannedFold)]) -> Document {
     let paper = PaperSpec {
         shape: PaperShape::Square,
-        creases: Some(creases.iter().map(|&(from, to, assignment)| PlannedCrease { from, to, assignment }).collect()),
+        creases: Some(creases.iter().map(|&(from, to, assignment)| PlannedCrease { from, to, assignment, angle: None }).collect()),
         ..PaperSpec::default()
     };
     Document::new(paper).expect("sheet")

@@ -24,7 +24,7 @@ impl CreasePattern {
     /// The crease pattern of one frame of a FOLD object: 0 is the key frame, n is `file_frames[n - 1]`. A
     /// crease-pattern frame is drawn as it stands; a folded frame is unfolded through its `faces_vertices`.
     pub fn from_fold_frame(value: &serde_json::Value, frame: usize) -> Result<Self, CreasePatternError> {
-        let frames = Frames::new(value.as_object().ok_or(CreasePatternError::NotAnObject)?);
+        let frames = Frames::new(value.as_object().ok_or(CreasePatternError::NotAnObject)?)?;
         if frame >= frames.maps.len() {
             return Err(CreasePatternError::NoFrame { frame, count: frames.maps.len() });
         }
