@@ -41,6 +41,22 @@ pub enum Command {
     Diagrams(DiagramsArgs),
     /// The folding as an animation (GIF or APNG), drawn by the 3D renderer (wgpu, offscreen).
     Animate(AnimateArgs),
+    /// The paper in 3D: OBJ (with a .mtl of the two sides' colours), binary STL, or glTF binary (.glb) with the
+    /// folding animated, one morph target per step.
+    Export(ExportArgs),
+}
+
+/// Arguments of `kamiori export`.
+#[derive(Debug, clap::Args)]
+pub struct ExportArgs {
+    /// A fold script, a Kamiori FOLD file, or a crease pattern (.cp, .opx, FOLD, OBJ) as a flat pre-creased sheet.
+    pub input: PathBuf,
+    /// OUT.obj (and OUT.mtl beside it), OUT.stl or OUT.glb.
+    #[arg(short, long, value_name = "OUT.obj|OUT.stl|OUT.glb")]
+    pub output: PathBuf,
+    /// OBJ / STL: the model at the end of step N (from 1); .glb: the steps up to N. Default: all of them.
+    #[arg(long)]
+    pub step: Option<usize>,
 }
 
 /// Arguments of `kamiori diagrams`.

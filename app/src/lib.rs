@@ -17,6 +17,7 @@ pub mod cli;
 pub mod cmd_animate;
 pub mod cmd_cp;
 pub mod cmd_diagrams;
+pub mod cmd_export;
 pub mod cmd_render;
 pub mod demo;
 mod input;

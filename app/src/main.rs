@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use clap::Parser;
 use kamiori_app::cli::{self, Cli, Command, Failure};
 use kamiori_app::input_script::InputScript;
-use kamiori_app::{cmd_cp, cmd_diagrams, cmd_render, demo, platform, window};
+use kamiori_app::{cmd_cp, cmd_diagrams, cmd_export, cmd_render, demo, platform, window};
 use kamiori_core::{Document, PaperSpec, Script};
 
 fn main() {
@@ -17,6 +17,7 @@ fn main() {
         Some(Command::Cp(a)) => cmd_cp::run(a),
         Some(Command::Render(a)) => cmd_render::run(a),
         Some(Command::Diagrams(a)) => cmd_diagrams::run(a),
+        Some(Command::Export(a)) => cmd_export::run(a),
         Some(Command::Animate(a)) => animate(a),
         Some(Command::Open { file }) => input_script(args.input_script.as_deref()).and_then(|input| {
             let doc = cli::load_document(file)?;

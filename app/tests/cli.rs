@@ -155,6 +155,7 @@ fn every_command_has_help() {
         vec!["open", "--help"],
         vec!["diagrams", "--help"],
         vec!["animate", "--help"],
+        vec!["export", "--help"],
     ] {
         let out = kamiori(&args);
         assert!(out.status.success(), "{args:?}");
@@ -357,4 +358,72 @@ fn the_diagrams_pdf_opens_in_pdftoppm_page_by_page() {
         assert!(dark > 50, "page {page} shows the model's lines ({dark} dark pixels)");
     }
     assert!(!PathBuf::from(format!("{}-3.png", prefix.display())).exists(), "two pages");
+}
+
+/// The JSON chunk of a `.glb` (after the 12-byte header and the chunk's 8-byte header).
+fn glb_json(bytes: &[u8]) -> serde_json::Value {
+    assert_eq!(&bytes[..4], b"glTF");
+    let length = u32::from_le_bytes(bytes[12..16].try_into().expect("4 bytes")) as usize;
+    serde_json::from_slice(&bytes[20..20 + length]).expect("the JSON chunk parses")
+}
+
+#[test]
+fn export_writes_obj_with_its_mtl_stl_and_an_animated_glb() {
+    let obj = scratch("kite.obj");
+    assert_ok(&kamiori(&["export", utf8(&kite()), "-o", utf8(&obj)]));
+    let text = std::fs::read_to_string(&obj).expect("obj written");
+    assert!(text.contains("mtllib kite.mtl") && text.contains("usemtl front") && text.contains("usemtl back"));
+    let mtl = std::fs::read_to_string(scratch("kite.mtl")).expect("the .mtl beside it");
+    assert!(mtl.contains("newmtl front") && mtl.contains("newmtl back"));
+    let stl = scratch("kite.stl");
+    assert_ok(&kamiori(&["export", utf8(&kite()), "-o", utf8(&stl)]));
+    let bytes = std::fs::read(&stl).expect("stl written");
+    let triangles = u32::from_le_bytes(bytes[80..84].try_into().expect("count")) as usize;
+    assert!(triangles > 0 && bytes.len() == 84 + 50 * triangles, "binary STL of {triangles} triangles");
+    let glb = scratch("kite.glb");
+    assert_ok(&kamiori(&["export", utf8(&kite()), "-o", utf8(&glb)]));
+    let json = glb_json(&std::fs::read(&glb).expect("glb written"));
+    let steps = 5;
+    assert_eq!(json["meshes"][0]["primitives"][0]["targets"].as_array().map(Vec::len), Some(steps));
+    let input = json["animations"][0]["samplers"][0]["input"].as_u64().expect("times") as usize;
+    assert_eq!(json["accessors"][input]["count"], steps + 1, "a keyframe per step and the flat sheet");
+    // --step 2: the first two steps; an OBJ of the model then.
+    assert_ok(&kamiori(&["export", utf8(&kite()), "-o", utf8(&glb), "--step", "2"]));
+    let json = glb_json(&std::fs::read(&glb).expect("glb written"));
+    assert_eq!(json["meshes"][0]["primitives"][0]["targets"].as_array().map(Vec::len), Some(2));
+    let early = scratch("kite-2.obj");
+    assert_ok(&kamiori(&["export", utf8(&kite()), "-o", utf8(&early), "--step", "2"]));
+    assert_ne!(std::fs::read_to_string(&early).expect("written"), text, "step 2 is not the last step");
+}
+
+#[test]
+fn export_refuses_a_bad_format_step_or_obj_with_one_line() {
+    let out = kamiori(&["export", utf8(&kite()), "-o", utf8(&scratch("kite.ply"))]);
+    assert_bad_input(&out, &scratch("kite.ply"), "must end in .obj, .stl or .glb");
+    let out = kamiori(&["export", utf8(&kite()), "-o", utf8(&scratch("kite.glb")), "--step", "9"]);
+    assert_bad_input(&out, &kite(), "there is no step 9 (steps run from 1 to 5)");
+    let bad = write("bad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 7\n");
+    let out = kamiori(&["export", utf8(&bad), "-o", utf8(&scratch("bad.glb"))]);
+    assert_bad_input(&out, &bad, "an OBJ mesh, but it does not read as OBJ");
+}
+
+#[test]
+fn a_folded_obj_mesh_opens_as_its_crease_pattern() {
+    // A square in two triangulated halves, the top half valley folded up by 90° about y = 0.5.
+    let obj = write(
+        "folded.obj",
+        "v 0 0 0\nv 1 0 0\nv 1 0.5 0\nv 0 0.5 0\nv 1 0.5 0.5\nv 0 0.5 0.5\n\
+         vt 0 0\nvt 1 0\nvt 1 0.5\nvt 0 0.5\nvt 1 1\nvt 0 1\n\
+         f 1/1 2/2 3/3\nf 1/1 3/3 4/4\nf 4/4 3/3 5/5\nf 4/4 5/5 6/6\n",
+    );
+    let fold = scratch("folded.fold");
+    assert_ok(&kamiori(&["fold", utf8(&obj), "-o", utf8(&fold)]));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&fold).expect("written")).expect("FOLD is JSON");
+    let assignments: Vec<&str> =
+        json["edges_assignment"].as_array().expect("edges").iter().filter_map(|a| a.as_str()).collect();
+    assert_eq!(assignments.iter().filter(|a| **a == "B").count(), 6);
+    assert_eq!(json["faces_vertices"].as_array().map(Vec::len), Some(2), "the triangles merged into two faces");
+    let glb = scratch("folded.glb");
+    assert_ok(&kamiori(&["export", utf8(&obj), "-o", utf8(&glb)]));
 }

@@ -40,7 +40,8 @@
 //! 5. [`paper`] (the sheet a document starts from), [`script`] (the history as a fold script) and [`document`]
 //!    ([`Document::apply`]: history, undo, redo).
 //! 6. [`io`]: file formats, text in and text out (core reads no files): opening any file ([`read_document`], told apart by [`sniff`]), FOLD out and in ([`io::fold`]), `.cp`
-//!    and `.opx`, crease patterns as 2D lines ([`CreasePattern`]).
+//!    and `.opx`, crease patterns as 2D lines ([`CreasePattern`]), the paper in 3D ([`to_obj`], [`to_stl`],
+//!    [`to_glb`]) and triangulated meshes in ([`import_obj`]).
 //!
 //! `core/tests/floors.rs` checks the order (run `cargo test -p kamiori-core --test floors`). Each error enum lives
 //! beside the code that raises it; all are re-exported here.
@@ -73,9 +74,9 @@ pub use document::Document;
 pub use fold::{FoldError, FoldPlan, Rotation, plan_fold, rotate};
 pub use geometry::UnfoldError;
 pub use io::{
-    CreaseLine, CreasePattern, CreasePatternError, FoldFormatError, Format, ImportError, Imported, Origin, SCRIPT_KEY,
-    SheetBounds, import_cp, import_fold, import_opx, is_kamiori_json, read_document, read_document_with_notes, sniff,
-    to_fold,
+    CreaseLine, CreasePattern, CreasePatternError, FoldFormatError, Format, Frames, ImportError, Imported, MeshCrease,
+    ObjFiles, ObjImport, Origin, SCRIPT_KEY, SheetBounds, Surface, import_cp, import_fold, import_obj, import_opx,
+    is_kamiori_json, read_document, read_document_with_notes, sniff, to_fold, to_glb, to_obj, to_stl,
 };
 pub use layers::{Stacking, face_orders, stacking};
 pub use mesh::pick::{Hit, pick_top};

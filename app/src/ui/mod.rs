@@ -14,6 +14,7 @@ use kamiori_core::{
 use kamiori_render::cp::{CpOptions, render_png, render_svg};
 
 use crate::app_state::AppState;
+use crate::cmd_export::{Format3d, export_files};
 use crate::camera_control::NamedView;
 use crate::platform;
 use crate::tools::ToolKind;
@@ -58,6 +59,8 @@ pub enum FileAction {
     ExportCp,
     ExportPicture,
     ExportDiagrams,
+    /// The paper in 3D: OBJ, STL or glTF binary.
+    ExportModel,
 }
 
 impl FileAction {
@@ -69,6 +72,7 @@ impl FileAction {
             FileAction::ExportCp => "Export the crease pattern (.png or .svg)",
             FileAction::ExportPicture => "Export a picture of the model (.png)",
             FileAction::ExportDiagrams => "Export the instruction diagrams (.pdf or .svg)",
+            FileAction::ExportModel => "Export the model in 3D (.glb animated, .obj or .stl)",
         }
     }
     fn default_name(self) -> &'static str {
@@ -78,6 +82,7 @@ impl FileAction {
             FileAction::ExportCp => "kamiori-cp.svg",
             FileAction::ExportPicture => "kamiori.png",
             FileAction::ExportDiagrams => "kamiori-diagrams.pdf",
+            FileAction::ExportModel => "kamiori.glb",
         }
     }
 }
@@ -235,6 +240,9 @@ fn file_window(ctx: &egui::Context, st: &mut UiState, out: &mut Vec<UiCommand>) 
         }
         if action == FileAction::ExportDiagrams {
             format_buttons(ui, &mut st.path_text, &["pdf", "svg"]);
+        }
+        if action == FileAction::ExportModel {
+            format_buttons(ui, &mut st.path_text, &["glb", "obj", "stl"]);
         }
         ui.horizontal(|ui| {
             if ui.add(Button::new(RichText::new("OK").size(16.0)).min_size(Vec2::new(100.0, TARGET_PT))).clicked()
@@ -442,6 +450,15 @@ fn file_action(app: &mut AppState, action: FileAction, path: &Path) -> Result<St
             let bytes = instructions::export_diagrams(app, path)?;
             platform::write_bytes(path, &bytes)?;
             Ok(format!("Exported the diagrams to {}.", path.display()))
+        }
+        FileAction::ExportModel => {
+            let format = Format3d::of(path)?;
+            let files = export_files(app.doc(), format, None, path);
+            for (file, bytes) in &files {
+                platform::write_bytes(file, bytes)?;
+            }
+            let names: Vec<String> = files.iter().map(|(f, _)| f.display().to_string()).collect();
+            Ok(format!("Exported the model to {}.", names.join(" and ")))
         }
     }
 }

@@ -151,6 +151,9 @@ pub fn steps_panel(ui: &mut Ui, app: &AppState, st: &mut UiState, out: &mut Vec<
     if diagrams {
         st.file = Some(FileAction::ExportDiagrams);
     }
+    if big(ui, "3D model", false) {
+        st.file = Some(FileAction::ExportModel);
+    }
     ui.separator();
     ui.heading("Steps");
     if big(ui, "Now", app.viewing_step.is_none()) {

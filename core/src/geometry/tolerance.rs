@@ -135,3 +135,11 @@ pub const FLAT_PARALLEL_EPS: f64 = 1e-9;
 /// Named folds: two directions whose unit vectors' dot product is within this of 1 (or angles this close, in
 /// radians) are one direction.
 pub const SAME_DIRECTION_EPS: f64 = 1e-6;
+
+/// OBJ import: two triangles that meet at less than this angle (radians, about 1°) lie in one plane and belong
+/// to one face; a larger angle is a crease. Loose enough for Origami Simulator's slightly flexed facets.
+pub const MESH_FLAT_ANGLE_RAD: f64 = 0.017_453_3;
+
+/// OBJ import: a triangle folded flat onto its neighbour is a valley when it lies more than this (times the
+/// mesh's size) on its neighbour's front side, a mountain on its back; within it the fold's direction is unknown.
+pub const MESH_FOLD_SIDE_EPS: f64 = 1e-7;

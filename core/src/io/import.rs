@@ -216,6 +216,8 @@ pub enum Origin {
     Line(usize),
     /// `edges_vertices[i]` of a FOLD file, from 0.
     Edge(usize),
+    /// A triangle of an OBJ (its faces as triangulated, in file order), from 1.
+    Triangle(usize),
 }
 
 impl std::fmt::Display for Origin {
@@ -223,6 +225,7 @@ impl std::fmt::Display for Origin {
         match self {
             Origin::Line(n) => write!(f, "line {n}"),
             Origin::Edge(i) => write!(f, "`edges_vertices[{i}]`"),
+            Origin::Triangle(n) => write!(f, "triangle {n}"),
         }
     }
 }
@@ -236,6 +239,9 @@ pub enum ImportError {
     BadLine { at: Origin, what: String },
     #[error("{0}")]
     Opx(String),
+    /// A Wavefront OBJ that is not one triangulated sheet.
+    #[error("an OBJ mesh, but {0}")]
+    Obj(String),
     #[error("a FOLD file without `kamiori:script` opens as a crease pattern, and this one cannot be read as one: {0}")]
     Fold(CreasePatternError),
     #[error("it has no crease-pattern lines (only auxiliary ones, or none)")]

@@ -1,12 +1,18 @@
 //! Floor 6: file formats, text in and text out. Opening a document from any text we read, told apart by content ([`sniff`]): fold scripts,
 //! FOLD files (Kamiori's own and other tools'), ORIPA / Oriedita `.cp` and `.opx` crease patterns; writing FOLD;
-//! crease patterns as plain 2D lines for the exporters.
+//! crease patterns as plain 2D lines for the exporters; the paper in 3D as OBJ, STL and glTF binary ([`surface`],
+//! [`obj`], [`stl`], [`glb`]), and triangulated paper meshes (OBJ) in ([`obj_import`]).
 
 pub mod cp;
 pub mod crease_pattern;
 pub mod fold;
+pub mod glb;
 pub mod import;
+pub mod obj;
+pub mod obj_import;
 pub mod opx;
+pub mod stl;
+pub mod surface;
 
 use serde_json::Value;
 use thiserror::Error;
@@ -14,6 +20,11 @@ use thiserror::Error;
 pub use cp::import_cp;
 pub use crease_pattern::{CreaseLine, CreasePattern, CreasePatternError, SheetBounds};
 pub use fold::{SCRIPT_KEY, import_fold, to_fold};
+pub use glb::{Frames, to_glb};
+pub use obj::{ObjFiles, to_obj};
+pub use obj_import::{MeshCrease, ObjImport, import_obj};
+pub use stl::to_stl;
+pub use surface::Surface;
 pub use import::{ImportError, Imported, Origin, RawLine};
 pub use opx::import_opx;
 
@@ -43,18 +54,26 @@ pub enum Format {
     Json,
     /// XML: ORIPA's `.opx`.
     Opx,
+    /// Wavefront OBJ: a triangulated paper mesh.
+    Obj,
     /// Anything else is tried as lines of `type x1 y1 x2 y2` (`.cp`).
     Cp,
 }
 
 /// Tells the format by the first character that is not white space (or a byte-order mark): `{` or `[` is JSON,
-/// `<` is XML, anything else is read as `.cp`.
+/// `<` is XML; a text whose first line that is not a `#` comment starts with an OBJ statement (`v`, `vt`, `f`,
+/// `o`, `mtllib`, ...) is OBJ; anything else is read as `.cp`.
 pub fn sniff(text: &str) -> Format {
-    match text.trim_start_matches(['\u{feff}', ' ', '\t', '\r', '\n']).chars().next() {
-        Some('{' | '[') => Format::Json,
-        Some('<') => Format::Opx,
-        _ => Format::Cp,
+    let text = text.trim_start_matches(['\u{feff}', ' ', '\t', '\r', '\n']);
+    match text.chars().next() {
+        Some('{' | '[') => return Format::Json,
+        Some('<') => return Format::Opx,
+        _ => {}
     }
+    let first = text.lines().map(str::trim).find(|l| !l.is_empty() && !l.starts_with('#'));
+    let keyword = first.and_then(|l| l.split_whitespace().next()).unwrap_or_default();
+    let obj = ["v", "vt", "vn", "vp", "f", "o", "g", "s", "l", "p", "usemtl", "mtllib"];
+    if obj.contains(&keyword) || (first.is_none() && text.starts_with('#')) { Format::Obj } else { Format::Cp }
 }
 
 /// Opens a document from a file's text, telling the format by content ([`sniff`]): JSON is a fold script,
@@ -79,6 +98,7 @@ pub fn read_document_with_notes(text: &str) -> Result<(Document, Vec<String>), F
             fold::import_fold(&value)?
         }
         Format::Opx => opx::import_opx(text)?,
+        Format::Obj => obj_import::import_obj(text)?.imported,
         Format::Cp => cp::import_cp(text)?,
     };
     Ok((Document::new(imported.paper)?, imported.notes))
