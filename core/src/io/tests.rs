@@ -161,6 +161,9 @@ fn sniffing_tells_formats_by_content() {
     assert_eq!(sniff("<?xml version=\"1.0\"?>"), Format::Opx);
     assert_eq!(sniff("1 0 0 1 1"), Format::Cp);
     assert_eq!(sniff(""), Format::Cp);
+    assert_eq!(sniff("# Blender\nmtllib a.mtl\nv 0 0 0\n"), Format::Obj);
+    assert_eq!(sniff("#output from https://origamisimulator.org/\n# 6vertices\nv 0 0 0\n"), Format::Obj);
+    assert_eq!(sniff("v 0 0 0\nf 1 2 3\n"), Format::Obj);
 }
 
 mod never_panics {
