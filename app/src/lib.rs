@@ -17,15 +17,16 @@ pub mod cli;
 pub mod cmd_animate;
 pub mod cmd_cp;
 pub mod cmd_diagrams;
+pub mod cmd_export;
 pub mod cmd_render;
 pub mod demo;
 mod input;
 pub mod input_script;
+#[cfg(test)]
+mod monkey_tests;
 pub mod platform;
 #[cfg(test)]
 mod scripted_tests;
-#[cfg(test)]
-mod monkey_tests;
 mod tools;
 mod ui;
 mod view;

@@ -162,9 +162,10 @@ fn random_gestures_keep_the_mesh_valid() {
         let revision = monkey.app.doc_revision();
         let what = monkey.gesture();
         committed += usize::from(monkey.app.doc_revision() != revision);
-        let checks = [("document", monkey.app.doc().model().mesh.validate()), ("drawn", {
-            monkey.app.display_model().mesh.validate()
-        })];
+        let checks = [
+            ("document", monkey.app.doc().model().mesh.validate()),
+            ("drawn", { monkey.app.display_model().mesh.validate() }),
+        ];
         for (which, result) in checks {
             if let Err(e) = result {
                 panic!("gesture {n} ({what}, seed {seed}): the {which} mesh broke: {e}");

@@ -27,9 +27,31 @@ impl Rng {
 
 /// Text a parser finds interesting: numbers at the edges, brackets, separators, keys.
 const TOKENS: &[&[u8]] = &[
-    b"1e300", b"-1e300", b"1e9", b"-0", b"NaN", b"999999999999", b"0.5", b"[", b"]", b"{", b"}", b",", b"\"", b":",
-    b"null", b"\n", b" ", b"<", b">", b"/>", b"\"angle\": 1e300", b"\"steps\": 4000000000", b"1 0 0 1 1\n",
-    b"\"frame_inherit\": true", b"<object class=\"oripa.OriLineProxy\">",
+    b"1e300",
+    b"-1e300",
+    b"1e9",
+    b"-0",
+    b"NaN",
+    b"999999999999",
+    b"0.5",
+    b"[",
+    b"]",
+    b"{",
+    b"}",
+    b",",
+    b"\"",
+    b":",
+    b"null",
+    b"\n",
+    b" ",
+    b"<",
+    b">",
+    b"/>",
+    b"\"angle\": 1e300",
+    b"\"steps\": 4000000000",
+    b"1 0 0 1 1\n",
+    b"\"frame_inherit\": true",
+    b"<object class=\"oripa.OriLineProxy\">",
 ];
 
 fn mutate(seed: &[u8], rng: &mut Rng) -> Vec<u8> {
@@ -96,8 +118,7 @@ fn run(target: &bodies::Target, input: &[u8]) {
 
 #[test]
 fn every_fuzz_target_survives_its_seeds_and_their_mutations() {
-    let mutations: usize =
-        std::env::var("KAMIORI_FUZZ_MUTATIONS").ok().and_then(|n| n.parse().ok()).unwrap_or(600);
+    let mutations: usize = std::env::var("KAMIORI_FUZZ_MUTATIONS").ok().and_then(|n| n.parse().ok()).unwrap_or(600);
     for target in bodies::TARGETS {
         let seeds = seeds(target);
         seeds.iter().for_each(|s| run(target, s));

@@ -37,13 +37,16 @@ fn half_fold(angle: f64) -> String {
 #[test]
 fn a_fold_past_a_full_turn_is_a_full_turn() {
     // These swept degree by degree (1e300 degrees never ended); now they are a full turn, whatever that gives.
-    let full_turn = read_document(&half_fold(360.0)).map(|d| d.model().mesh.world_positions()).map_err(|e| e.to_string());
+    let full_turn =
+        read_document(&half_fold(360.0)).map(|d| d.model().mesh.world_positions()).map_err(|e| e.to_string());
     for angle in [1e9, 1e300, f64::MAX] {
-        let huge = read_document(&half_fold(angle)).map(|d| d.model().mesh.world_positions()).map_err(|e| e.to_string());
+        let huge =
+            read_document(&half_fold(angle)).map(|d| d.model().mesh.world_positions()).map_err(|e| e.to_string());
         assert_eq!(huge, full_turn, "{angle} degrees");
     }
     let back = read_document(&half_fold(-360.0)).map(|d| d.model().mesh.world_positions()).map_err(|e| e.to_string());
-    let huge_back = read_document(&half_fold(-1e300)).map(|d| d.model().mesh.world_positions()).map_err(|e| e.to_string());
+    let huge_back =
+        read_document(&half_fold(-1e300)).map(|d| d.model().mesh.world_positions()).map_err(|e| e.to_string());
     assert_eq!(huge_back, back);
 }
 

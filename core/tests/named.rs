@@ -429,7 +429,9 @@ fn a_rabbit_ear_folds_a_triangle_of_two_layers_into_a_point_lying_flat() {
         // The corner (1, 0) of the sheet lands on the hypotenuse from (0, 0) to (1, 1), |AB| = 1 from its end.
         let tip = common::world_at(&doc, [1.0, 0.0]);
         assert!((tip.x - tip.y).abs() < 1e-9, "{name}: the point lies on the diagonal: {tip}");
-        let from_end = if toward[0] > 0.5 { tip.truncate().distance(glam::DVec2::ZERO) } else {
+        let from_end = if toward[0] > 0.5 {
+            tip.truncate().distance(glam::DVec2::ZERO)
+        } else {
             tip.truncate().distance(glam::DVec2::ONE)
         };
         assert!((from_end - 1.0).abs() < 1e-9, "{name}: the point lies |AB| from the far end: {tip}");
@@ -439,6 +441,7 @@ fn a_rabbit_ear_folds_a_triangle_of_two_layers_into_a_point_lying_flat() {
     }
     // A square is no triangle.
     let mut sheet = replay(&script(&[]));
-    let err = sheet.apply(Op::RabbitEar { at: [0.5, 0.5], corner: [1.0, 0.0], toward: [1.0, 1.0] }).expect_err("refused");
+    let err =
+        sheet.apply(Op::RabbitEar { at: [0.5, 0.5], corner: [1.0, 0.0], toward: [1.0, 1.0] }).expect_err("refused");
     assert!(err.to_string().contains("triangular"), "{err}");
 }

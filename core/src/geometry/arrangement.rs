@@ -241,8 +241,12 @@ pub fn arrange<K: LineKind>(segments: &[Segment<K>], weld: f64) -> Result<(Graph
                 cuts.push(x);
             }
         }
-        limits::check("crease pieces (lines split where they cross)", pieces.len() + cuts.len(), MAX_ARRANGEMENT_PIECES)
-            .map_err(ArrangeError::TooLarge)?;
+        limits::check(
+            "crease pieces (lines split where they cross)",
+            pieces.len() + cuts.len(),
+            MAX_ARRANGEMENT_PIECES,
+        )
+        .map_err(ArrangeError::TooLarge)?;
         cuts.sort_by(|x, y| x.0.total_cmp(&y.0));
         let ids: Vec<usize> = cuts.iter().map(|&(_, p)| welder.id(p)).collect();
         for w in ids.windows(2) {

@@ -120,8 +120,7 @@ impl FurutaSolver {
         let p = self.params;
         let weight = DVec3::new(0.0, 0.0, -p.mass * p.gravity);
         let stiffness = LaneParams { k: p.k, damping: p.damping };
-        let Some(mut residual) = self.lanes.face_forces(positions, velocities, stiffness, &mut self.face_forces)
-        else {
+        let Some(mut residual) = self.lanes.face_forces(positions, velocities, stiffness, &mut self.face_forces) else {
             return self.step_scalar(positions, velocities, fixed, drag);
         };
         self.forces.clear();

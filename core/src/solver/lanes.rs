@@ -150,8 +150,7 @@ fn wide_lanes_available() -> bool {
 mod avx {
     use std::arch::x86_64::{
         __m256d, _CMP_GT_OQ, _mm256_add_pd, _mm256_and_pd, _mm256_andnot_pd, _mm256_cmp_pd, _mm256_div_pd,
-        _mm256_max_pd, _mm256_mul_pd, _mm256_set_pd, _mm256_set1_pd, _mm256_setzero_pd, _mm256_sqrt_pd,
-        _mm256_sub_pd,
+        _mm256_max_pd, _mm256_mul_pd, _mm256_set_pd, _mm256_set1_pd, _mm256_setzero_pd, _mm256_sqrt_pd, _mm256_sub_pd,
     };
 
     use glam::DVec3;
@@ -223,10 +222,8 @@ mod avx {
             );
             let len = _mm256_sqrt_pd(square);
             // k - kL/|r| where |r| > 0, else 0 (the mask's false lanes are +0).
-            let stretch = _mm256_and_pd(
-                _mm256_cmp_pd::<_CMP_GT_OQ>(len, zero),
-                _mm256_sub_pd(k, _mm256_div_pd(k_rest, len)),
-            );
+            let stretch =
+                _mm256_and_pd(_mm256_cmp_pd::<_CMP_GT_OQ>(len, zero), _mm256_sub_pd(k, _mm256_div_pd(k_rest, len)));
             // max(strain, residual) keeps the residual where the strain is NaN, as f64::max does.
             let strain = _mm256_andnot_pd(sign, _mm256_sub_pd(len, rest));
             residual = _mm256_max_pd(strain, residual);
