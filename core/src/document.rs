@@ -18,7 +18,7 @@ use history::{Entry, History};
 use crate::model::{Model, OpContext, OpError, OpReport};
 use crate::op::Op;
 use crate::paper::{PaperError, PaperSpec};
-use crate::script::{Script, ScriptError, ScriptStep};
+use crate::script::{NOTES_VERSION, Note, Script, ScriptError, ScriptStep, StepView};
 use crate::solver::{SolverMode, SolverParams};
 
 /// Default paper thickness, in sheet sizes (DESIGN.md section 2).
@@ -90,6 +90,12 @@ impl Document {
                     source,
                 })?;
             }
+            if step.view.is_some() {
+                doc.set_step_view(s, step.view);
+            }
+            for note in &step.notes {
+                doc.add_note(s, note.clone());
+            }
         }
         doc.flush_implicit();
         Ok(doc)
@@ -156,6 +162,35 @@ impl Document {
             self.forward_change(&Change::RenameStep { index, title: title.to_string() }).ok();
         } else {
             self.change_alone(Change::RenameStep { index, title: title.to_string() });
+        }
+    }
+
+    /// Adds a note (pen ink or text) to step `index` (from 0): one undo entry (one pen stroke, one text note); the
+    /// script becomes version 2. An index past the steps changes nothing.
+    pub fn add_note(&mut self, index: usize, note: Note) {
+        if index >= self.script.steps.len() {
+            return;
+        }
+        let change = Change::AddNote { index, note };
+        if self.in_transaction() {
+            self.forward_change(&change).ok();
+        } else {
+            self.change_alone(change);
+        }
+    }
+
+    /// Sets the side step `index` (from 0) is seen from (`None`: the default); an index past the steps or the
+    /// view it has already changes nothing.
+    pub fn set_step_view(&mut self, index: usize, view: Option<StepView>) {
+        match self.script.steps.get(index) {
+            Some(step) if step.view != view => {}
+            _ => return,
+        }
+        let change = Change::SetStepView { index, view };
+        if self.in_transaction() {
+            self.forward_change(&change).ok();
+        } else {
+            self.change_alone(change);
         }
     }
 
@@ -428,6 +463,18 @@ impl Document {
                 self.forward_script(Entry::SetSolver { old: self.script.solver, new: *mode });
                 Ok(())
             }
+            Change::AddNote { index, note } => {
+                if *index < self.script.steps.len() {
+                    self.forward_script(Entry::AddNote { index: *index, note: note.clone() });
+                }
+                Ok(())
+            }
+            Change::SetStepView { index, view } => {
+                if let Some(old) = self.script.steps.get(*index).map(|s| s.view) {
+                    self.forward_script(Entry::SetStepView { index: *index, old, new: *view });
+                }
+                Ok(())
+            }
         }
     }
 
@@ -507,7 +554,20 @@ impl Document {
     fn forward_script_only(&mut self, entry: &Entry) {
         let steps = &mut self.script.steps;
         match entry {
-            Entry::BeginStep { title } => steps.push(ScriptStep { title: title.clone(), ops: Vec::new() }),
+            Entry::BeginStep { title } => steps.push(ScriptStep::new(title.clone(), Vec::new())),
+            Entry::AddNote { index, note } => {
+                if let Some(s) = steps.get_mut(*index) {
+                    s.notes.push(note.clone());
+                }
+                // Notes need script version 2; a version 1 script without notes keeps its bytes.
+                self.script.version = self.script.version.max(NOTES_VERSION);
+            }
+            Entry::SetStepView { index, new, .. } => {
+                if let Some(s) = steps.get_mut(*index) {
+                    s.view = *new;
+                }
+                self.script.version = self.script.version.max(NOTES_VERSION);
+            }
             Entry::RenameStep { index, new, .. } => {
                 if let Some(s) = steps.get_mut(*index) {
                     s.title.clone_from(new);
@@ -537,6 +597,16 @@ impl Document {
                 }
             }
             Entry::SetSolver { old, .. } => self.script.solver = *old,
+            Entry::AddNote { index, .. } => {
+                if let Some(s) = steps.get_mut(*index) {
+                    s.notes.pop();
+                }
+            }
+            Entry::SetStepView { index, old, .. } => {
+                if let Some(s) = steps.get_mut(*index) {
+                    s.view = *old;
+                }
+            }
             Entry::Op { step, .. } => {
                 if let Some(s) = steps.get_mut(*step) {
                     s.ops.pop();
@@ -719,5 +789,58 @@ mod tests {
         let doc = Document::from_script(&script).expect("replays");
         assert_eq!(doc.script().to_json(), script.to_json());
         assert_eq!(doc.steps().len(), 3);
+    }
+
+    #[test]
+    fn notes_are_undo_entries_make_version_2_and_round_trip_through_the_script() {
+        let mut doc = sheet();
+        doc.begin_step("Fold in half");
+        doc.apply(crease([0.0, 0.5], [1.0, 0.5])).expect("creases");
+        assert_eq!(doc.script().version, 1);
+        assert!(!doc.script().to_json().contains("notes"));
+        let ink = Note::Ink { ink: vec![[0.1, 0.2, 0.004], [0.3, 0.25, 0.006]] };
+        let text = Note::Text { text: "Crease firmly".into(), at: [0.5, 0.6] };
+        doc.add_note(0, ink.clone());
+        doc.add_note(0, text.clone());
+        doc.add_note(9, text.clone());
+        doc.set_step_view(0, Some(StepView::Bottom));
+        assert_eq!(doc.script().version, 2);
+        assert_eq!(doc.steps()[0].notes, vec![ink.clone(), text.clone()]);
+        let json = doc.script().to_json();
+        assert!(json.contains(r#""text": "Crease firmly""#) && json.contains(r#""view": "bottom""#), "{json}");
+        let reread = Document::from_script(&Script::parse(&json).expect("parses")).expect("replays");
+        assert_eq!(reread.script().to_json(), json);
+        // One undo entry per note: the view, then the text, then the ink go back.
+        assert!(doc.undo());
+        assert_eq!(doc.steps()[0].view, None);
+        assert!(doc.undo());
+        assert_eq!(doc.steps()[0].notes, vec![ink.clone()]);
+        assert!(doc.undo());
+        assert!(doc.steps()[0].notes.is_empty());
+        doc.redo().expect("redoes");
+        assert_eq!(doc.steps()[0].notes, vec![ink]);
+    }
+
+    #[test]
+    fn bad_notes_and_views_are_refused_with_the_step_named() {
+        let with = |version: u64, step: &str| {
+            let text = format!(
+                r#"{{ "format": "kamiori-script", "version": {version}, "paper": {{}}, "steps": [ {{ "title": "A", "ops": [] }}, {step} ] }}"#
+            );
+            Script::parse(&text).map(|_| ()).map_err(|e| e.to_string())
+        };
+        assert!(with(2, r#"{ "ops": [], "notes": [ { "ink": [[0, 0, 0.01]] }, { "text": "x", "at": [0, 1] } ], "view": "iso" }"#).is_ok());
+        let refused = [
+            (1, r#"{ "ops": [], "notes": [ { "text": "x", "at": [0, 1] } ] }"#, "need \"version\": 2"),
+            (2, r#"{ "ops": [], "notes": [ { "ink": [] } ] }"#, "at least one point"),
+            (2, r#"{ "ops": [], "notes": [ { "ink": [[0, 0, 0]] } ] }"#, "width above 0"),
+            (2, r#"{ "ops": [], "notes": [ { "text": "x" } ] }"#, "`text` and `at`"),
+            (2, r#"{ "ops": [], "notes": {} }"#, "must be an array"),
+            (2, r#"{ "ops": [], "view": "left" }"#, "`view` is"),
+        ];
+        for (version, step, message) in refused {
+            let e = with(version, step).expect_err(step);
+            assert!(e.starts_with("step 2") && e.contains(message), "{step}: {e}");
+        }
     }
 }

@@ -87,7 +87,7 @@ pub use model::{Model, OpContext, OpError, OpReport, Pin};
 pub use named::{FlapLayers, NamedFoldError, NamedLayers, ReverseKind, SinkKind};
 pub use op::{Op, TurnAxis};
 pub use paper::{Color, PaperError, PaperShape, PaperSize, PaperSpec, PlannedCrease, PlannedFold};
-pub use script::{Script, ScriptError, ScriptStep};
+pub use script::{Note, Script, ScriptError, ScriptStep, StepView};
 pub use solver::{DragTarget, SolverError, SolverMode, SolverParams, settle};
 
 // Paths from before core was laid out in floors, kept so code written against them still compiles. New code

@@ -49,13 +49,95 @@ pub struct Script {
     pub steps: Vec<ScriptStep>,
 }
 
-/// One step: a title and the ops it made.
+/// One step: a title, the ops it made, and (version 2) the notes written on it and the side it is seen from.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ScriptStep {
     pub title: String,
     pub ops: Vec<Op>,
+    /// Pen ink and text notes on the step (version 2); left out of the JSON when there are none.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub notes: Vec<Note>,
+    /// The side the step is seen from in diagrams and animations (version 2); left out when not set.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub view: Option<StepView>,
 }
 
+impl ScriptStep {
+    /// A step with a title and ops, no notes and no view of its own.
+    pub fn new(title: impl Into<String>, ops: Vec<Op>) -> Self {
+        Self { title: title.into(), ops, notes: Vec::new(), view: None }
+    }
+}
+
+/// A note written on a step, in world (x, y) of the top view (the fold script's coordinates).
+///
+/// JSON: `{"ink": [[x, y, width], ...]}` (a pen stroke, `width` in sheet units, from the pen's pressure) or
+/// `{"text": "...", "at": [x, y]}` (a text note; `at` is its baseline start).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum Note {
+    Ink { ink: Vec<[f64; 3]> },
+    Text { text: String, at: [f64; 2] },
+}
+
+impl Note {
+    /// The JSON keys a note may have: one set per kind.
+    const INK_KEYS: [&str; 1] = ["ink"];
+    const TEXT_KEYS: [&str; 2] = ["text", "at"];
+
+    /// Reads a note, checking its keys and numbers (finite points, widths above zero, at least one point).
+    pub fn from_value(value: &Value) -> Result<Self, String> {
+        let obj = value.as_object().ok_or("a note is an object: {\"ink\": [...]} or {\"text\": ..., \"at\": [x, y]}")?;
+        let keys: Vec<&str> = obj.keys().map(String::as_str).collect();
+        let is = |kind: &[&str]| keys.iter().all(|k| kind.contains(k)) && keys.len() == kind.len();
+        if !is(&Self::INK_KEYS) && !is(&Self::TEXT_KEYS) {
+            return Err(format!("a note has `ink`, or `text` and `at` (found {})", keys.join(", ")));
+        }
+        let note = Note::deserialize(value).map_err(|e| format!("note: {e}"))?;
+        match &note {
+            Note::Ink { ink } => {
+                if ink.is_empty() {
+                    return Err("an ink note needs at least one point".into());
+                }
+                if ink.iter().any(|p| !p.iter().all(|x| x.is_finite()) || p[2] <= 0.0) {
+                    return Err("ink points are [x, y, width] with finite numbers and a width above 0".into());
+                }
+            }
+            Note::Text { at, .. } => {
+                if !at.iter().all(|x| x.is_finite()) {
+                    return Err("a text note's `at` must be two finite numbers".into());
+                }
+            }
+        }
+        Ok(note)
+    }
+}
+
+/// The side a step is seen from (JSON `"top"`, `"bottom"`, `"iso"`): diagrams draw top or bottom (an iso step
+/// is drawn from the top, flat), animations turn the camera.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum StepView {
+    Top,
+    Bottom,
+    Iso,
+}
+
+impl StepView {
+    /// The view's name in scripts and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Top => "top",
+            Self::Bottom => "bottom",
+            Self::Iso => "iso",
+        }
+    }
+}
+
+/// The script version that brings notes and step views.
+pub const NOTES_VERSION: u64 = 2;
+
+const STEP_KEYS: [&str; 4] = ["title", "ops", "notes", "view"];
 const TOP_LEVEL_KEYS: [&str; 6] = ["format", "version", "paper", "solver", "thickness", "steps"];
 
 impl Script {
@@ -120,6 +202,13 @@ impl Script {
                     ),
                 });
             }
+            if version < NOTES_VERSION && (!step.notes.is_empty() || step.view.is_some()) {
+                return Err(ScriptError::BadOp {
+                    step: s + 1,
+                    op: 0,
+                    message: format!("`notes` and `view` need \"version\": {NOTES_VERSION} (this script says {version})"),
+                });
+            }
         }
         Ok(Self { format: SCRIPT_FORMAT.into(), version, paper, solver, thickness, steps })
     }
@@ -133,7 +222,7 @@ impl Script {
 fn parse_step(number: usize, value: &Value) -> Result<ScriptStep, ScriptError> {
     let bad = |op: usize, message: String| ScriptError::BadOp { step: number, op, message };
     let obj = value.as_object().ok_or_else(|| bad(0, "a step is an object with `title` and `ops`".into()))?;
-    if let Some(key) = obj.keys().find(|k| *k != "title" && *k != "ops") {
+    if let Some(key) = obj.keys().find(|k| !STEP_KEYS.contains(&k.as_str())) {
         return Err(bad(0, format!("unknown key `{key}` in the step")));
     }
     let title = match obj.get("title") {
@@ -147,7 +236,22 @@ fn parse_step(number: usize, value: &Value) -> Result<ScriptStep, ScriptError> {
         .enumerate()
         .map(|(i, op)| Op::deserialize(op).map_err(|e| bad(i + 1, describe_op_error(op, e))))
         .collect::<Result<_, _>>()?;
-    Ok(ScriptStep { title, ops })
+    let notes = match obj.get("notes") {
+        None => Vec::new(),
+        Some(Value::Array(notes)) => notes
+            .iter()
+            .enumerate()
+            .map(|(i, n)| Note::from_value(n).map_err(|m| bad(0, format!("note {}: {m}", i + 1))))
+            .collect::<Result<_, _>>()?,
+        Some(_) => return Err(bad(0, "`notes` must be an array".into())),
+    };
+    let view = match obj.get("view") {
+        None => None,
+        Some(v) => Some(
+            StepView::deserialize(v).map_err(|_| bad(0, "`view` is \"top\", \"bottom\" or \"iso\"".into()))?,
+        ),
+    };
+    Ok(ScriptStep { title, ops, notes, view })
 }
 
 /// Serde's message for a bad op, led by the op's name when it has one.

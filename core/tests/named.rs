@@ -296,7 +296,7 @@ fn sunk(kind: &str) -> Document {
     let op =
         format!(r#"{{ "op": "sink", "from": [0.5, 0.3], "to": [0.3, 0.5], "at": [0.45, 0.45], "kind": "{kind}" }}"#);
     let op: Op = serde_json::from_str(&op).expect("op");
-    script.steps.push(kamiori_core::ScriptStep { title: "Sink the top".into(), ops: vec![op] });
+    script.steps.push(kamiori_core::ScriptStep::new("Sink the top", vec![op]));
     Document::from_script(&script).unwrap_or_else(|e| panic!("{kind} sink: {e}"))
 }
 

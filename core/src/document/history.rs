@@ -3,6 +3,7 @@
 //! checkpoint every [`CHECKPOINT_OPS`] ops, replayed from for undo, redo and past steps. The log holds what the
 //! fold script holds (nothing twice); checkpoints cost one model per [`CHECKPOINT_OPS`] ops.
 
+use crate::script::{Note, StepView};
 use crate::{Model, Op, SolverMode};
 
 /// A checkpoint of the model is kept after a group that brings this many ops since the last one: undo, redo
@@ -20,6 +21,10 @@ pub enum Change {
     RenameStep { index: usize, title: String },
     /// The solver for the ops that follow (recorded in the script).
     SetSolver(SolverMode),
+    /// A note (pen ink or text) added to step `index` (from 0).
+    AddNote { index: usize, note: Note },
+    /// Step `index` (from 0) is seen from `view` (none: the default).
+    SetStepView { index: usize, view: Option<StepView> },
 }
 
 /// One change as the log keeps it: with what undoing it needs.
@@ -37,6 +42,15 @@ pub(super) enum Entry {
         old: Option<SolverMode>,
         new: SolverMode,
     },
+    AddNote {
+        index: usize,
+        note: Note,
+    },
+    SetStepView {
+        index: usize,
+        old: Option<StepView>,
+        new: Option<StepView>,
+    },
     /// An op, in step `step` (from 0).
     Op {
         step: usize,
@@ -51,6 +65,8 @@ impl Entry {
             Entry::RenameStep { index, new, .. } => Change::RenameStep { index: *index, title: new.clone() },
             Entry::SetSolver { new, .. } => Change::SetSolver(*new),
             Entry::Op { op, .. } => Change::Op(op.clone()),
+            Entry::AddNote { index, note } => Change::AddNote { index: *index, note: note.clone() },
+            Entry::SetStepView { index, new, .. } => Change::SetStepView { index: *index, view: *new },
         }
     }
 
