@@ -104,6 +104,10 @@ pub struct AppState {
     /// A file offered beside the document (see [`FileOffer`]).
     pub offer: Option<FileOffer>,
     last_time_s: f64,
+    /// Annotate mode (pen ink and text notes on the step, see [`crate::annotate`]).
+    pub annotate: crate::annotate::Annotate,
+    /// A diagram export running off the UI thread (desktop; see [`crate::export_job`]).
+    pub export: Option<crate::export_job::ExportJob>,
 }
 
 impl AppState {
@@ -132,6 +136,8 @@ impl AppState {
             recovery: None,
             offer: None,
             last_time_s: 0.0,
+            annotate: Default::default(),
+            export: None,
         }
     }
 
@@ -225,6 +231,10 @@ impl AppState {
     }
 
     fn tool_gesture(&mut self, g: &ToolGesture) {
+        if self.annotate.on && self.gesture_tool.is_none() {
+            self.annotate_gesture(g);
+            return;
+        }
         if g.phase == ToolPhase::Begin {
             if let Some(step) = self.viewing_step {
                 self.say(format!("Showing step {}: tap \"Now\" to go on folding.", step + 1));
@@ -286,6 +296,21 @@ impl AppState {
             if let Some(before) = self.camera_before_nudge.take() {
                 self.view.camera = before.camera;
             }
+        }
+    }
+
+    /// In Annotate mode a tool gesture writes on the step viewed (else the last): a stroke or a note is one
+    /// document change.
+    fn annotate_gesture(&mut self, g: &ToolGesture) {
+        let Some(last) = self.doc.steps().len().checked_sub(1) else {
+            if g.phase == ToolPhase::Begin {
+                self.say("Fold something first: notes are written on a step.");
+            }
+            return;
+        };
+        if let Some(note) = self.annotate.handle(g, &self.doc.model().mesh, &self.view) {
+            self.doc.add_note(self.viewing_step.unwrap_or(last).min(last), note);
+            self.doc_changed();
         }
     }
 

@@ -63,7 +63,7 @@ fn step_pngs(diagrams: &Diagrams, dir: &Path, size: u32) -> Result<Vec<(PathBuf,
         })
     };
     let mut out = Vec::with_capacity(diagrams.steps.len() + 1);
-    for step in &diagrams.steps {
+    for step in diagrams.shown() {
         out.push((dir.join(format!("step-{:0digits$}.png", step.number)), png(&step.drawing)?));
     }
     out.push((dir.join("finished.png"), png(&diagrams.finished)?));

@@ -9,6 +9,7 @@
 //! side is `web` (wasm32 only). `autosave` writes the history after each committed change and offers it back.
 
 pub mod animation;
+mod annotate;
 mod app_state;
 pub mod autosave;
 mod camera_control;
@@ -18,6 +19,7 @@ pub mod cmd_animate;
 pub mod cmd_cp;
 pub mod cmd_diagrams;
 pub mod cmd_render;
+pub mod export_job;
 pub mod demo;
 mod input;
 pub mod input_script;

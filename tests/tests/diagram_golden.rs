@@ -171,3 +171,48 @@ fn each_kind_of_step_holds_its_symbol_in_the_svg() {
         assert_eq!(groups, vec![format!(r#"<g class="symbol {class}">"#)], "{ops}");
     }
 }
+
+#[test]
+fn the_crane_draws_each_turn_over_and_repeat_as_a_repeat_behind_symbol() {
+    let d = diagrams_of("crane.json");
+    let repeated: Vec<(usize, Option<usize>)> =
+        d.steps.iter().enumerate().filter(|(_, s)| s.repeated_in.is_some()).map(|(i, s)| (i + 1, s.repeated_in.map(|h| h + 1))).collect();
+    // Steps 5-6 repeat 4 (squash), 8-9 repeat 7 (petal), 12-13 repeat 11 (narrowing), 18-19 repeat 17 (wing).
+    let pairs = [(5, 4), (6, 4), (8, 7), (9, 7), (12, 11), (13, 11), (18, 17), (19, 17)];
+    assert_eq!(repeated, pairs.iter().map(|&(s, h)| (s, Some(h))).collect::<Vec<_>>());
+    for host in [4, 7, 11, 17] {
+        let svg = drawing_svg(&d.steps[host - 1].drawing);
+        assert!(svg.contains(r#"<g class="symbol repeat-behind">"#), "step {host} shows the repeat behind");
+    }
+    assert!(!drawing_svg(&d.steps[2].drawing).contains("repeat-behind"), "step 3 repeats nothing");
+    // The turn over at the start (nothing before it to repeat) stays.
+    assert!(d.steps[0].repeated_in.is_none());
+    let shown: Vec<usize> = d.shown().map(|s| s.number).collect();
+    assert_eq!(shown, (1..=11).collect::<Vec<_>>(), "19 steps less the four pairs, numbered again");
+    let long = sheet_svg(&sheet::long_sheet("crane", &d));
+    assert_eq!(long.matches(r#"<g class="step""#).count(), shown.len() + 1);
+    assert!(!long.contains(">Repeat behind: fold the other wing down</text>"));
+}
+
+#[test]
+fn a_step_seen_from_the_bottom_is_drawn_mirrored() {
+    let script = |view: &str| {
+        let text = format!(
+            r#"{{ "format": "kamiori-script", "version": 2, "paper": {{}}, "steps": [
+                {{ "title": "Crease", "ops": [ {{ "op": "crease", "from": [0.3, 0], "to": [0.3, 1] }} ] }},
+                {{ "title": "Fold", "ops": [ {{ "op": "fold", "at": [0.1, 0.5], "angle": 180 }} ]{view} }} ] }}"#
+        );
+        let doc = fold_file::read_document(&text).expect("replays");
+        diagram_steps(&doc).expect("diagrams").steps[1].drawing.clone()
+    };
+    let (top, bottom) = (script(""), script(r#", "view": "bottom""#));
+    let line_x = |d: &kamiori_render::diagram::Drawing| {
+        let shape = d.shapes.iter().find(|s| matches!(s.group, kamiori_render::diagram::Group::Symbol { .. })).expect("a fold line");
+        match shape.path[0] {
+            kamiori_render::diagram::PathEl::MoveTo(p) => p.x,
+            _ => panic!("a line starts with a move"),
+        }
+    };
+    let side = kamiori_render::diagram::DRAWING_SIDE;
+    assert!(line_x(&top) < side / 2.0 && line_x(&bottom) > side / 2.0, "{} {}", line_x(&top), line_x(&bottom));
+}

@@ -211,20 +211,16 @@ pub fn preview_window(ctx: &egui::Context, app: &AppState, st: &mut UiState, out
     }
 }
 
-/// The diagrams of the document as PDF (A4 pages) or SVG (one sheet), by the path's extension.
+/// The diagrams of the document as PDF (A4 pages) or SVG (one sheet), by the path's extension, made on the spot
+/// (the browser; the desktop exports off the UI thread, [`crate::export_job`]).
+#[cfg(any(test, target_arch = "wasm32"))]
 pub fn export_diagrams(app: &AppState, path: &std::path::Path) -> Result<Vec<u8>, String> {
-    use kamiori_render::diagram::{pdf, sheet, sheet_svg};
+    use crate::export_job::{diagram_format, export_bytes};
+    let format = diagram_format(path)?;
     if app.doc().steps().is_empty() {
         return Err("there are no steps to draw yet".into());
     }
-    let diagrams = diagram_steps(app.doc()).map_err(|e| e.to_string())?;
-    let name = crate::cmd_diagrams::model_name(path);
-    let ext = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
-    match ext.as_deref() {
-        Some("pdf") => Ok(pdf::pages_pdf(&name, &sheet::pages(&name, &diagrams))),
-        Some("svg") => Ok(sheet_svg(&sheet::long_sheet(&name, &diagrams)).into_bytes()),
-        _ => Err(format!("{}: diagrams are written as .pdf or .svg", path.display())),
-    }
+    export_bytes(app.doc(), path, format, &mut |_, _| true)
 }
 
 #[cfg(test)]

@@ -23,6 +23,12 @@ use panels::TARGET_PT;
 #[derive(Clone, Debug, PartialEq)]
 pub enum UiCommand {
     SetTool(ToolKind),
+    /// Annotate mode on or off (see [`crate::annotate`]).
+    Annotate(bool),
+    /// The text a tap places in Annotate mode.
+    NoteText(String),
+    /// The background diagram export has finished: collect its outcome.
+    ExportDone,
     SetLayers(Layers),
     PinsStay(bool),
     /// Folds return flat (precrease) or stay.
@@ -163,6 +169,9 @@ pub fn build(
     }
     file_window(&ctx, st, &mut out);
     instructions::preview_window(&ctx, app, st, &mut out);
+    if let Some(job) = &app.export {
+        crate::export_job::export_window(&ctx, job, &mut out);
+    }
     new_sheet_window(&ctx, st, &mut out);
     if let Some(m) = &app.message {
         panels::message_bar(&ctx, &m.text, &mut out);
@@ -321,6 +330,14 @@ fn new_sheet_window(ctx: &egui::Context, st: &mut UiState, out: &mut Vec<UiComma
 pub fn apply(app: &mut AppState, command: UiCommand) -> Option<PathBuf> {
     match command {
         UiCommand::SetTool(kind) => app.settings.active = kind,
+        UiCommand::Annotate(on) => app.annotate.on = on,
+        UiCommand::NoteText(text) => app.annotate.note_text = text,
+        UiCommand::ExportDone => {
+            if let Some(job) = app.export.take() {
+                let text = job.wait().unwrap_or_else(|e| e);
+                app.say(text);
+            }
+        }
         UiCommand::SetLayers(layers) => app.settings.layers = layers,
         UiCommand::PinsStay(on) => app.settings.pins_stay = on,
         UiCommand::UnfoldAfterFold(on) => app.settings.unfold = on,
@@ -438,6 +455,15 @@ fn file_action(app: &mut AppState, action: FileAction, path: &Path) -> Result<St
             Ok(format!("Exported the crease pattern to {}.", path.display()))
         }
         FileAction::ExportPicture => Err("pictures are drawn by the window".into()),
+        #[cfg(not(target_arch = "wasm32"))]
+        FileAction::ExportDiagrams => {
+            if app.export.is_some() {
+                return Err("An export is running: wait for it or cancel it.".into());
+            }
+            app.export = Some(crate::export_job::ExportJob::start(app.doc(), path)?);
+            Ok(format!("Exporting the diagrams to {}…", path.display()))
+        }
+        #[cfg(target_arch = "wasm32")]
         FileAction::ExportDiagrams => {
             let bytes = instructions::export_diagrams(app, path)?;
             platform::write_bytes(path, &bytes)?;

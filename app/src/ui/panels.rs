@@ -44,6 +44,7 @@ pub fn tools_panel(ui: &mut Ui, app: &AppState, out: &mut Vec<UiCommand>) {
         }
     }
     ui.label(RichText::new("A pen always creases.").small());
+    crate::annotate::annotate_panel(ui, &app.annotate, out);
     ui.separator();
     ui.label("Layers");
     let l = app.settings.layers;

@@ -23,10 +23,12 @@
 //!
 //! ## SVG classes
 //! Every symbol is one `<g class="symbol KIND">` group in the SVG (KIND from [`SymbolKind::class`], e.g.
-//! `valley-fold`, `mountain-fold`, `fold-unfold`, `turn-over`), the paper is `<g class="paper">`, so another
-//! program can check what a step shows.
+//! `valley-fold`, `mountain-fold`, `fold-unfold`, `turn-over`, `repeat-behind`), the paper is `<g class="paper">`,
+//! and every pen note on the step is a `<g class="note ink">` (a filled path) or `<g class="note text">` (a
+//! `<text>`), so another program can check what a step shows.
 
 mod draw;
+mod notes;
 pub mod pdf;
 mod png;
 mod scene;
@@ -40,9 +42,10 @@ use kamiori_core::Color;
 use thiserror::Error;
 
 pub use draw::{DRAWING_SIDE, symbol_shapes};
+pub use notes::{NOTE_INK, NoteKind, note_points, note_shapes};
 pub use png::{render_pixmap, render_png};
-pub use scene::{View, ViewFrame, model_drawing, paper_shapes};
-pub use steps::{DiagramStep, Diagrams, diagram_steps, fold_motion, symbols_for_ops};
+pub use scene::{View, ViewFrame, model_drawing, paper_shapes, step_drawing};
+pub use steps::{DiagramStep, Diagrams, diagram_steps, diagram_steps_with_progress, fold_motion, symbols_for_ops};
 pub use svg::{drawing_svg, sheet_svg};
 pub use symbol::{Motion, Segment, Symbol, SymbolKind};
 
@@ -76,6 +79,11 @@ pub enum Group {
         kind: SymbolKind,
         index: usize,
     },
+    /// A pen note written on the step; `index` is its place in the step's notes.
+    Note {
+        kind: NoteKind,
+        index: usize,
+    },
 }
 
 /// A filled and/or stroked path.
@@ -94,7 +102,7 @@ pub enum Anchor {
     Middle,
 }
 
-/// A line of text (vector outputs only: the PNG of a step leaves texts out).
+/// A line of text (vector outputs only: the PNG of a step leaves texts out, text notes included).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Text {
     pub at: DVec2,
@@ -141,6 +149,9 @@ pub enum DiagramError {
     /// The picture size is outside what can be drawn.
     #[error("image size {size_px} px is outside {min}..={max} px", min = MIN_SIZE_PX, max = MAX_SIZE_PX)]
     BadSize { size_px: u32 },
+    /// The caller's progress callback asked to stop.
+    #[error("cancelled")]
+    Cancelled,
     /// The PNG could not be encoded.
     #[error("PNG encoding failed: {0}")]
     Encode(String),

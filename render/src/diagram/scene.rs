@@ -3,10 +3,10 @@
 //! covers is hidden and a face's edges show where nothing lies on them.
 
 use glam::{DVec2, DVec3};
-use kamiori_core::{Color, EdgeKind, Model, PaperSpec};
+use kamiori_core::{Color, EdgeKind, Model, Note, PaperSpec};
 
 use super::draw::{DRAWING_SIDE, INK};
-use super::{Drawing, Group, PathEl, Pen, Shape, Symbol, symbol_shapes};
+use super::{Drawing, Group, PathEl, Pen, Shape, Symbol, note_points, note_shapes, symbol_shapes};
 
 /// Outline and folded edges, in drawing units.
 pub const OUTLINE_WIDTH: f64 = 1.5;
@@ -146,8 +146,21 @@ pub fn paper_shapes(model: &Model, paper: &PaperSpec, thickness: f64, frame: &Vi
 
 /// A drawing of `model` with `symbols`, framed to the model's bounding box and the symbols' points.
 pub fn model_drawing(model: &Model, paper: &PaperSpec, thickness: f64, symbols: &[Symbol], view: View) -> Drawing {
+    step_drawing(model, paper, thickness, symbols, &[], view)
+}
+
+/// [`model_drawing`] with the step's pen notes over it (framed to hold them too).
+pub fn step_drawing(
+    model: &Model,
+    paper: &PaperSpec,
+    thickness: f64,
+    symbols: &[Symbol],
+    notes: &[Note],
+    view: View,
+) -> Drawing {
     let mut points: Vec<DVec2> = model.mesh.vertices().map(|(_, v)| v.world.truncate()).collect();
     points.extend(symbols.iter().flat_map(Symbol::anchor_points));
+    points.extend(note_points(notes));
     let centre = model_centre(model);
     // Arrows bulge off their chord: hold the bulge too.
     for s in symbols {
@@ -159,6 +172,10 @@ pub fn model_drawing(model: &Model, paper: &PaperSpec, thickness: f64, symbols: 
     let mut shapes = paper_shapes(model, paper, thickness, &frame);
     let (symbol_shapes, texts) = symbol_shapes(symbols, &frame, centre);
     shapes.extend(symbol_shapes);
+    let (ink, note_texts) = note_shapes(notes, &frame);
+    shapes.extend(ink);
+    let mut texts = texts;
+    texts.extend(note_texts);
     Drawing { size: DVec2::splat(DRAWING_SIDE), shapes, texts }
 }
 

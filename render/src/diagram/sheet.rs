@@ -4,7 +4,7 @@
 
 use glam::DVec2;
 
-use super::{Anchor, Diagrams, Drawing, Group, Text};
+use super::{Anchor, DiagramStep, Diagrams, Drawing, Group, Text};
 
 /// A4 in points.
 pub const A4: DVec2 = DVec2::new(595.28, 841.89);
@@ -40,7 +40,8 @@ pub fn pages(name: &str, diagrams: &Diagrams) -> Vec<Page> {
     let mut out = vec![title_page(name, diagrams, A4.x, A4.y)];
     let cell = cell_size(A4.x);
     let cell_h = (A4.y - 2.0 * MARGIN - (ROWS - 1) as f64 * GAP) / ROWS as f64;
-    for chunk in diagrams.steps.chunks(COLUMNS * ROWS) {
+    let shown: Vec<&DiagramStep> = diagrams.shown().collect();
+    for chunk in shown.chunks(COLUMNS * ROWS) {
         let mut page = Page { size: A4, ..Page::default() };
         for (k, step) in chunk.iter().enumerate() {
             let (col, row) = (k % COLUMNS, k / COLUMNS);
@@ -59,12 +60,12 @@ pub fn long_sheet(name: &str, diagrams: &Diagrams) -> Page {
     let cell = cell_size(width);
     let cell_h = cell.x + header_height(3);
     let top = page.size.y + GAP;
-    for (k, step) in diagrams.steps.iter().enumerate() {
+    for (k, step) in diagrams.shown().enumerate() {
         let (col, row) = (k % COLUMNS, k / COLUMNS);
         let at = DVec2::new(MARGIN + col as f64 * (cell.x + GAP), top + row as f64 * (cell_h + GAP));
         place_step(&mut page, at, DVec2::new(cell.x, cell_h), step.number, &step.title, &step.drawing);
     }
-    let rows = diagrams.steps.len().div_ceil(COLUMNS);
+    let rows = diagrams.shown().count().div_ceil(COLUMNS);
     page.size.y = top + rows as f64 * (cell_h + GAP) + MARGIN - GAP;
     page
 }
@@ -83,7 +84,7 @@ fn title_page(name: &str, diagrams: &Diagrams, width: f64, height: f64) -> Page 
     let mut page = Page { size: DVec2::new(width, height), ..Page::default() };
     let centre = width / 2.0;
     page.texts.push(text(DVec2::new(centre, MARGIN + NAME_SIZE), NAME_SIZE, name, Anchor::Middle, true));
-    let count = diagrams.steps.len();
+    let count = diagrams.shown().count();
     let line = format!("{count} step{}", if count == 1 { "" } else { "s" });
     page.texts.push(text(DVec2::new(centre, MARGIN + NAME_SIZE + 20.0), 11.0, &line, Anchor::Middle, false));
     let top = MARGIN + NAME_SIZE + 40.0;

@@ -3,9 +3,9 @@
 //! its flap lands).
 
 use glam::{DVec2, DVec3};
-use kamiori_core::{Document, EdgeKind, Model, Op, Script};
+use kamiori_core::{Document, EdgeKind, Model, Op, Script, ScriptStep, StepView};
 
-use super::scene::{View, model_drawing};
+use super::scene::{View, model_drawing, step_drawing};
 use super::{DiagramError, Drawing, Motion, Segment, Symbol};
 
 /// A vertex that moved less than this (times the sheet size) stayed (on a fold's hinge).
@@ -15,6 +15,10 @@ const STAYED: f64 = 1e-6;
 const FAR_FRACTION: f64 = 0.02;
 /// Two lines within this (times the sheet size) of each other are one line.
 const SAME_LINE: f64 = 1e-6;
+/// Two ops' coordinates within this (times the sheet size) are the same point (a step repeated behind).
+const SAME_POINT: f64 = 1e-6;
+/// The repeat-behind arrow: this long (times the model's size), beside the repeated step's first symbol.
+const REPEAT_ARROW: f64 = 0.18;
 
 /// One step of the instructions: its number (from 1), its title, what it shows, and its picture (the model as it
 /// stood before the step, with the symbols).
@@ -26,6 +30,10 @@ pub struct DiagramStep {
     /// The model before the step.
     pub model: Model,
     pub drawing: Drawing,
+    /// Set on a "turn over" step and the step after it when that step repeats, behind, the step before the turn
+    /// over (its index from 0 in `Diagrams::steps`): that step shows the repeat-behind symbol, sheets leave these
+    /// two out.
+    pub repeated_in: Option<usize>,
 }
 
 /// Every step's diagram and a picture of the finished model.
@@ -35,15 +43,34 @@ pub struct Diagrams {
     pub finished: Drawing,
 }
 
+impl Diagrams {
+    /// The steps a sheet shows: all but those drawn as a repeat behind.
+    pub fn shown(&self) -> impl Iterator<Item = &DiagramStep> {
+        self.steps.iter().filter(|s| s.repeated_in.is_none())
+    }
+}
+
 /// Diagram steps of a document's recorded steps. The script is replayed (it replayed once already, so a failure
 /// here is an internal error).
 pub fn diagram_steps(doc: &Document) -> Result<Diagrams, DiagramError> {
+    diagram_steps_with_progress(doc, &mut |_, _| true)
+}
+
+/// [`diagram_steps`], calling `progress(steps done, steps)` before each step and once at the end; it returning
+/// false stops with [`DiagramError::Cancelled`] (a long export's progress bar and cancel button).
+pub fn diagram_steps_with_progress(
+    doc: &Document,
+    progress: &mut dyn FnMut(usize, usize) -> bool,
+) -> Result<Diagrams, DiagramError> {
     let script = doc.script();
     let mut work = empty_like(script)?;
     work.set_params(*doc.params());
     let (paper, thickness) = (script.paper.clone(), work.thickness());
     let mut steps = Vec::with_capacity(script.steps.len());
     for (s, step) in script.steps.iter().enumerate() {
+        if !progress(s, script.steps.len()) {
+            return Err(DiagramError::Cancelled);
+        }
         let before = work.model().clone();
         work.begin_step(&step.title);
         let symbols = symbols_for_ops(&mut work, &step.ops).map_err(|(o, message)| DiagramError::Replay {
@@ -52,11 +79,122 @@ pub fn diagram_steps(doc: &Document) -> Result<Diagrams, DiagramError> {
             name: step.ops[o].name(),
             message,
         })?;
-        let drawing = model_drawing(&before, &paper, thickness, &symbols, View::Top);
-        steps.push(DiagramStep { number: s + 1, title: step.title.clone(), symbols, model: before, drawing });
+        let drawing = step_drawing(&before, &paper, thickness, &symbols, &step.notes, drawing_view(step.view));
+        steps.push(DiagramStep {
+            number: s + 1,
+            title: step.title.clone(),
+            symbols,
+            model: before,
+            drawing,
+            repeated_in: None,
+        });
+    }
+    mark_repeats_behind(&script.steps, &mut steps, &paper, thickness);
+    if !progress(script.steps.len(), script.steps.len()) {
+        return Err(DiagramError::Cancelled);
     }
     let finished = model_drawing(work.model(), &paper, thickness, &[], View::Top);
     Ok(Diagrams { steps, finished })
+}
+
+/// The diagram view of a step's view: an iso step is drawn from the top (diagrams are flat).
+fn drawing_view(view: Option<StepView>) -> View {
+    match view {
+        Some(StepView::Bottom) => View::Bottom,
+        _ => View::Top,
+    }
+}
+
+/// Finds steps k that repeat step k - 2 behind (step k - 1 only turns the model over; step k's ops are step
+/// k - 2's, or their mirror image across the turn's axis): step k - 2 gets the repeat-behind symbol, steps k - 1
+/// and k are marked as drawn in it, and the shown steps are numbered again from 1.
+fn mark_repeats_behind(script: &[ScriptStep], steps: &mut [DiagramStep], paper: &kamiori_core::PaperSpec, thickness: f64) {
+    let mut k = 2;
+    while k < script.len() {
+        let turns = !script[k - 1].ops.is_empty() && script[k - 1].ops.iter().all(|o| matches!(o, Op::TurnOver { .. }));
+        let model = &steps[k].model;
+        let size = model.mesh.size();
+        let axis_x = model.centre().x;
+        if turns
+            && steps[k - 2].repeated_in.is_none()
+            && !script[k].ops.is_empty()
+            && repeats(&script[k - 2].ops, &script[k].ops, axis_x, SAME_POINT * size)
+        {
+            let anchor = steps[k - 2].symbols.iter().flat_map(|s| s.anchor_points()).last();
+            let from = anchor.unwrap_or_else(|| model.centre().truncate());
+            let extent = model_extent(&steps[k - 2].model);
+            let motion = Motion { from, to: from + DVec2::new(REPEAT_ARROW * extent, -REPEAT_ARROW * extent) };
+            let host = &mut steps[k - 2];
+            host.symbols.push(Symbol::Repeat { motion, times: 1, behind: true });
+            host.drawing =
+                step_drawing(&host.model, paper, thickness, &host.symbols, &script[k - 2].notes, drawing_view(script[k - 2].view));
+            steps[k - 1].repeated_in = Some(k - 2);
+            steps[k].repeated_in = Some(k - 2);
+            k += 3;
+        } else {
+            k += 1;
+        }
+    }
+    let mut number = 0;
+    for s in 0..steps.len() {
+        steps[s].number = match steps[s].repeated_in {
+            None => {
+                number += 1;
+                number
+            }
+            Some(host) => steps[host].number,
+        };
+    }
+}
+
+/// The longer side of the model's bounding box in (x, y).
+fn model_extent(model: &Model) -> f64 {
+    let (lo, hi) = model
+        .mesh
+        .vertices()
+        .map(|(_, v)| v.world.truncate())
+        .fold((DVec2::MAX, DVec2::MIN), |(lo, hi), p| (lo.min(p), hi.max(p)));
+    (hi - lo).max_element().max(0.0)
+}
+
+/// Whether `again` is `first` (same ops, the same coordinates) or its mirror image across the vertical line
+/// x = `axis_x` (what a turn over about that line makes of a fold on the other side), to `eps`.
+fn repeats(first: &[Op], again: &[Op], axis_x: f64, eps: f64) -> bool {
+    let as_json = |ops: &[Op]| serde_json::to_value(ops).ok();
+    let (Some(a), Some(b)) = (as_json(first), as_json(again)) else { return false };
+    same_json(&a, &b, None, eps) || same_json(&a, &b, Some(axis_x), eps)
+}
+
+/// Compares two ops' JSON: numbers to `eps`; with `mirror_x`, every point ([x, y] or [x, y, z]) of `a` mirrored
+/// across x = `mirror_x` first.
+fn same_json(a: &serde_json::Value, b: &serde_json::Value, mirror_x: Option<f64>, eps: f64) -> bool {
+    use serde_json::Value;
+    match (a, b) {
+        (Value::Array(pa), Value::Array(pb)) if pa.len() == pb.len() && is_point(pa) && is_point(pb) => {
+            pa.iter().zip(pb).enumerate().all(|(i, (x, y))| {
+                let (x, y) = (x.as_f64().unwrap_or(f64::NAN), y.as_f64().unwrap_or(f64::NAN));
+                let x = match mirror_x {
+                    Some(m) if i == 0 => 2.0 * m - x,
+                    _ => x,
+                };
+                (x - y).abs() <= eps
+            })
+        }
+        (Value::Array(pa), Value::Array(pb)) => {
+            pa.len() == pb.len() && pa.iter().zip(pb).all(|(x, y)| same_json(x, y, mirror_x, eps))
+        }
+        (Value::Object(oa), Value::Object(ob)) => {
+            oa.len() == ob.len() && oa.iter().all(|(k, v)| ob.get(k).is_some_and(|w| same_json(v, w, mirror_x, eps)))
+        }
+        (Value::Number(x), Value::Number(y)) => {
+            (x.as_f64().unwrap_or(f64::NAN) - y.as_f64().unwrap_or(f64::NAN)).abs() <= eps
+        }
+        _ => a == b,
+    }
+}
+
+fn is_point(values: &[serde_json::Value]) -> bool {
+    (2..=3).contains(&values.len()) && values.iter().all(serde_json::Value::is_number)
 }
 
 /// A document with the script's paper, solver and thickness and no steps.

@@ -65,7 +65,14 @@ fn write_drawing(out: &mut String, drawing: &Drawing) {
         out.push_str("</g>\n");
     }
     for t in &drawing.texts {
+        let note = matches!(t.group, Group::Note { .. });
+        if note {
+            let _ = writeln!(out, r#"<g class="{}">"#, class(t.group));
+        }
         write_text(out, t);
+        if note {
+            out.push_str("</g>\n");
+        }
     }
 }
 
@@ -73,6 +80,7 @@ fn class(group: Group) -> String {
     match group {
         Group::Paper => "paper".into(),
         Group::Symbol { kind, .. } => format!("symbol {}", kind.class()),
+        Group::Note { kind, .. } => format!("note {}", kind.class()),
     }
 }
 

@@ -93,6 +93,8 @@ pub enum SymbolKind {
     Pin,
     Pull,
     Repeat,
+    /// Repeat on the other side (a step after a turn over that does what the step before it did).
+    RepeatBehind,
 }
 
 impl SymbolKind {
@@ -116,6 +118,7 @@ impl SymbolKind {
             Self::Pin => "pin",
             Self::Pull => "pull",
             Self::Repeat => "repeat",
+            Self::RepeatBehind => "repeat-behind",
         }
     }
 }
@@ -139,7 +142,8 @@ impl Symbol {
             Self::Rotate { .. } => SymbolKind::Rotate,
             Self::Pin { .. } => SymbolKind::Pin,
             Self::Pull { .. } => SymbolKind::Pull,
-            Self::Repeat { .. } => SymbolKind::Repeat,
+            Self::Repeat { behind: false, .. } => SymbolKind::Repeat,
+            Self::Repeat { behind: true, .. } => SymbolKind::RepeatBehind,
         }
     }
 

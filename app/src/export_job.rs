@@ -1,0 +1,162 @@
+//! Long exports off the UI thread (desktop): the diagrams of a document made and written by a worker thread
+//! that reports how many steps are done and stops when asked; the window shows a progress bar and a cancel
+//! button while it runs. (The browser has no threads here: it exports on the spot.)
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::thread::JoinHandle;
+
+use kamiori_core::Document;
+use kamiori_render::diagram::{DiagramError, diagram_steps_with_progress, pdf, sheet, sheet_svg};
+
+/// A diagram export running on its own thread.
+pub struct ExportJob {
+    pub path: PathBuf,
+    done: Arc<AtomicUsize>,
+    total: usize,
+    cancel: Arc<AtomicBool>,
+    worker: Option<JoinHandle<Result<String, String>>>,
+}
+
+impl ExportJob {
+    /// Starts exporting `doc`'s diagrams to `path` (.pdf or .svg); the file is written only when all is made.
+    pub fn start(doc: &Document, path: &Path) -> Result<Self, String> {
+        let format = diagram_format(path)?;
+        if doc.steps().is_empty() {
+            return Err("there are no steps to draw yet".into());
+        }
+        let (done, cancel) = (Arc::new(AtomicUsize::new(0)), Arc::new(AtomicBool::new(false)));
+        let (doc, out) = (doc.clone(), path.to_path_buf());
+        let (done_w, cancel_w) = (done.clone(), cancel.clone());
+        let worker = std::thread::Builder::new()
+            .name("kamiori diagram export".into())
+            .spawn(move || {
+                let bytes = export_bytes(&doc, &out, format, &mut |k, _| {
+                    done_w.store(k, Ordering::Relaxed);
+                    !cancel_w.load(Ordering::Relaxed)
+                })?;
+                std::fs::write(&out, bytes).map_err(|e| format!("{}: {e}", out.display()))?;
+                Ok(format!("Exported the diagrams to {}.", out.display()))
+            })
+            .map_err(|e| format!("the export could not start: {e}"))?;
+        Ok(Self { path: path.to_path_buf(), done, total: doc_steps(&doc), cancel, worker: Some(worker) })
+    }
+
+    /// Steps drawn so far, of all.
+    pub fn progress(&self) -> (usize, usize) {
+        (self.done.load(Ordering::Relaxed).min(self.total), self.total)
+    }
+
+    /// Asks the worker to stop (nothing is written).
+    pub fn cancel(&self) {
+        self.cancel.store(true, Ordering::Relaxed);
+    }
+
+    /// Whether the worker has finished (then [`ExportJob::wait`] returns at once).
+    pub fn is_finished(&self) -> bool {
+        self.worker.as_ref().is_none_or(JoinHandle::is_finished)
+    }
+
+    /// Waits for the outcome.
+    pub fn wait(mut self) -> Result<String, String> {
+        match self.worker.take() {
+            Some(w) => w.join().unwrap_or_else(|_| Err("the export stopped unexpectedly".into())),
+            None => Err("the export was already collected".into()),
+        }
+    }
+}
+
+fn doc_steps(doc: &Document) -> usize {
+    doc.steps().len()
+}
+
+/// The kinds of file diagrams are exported as.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DiagramFormat {
+    Pdf,
+    Svg,
+}
+
+/// The format a path's extension asks for.
+pub fn diagram_format(path: &Path) -> Result<DiagramFormat, String> {
+    match path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
+        Some("pdf") => Ok(DiagramFormat::Pdf),
+        Some("svg") => Ok(DiagramFormat::Svg),
+        _ => Err(format!("{}: diagrams are written as .pdf or .svg", path.display())),
+    }
+}
+
+/// The diagrams of `doc` as the bytes of a PDF (A4 pages) or an SVG (one sheet), with progress and cancel.
+pub fn export_bytes(
+    doc: &Document,
+    path: &Path,
+    format: DiagramFormat,
+    progress: &mut dyn FnMut(usize, usize) -> bool,
+) -> Result<Vec<u8>, String> {
+    let diagrams = diagram_steps_with_progress(doc, progress).map_err(|e| match e {
+        DiagramError::Cancelled => "The export was cancelled; nothing was written.".to_string(),
+        other => other.to_string(),
+    })?;
+    let name = crate::cmd_diagrams::model_name(path);
+    Ok(match format {
+        DiagramFormat::Pdf => pdf::pages_pdf(&name, &sheet::pages(&name, &diagrams)),
+        DiagramFormat::Svg => sheet_svg(&sheet::long_sheet(&name, &diagrams)).into_bytes(),
+    })
+}
+
+/// The export's window while a job runs: where it writes, the progress bar and the cancel button; once the
+/// worker is done it asks for [`crate::ui::UiCommand::ExportDone`].
+pub fn export_window(ctx: &egui::Context, job: &ExportJob, out: &mut Vec<crate::ui::UiCommand>) {
+    if job.is_finished() {
+        out.push(crate::ui::UiCommand::ExportDone);
+        return;
+    }
+    let (done, total) = job.progress();
+    egui::Window::new("Exporting the diagrams").collapsible(false).resizable(false).show(ctx, |ui| {
+        ui.label(format!("{}: step {done} of {total}", job.path.display()));
+        ui.add(egui::ProgressBar::new(done as f32 / total.max(1) as f32).show_percentage());
+        if ui.button(egui::RichText::new("Cancel").size(16.0)).clicked() {
+            job.cancel();
+        }
+    });
+    ctx.request_repaint_after(std::time::Duration::from_millis(50));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use kamiori_core::Script;
+
+    fn crane() -> Document {
+        let text = include_str!("../../assets/scripts/crane.json");
+        Document::from_script(&Script::parse(text).expect("parses")).expect("replays")
+    }
+
+    #[test]
+    fn an_export_runs_off_the_caller_reports_progress_and_writes_the_pdf() {
+        let dir = std::env::temp_dir().join(format!("kamiori-export-job-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("temp dir");
+        let path = dir.join("crane.pdf");
+        let job = ExportJob::start(&crane(), &path).expect("starts");
+        assert_eq!(job.progress().1, 19);
+        let message = job.wait().expect("exports");
+        assert!(message.contains("crane.pdf"));
+        assert!(std::fs::read(&path).expect("written").starts_with(b"%PDF-"));
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_cancelled_export_writes_nothing() {
+        let dir = std::env::temp_dir().join(format!("kamiori-export-cancel-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("temp dir");
+        let path = dir.join("crane.svg");
+        let job = ExportJob::start(&crane(), &path).expect("starts");
+        job.cancel();
+        let e = job.wait().expect_err("cancelled");
+        assert!(e.contains("cancelled"), "{e}");
+        assert!(!path.exists());
+        assert!(ExportJob::start(&crane(), &dir.join("crane.png")).is_err());
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
