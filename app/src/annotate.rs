@@ -13,6 +13,12 @@ const INK_WIDTH_LIGHT: f64 = 0.002;
 const INK_WIDTH_FULL: f64 = 0.012;
 /// The text a tap places when none was typed.
 pub const DEFAULT_NOTE_TEXT: &str = "Note";
+/// Note coordinates and widths are kept to this many parts of a sheet unit (short JSON that reads back the same).
+const NOTE_PRECISION: f64 = 1e6;
+
+fn rounded(x: f64) -> f64 {
+    (x * NOTE_PRECISION).round() / NOTE_PRECISION
+}
 
 /// Annotate mode's state: on or off, the stroke being written, the text the next tap places.
 #[derive(Clone, Debug, Default)]
@@ -28,7 +34,8 @@ impl Annotate {
     pub fn handle(&mut self, g: &ToolGesture, mesh: &Mesh, view: &dyn ScreenView) -> Option<Note> {
         let world = cast(mesh, view, g.pos_px).map(|h| h.world).unwrap_or(DVec3::ZERO);
         let width = (INK_WIDTH_LIGHT + (INK_WIDTH_FULL - INK_WIDTH_LIGHT) * g.pressure.clamp(0.0, 1.0)) * mesh.size();
-        let point = [world.x, world.y, width];
+        let point = [rounded(world.x), rounded(world.y), rounded(width)];
+        let world = DVec3::new(point[0], point[1], world.z);
         match g.phase {
             ToolPhase::Begin => {
                 self.stroke = vec![point];

@@ -26,6 +26,7 @@ impl ExportJob {
         if doc.steps().is_empty() {
             return Err("there are no steps to draw yet".into());
         }
+        let total = doc_steps(doc);
         let (done, cancel) = (Arc::new(AtomicUsize::new(0)), Arc::new(AtomicBool::new(false)));
         let (doc, out) = (doc.clone(), path.to_path_buf());
         let (done_w, cancel_w) = (done.clone(), cancel.clone());
@@ -40,7 +41,7 @@ impl ExportJob {
                 Ok(format!("Exported the diagrams to {}.", out.display()))
             })
             .map_err(|e| format!("the export could not start: {e}"))?;
-        Ok(Self { path: path.to_path_buf(), done, total: doc_steps(&doc), cancel, worker: Some(worker) })
+        Ok(Self { path: path.to_path_buf(), done, total, cancel, worker: Some(worker) })
     }
 
     /// Steps drawn so far, of all.
