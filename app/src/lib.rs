@@ -9,6 +9,7 @@
 //! side is `web` (wasm32 only). `autosave` writes the history after each committed change and offers it back.
 
 pub mod animation;
+mod annotate;
 mod app_state;
 pub mod autosave;
 mod camera_control;
@@ -20,6 +21,7 @@ pub mod cmd_diagrams;
 pub mod cmd_export;
 pub mod cmd_render;
 pub mod demo;
+pub mod export_job;
 mod input;
 pub mod input_script;
 #[cfg(test)]

@@ -406,10 +406,9 @@ fn a_corpus_crease_pattern_collapses_from_a_script() {
     let imported = kamiori_core::import_cp(&std::fs::read_to_string(bird_base()).expect("corpus")).expect("imports");
     let mut script = kamiori_core::Script::new(imported.paper);
     script.version = 2;
-    script.steps.push(kamiori_core::ScriptStep {
-        title: "Collapse".into(),
-        ops: vec![kamiori_core::Op::Collapse { percent: 100.0, state: 0 }],
-    });
+    script
+        .steps
+        .push(kamiori_core::ScriptStep::new("Collapse", vec![kamiori_core::Op::Collapse { percent: 100.0, state: 0 }]));
     let path = write("imported-collapse.json", &script.to_json());
     let fold = scratch("imported-collapse.fold");
     let out = kamiori(&["fold", utf8(&path), "-o", utf8(&fold)]);
