@@ -83,7 +83,7 @@ pub use mesh::{
     Assignment, Edge, EdgeFold, EdgeId, EdgeKind, Edges, Face, FaceId, Faces, IdVec, Mesh, MeshError, Vertex, VertexId,
     Vertices, edge_folds,
 };
-pub use model::{Model, OpContext, OpError, OpReport, Pin};
+pub use model::{Model, OpContext, OpError, OpReport, PULL_STEPS, Pin};
 pub use named::{FlapLayers, NamedFoldError, NamedLayers, ReverseKind, SinkKind};
 pub use op::{Op, TurnAxis};
 pub use paper::{Color, PaperError, PaperShape, PaperSize, PaperSpec, PlannedCrease, PlannedFold};

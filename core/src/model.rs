@@ -15,6 +15,7 @@ use crate::mesh::pick::pick_top;
 use crate::mesh::{FaceId, Mesh, MeshError};
 use crate::named::{NamedFold, NamedFoldError, fold_named};
 use crate::op::{Op, TurnAxis};
+use crate::solver::kinematic::{self, KinematicParams, PointGoal};
 use crate::solver::{DragTarget, SolverError, SolverMode, SolverParams, settle, settle_in};
 
 /// A finger holding the paper: the material point under it and the face around it keep their place.
@@ -46,6 +47,8 @@ pub struct OpReport {
 /// A drag whose result is not rigid to [`DRAG_RIGID`] is retried with a nearer goal at most this many times (each
 /// halving the way).
 const DRAG_BISECTIONS: usize = 6;
+/// A pull with the default solver takes at most this many kinematic steps (one frame's budget).
+pub const PULL_STEPS: usize = 30;
 /// The `furuta2006` fold drives the touched face in increments of this many degrees ...
 const FURUTA_INCREMENT_DEG: f64 = 2.0;
 /// ... with this many solver steps after each.
@@ -274,6 +277,24 @@ impl Model {
                 drag_shortfall: Some((target.current(&moved) - to).length()),
                 ..OpReport::default()
             });
+        }
+        if cx.mode == SolverMode::Default {
+            // The mechanism's way: rigid faces turning on their creases, at most one frame's budget of steps.
+            let fixed: Vec<bool> = {
+                let pinned = self.pinned_faces();
+                self.mesh.face_ids().map(|f| pinned.contains(&f)).collect()
+            };
+            let goal = PointGoal { face: hit.face.index(), sheet: hit.sheet, goal: to };
+            let outcome = kinematic::pull(&mut self.mesh, &fixed, goal, PULL_STEPS, &KinematicParams::default());
+            self.velocities.iter_mut().for_each(|v| *v = DVec3::ZERO);
+            let mut report = OpReport { drag_shortfall: Some(outcome.shortfall), ..OpReport::default() };
+            if outcome.shortfall > DRAG_REACHED * self.mesh.size() {
+                report.notes.push(format!(
+                    "the pull went as far as the paper allows: the point stayed {:.6} from the target ({} solver steps)",
+                    outcome.shortfall, outcome.steps
+                ));
+            }
+            return Ok(report);
         }
         // Pull; if the paper cannot end rigid (the pull fought a mechanism near a flat, singular state), try
         // again toward a point half as far, and so on: the drag goes only as far as the paper allows.

@@ -135,3 +135,12 @@ pub const FLAT_PARALLEL_EPS: f64 = 1e-9;
 /// Named folds: two directions whose unit vectors' dot product is within this of 1 (or angles this close, in
 /// radians) are one direction.
 pub const SAME_DIRECTION_EPS: f64 = 1e-6;
+
+/// The kinematic solve's conjugate gradients stop when the residual falls to this fraction of where it began.
+pub const KINEMATIC_CG_TOLERANCE: f64 = 1e-10;
+
+/// A kinematic step that moves no face point more than this (times the sheet size) counts as still.
+pub const KINEMATIC_STILL: f64 = 1e-9;
+
+/// A linkage whose joints are all closer than this (times the sheet size) is whole: its faces meet at their creases.
+pub const KINEMATIC_CLOSED: f64 = 1e-8;

@@ -7,8 +7,11 @@
 //!   (rigid and planar), every crease remembers the angle it had when the operation began (soft, so a drag can
 //!   bend creases and nothing else), pinned faces do not move, and a dragged point is pulled to its target.
 //!   Folds themselves are exact rigid rotations (see [`crate::fold`]), so the solver only settles after them.
+//! - [`kinematic`]: rigid faces joined at creases, moved by Gauss-Newton steps over all their placements at once:
+//!   pinned pulls and the motion of named folds.
 
 mod furuta;
+pub mod kinematic;
 mod rigid;
 
 pub use furuta::{FurutaParams, FurutaSolver};
