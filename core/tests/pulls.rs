@@ -30,7 +30,10 @@ fn an_unreachable_hinge_pull_says_how_far_it_got() {
     let report = doc.apply(Op::Drag { at: [0.1, 0.9], to: [0.5, 0.5, 2.0] }).expect("pull");
     let shortfall = report.drag_shortfall.expect("shortfall");
     let best = 2.0 - 0.8 / 2f64.sqrt();
-    assert!(shortfall >= best - 1e-9 && shortfall < best + 2e-3, "the nearest reachable point stands straight up: {shortfall} vs {best}");
+    assert!(
+        shortfall >= best - 1e-9 && shortfall < best + 2e-3,
+        "the nearest reachable point stands straight up: {shortfall} vs {best}"
+    );
     assert!(report.notes.iter().any(|n| n.contains("as far as the paper allows")), "{:?}", report.notes);
 }
 
@@ -38,7 +41,10 @@ fn an_unreachable_hinge_pull_says_how_far_it_got() {
 fn point_at(doc: &Document, sheet: [f64; 2]) -> DVec3 {
     let mesh = &doc.model().mesh;
     let p = DVec2::from(sheet);
-    let face = mesh.face_ids().find(|&f| kamiori_core::geometry::in_convex(&mesh.face_sheet(f), p, 1e-9)).expect("on the sheet");
+    let face = mesh
+        .face_ids()
+        .find(|&f| kamiori_core::geometry::in_convex(&mesh.face_sheet(f), p, 1e-9))
+        .expect("on the sheet");
     mesh.face_map(face).expect("face with area").world_of(p)
 }
 

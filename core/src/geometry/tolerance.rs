@@ -144,3 +144,7 @@ pub const KINEMATIC_STILL: f64 = 1e-9;
 
 /// A linkage whose joints are all closer than this (times the sheet size) is whole: its faces meet at their creases.
 pub const KINEMATIC_CLOSED: f64 = 1e-8;
+
+/// A pull whose joints gape more than this (times the sheet size) halfway through its budget bends crossing creases
+/// at once (only first-order rigid): it chooses a branch.
+pub const KINEMATIC_TORN: f64 = 1e-4;

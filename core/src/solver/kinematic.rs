@@ -13,15 +13,14 @@
 
 use glam::{DMat3, DQuat, DVec2, DVec3};
 
-use crate::geometry::tolerance::{KINEMATIC_CG_TOLERANCE, KINEMATIC_CLOSED, KINEMATIC_STILL, POLAR_SINGULAR_EPS};
+use crate::geometry::tolerance::{
+    KINEMATIC_CG_TOLERANCE, KINEMATIC_CLOSED, KINEMATIC_STILL, KINEMATIC_TORN, POLAR_SINGULAR_EPS,
+};
 
 /// The most a face point may move in one step (times the sheet size).
 const KINEMATIC_TRUST: f64 = 0.2;
 /// A dragged point is pulled toward its goal as if the goal were at most this far (times the sheet size).
 const KINEMATIC_REACH: f64 = 0.1;
-/// A pull whose joints gape more than this (times the sheet size) halfway through its budget bends crossing
-/// creases at once: it chooses a branch.
-const KINEMATIC_TORN: f64 = 1e-4;
 /// Weight of a fold angle held where it is, or pressed flat, while a pull chooses a branch or closes its joints.
 const KINEMATIC_HOLD_WEIGHT: f64 = 1.0;
 /// How much the flattening weights differ between joints (breaks ties between mirror-image branches).
@@ -47,7 +46,7 @@ pub struct KinematicParams {
 
 impl Default for KinematicParams {
     fn default() -> Self {
-        Self { angle_weight: 1e-2, drag_weight: 1e-2, damping: 1e-6, cg_iterations: 200 }
+        Self { angle_weight: 0.01, drag_weight: 0.01, damping: 0.000_001, cg_iterations: 200 }
     }
 }
 
@@ -145,7 +144,8 @@ impl Linkage {
             face_verts.push(face.vertices.iter().map(|v| v.index()).collect());
             let sheet = mesh.face_sheet(f);
             let world = mesh.face_world(f);
-            placements.push(Placement::fit(&sheet, &world).unwrap_or(Placement { rot: DQuat::IDENTITY, t: DVec3::ZERO }));
+            placements
+                .push(Placement::fit(&sheet, &world).unwrap_or(Placement { rot: DQuat::IDENTITY, t: DVec3::ZERO }));
             face_sheet.push(sheet);
         }
         let sides = mesh.edge_faces();
@@ -277,7 +277,15 @@ impl Linkage {
             // The goal seen from the point no farther than a reach: the same stationary points, but Gauss-Newton
             // converges toward a far, unreachable goal instead of swinging about the nearest state.
             let r = (p - goal.goal).clamp_length_max(KINEMATIC_REACH * self.size);
-            accumulate3(&mut diag, &mut none, &mut grad, (goal.face, true, &jf), (goal.face, false, &dummy), r, params.drag_weight);
+            accumulate3(
+                &mut diag,
+                &mut none,
+                &mut grad,
+                (goal.face, true, &jf),
+                (goal.face, false, &dummy),
+                r,
+                params.drag_weight,
+            );
         }
         for (f, block) in diag.iter_mut().enumerate() {
             for k in 0..6 {
@@ -291,7 +299,10 @@ impl Linkage {
         // rotations are only good for small turns).
         let largest = (0..n)
             .filter(|&f| !self.fixed[f])
-            .map(|f| DVec3::new(delta[f][3], delta[f][4], delta[f][5]).length() + self.size * DVec3::new(delta[f][0], delta[f][1], delta[f][2]).length())
+            .map(|f| {
+                DVec3::new(delta[f][3], delta[f][4], delta[f][5]).length()
+                    + self.size * DVec3::new(delta[f][0], delta[f][1], delta[f][2]).length()
+            })
             .fold(0.0, f64::max);
         let scale = if largest > KINEMATIC_TRUST * self.size { KINEMATIC_TRUST * self.size / largest } else { 1.0 };
         let mut moved = 0.0f64;
@@ -526,7 +537,13 @@ pub struct PullOutcome {
 /// its diagonal bends both lines): rigid paper allows that only to first order. So the pull runs in four phases:
 /// pull; choose a branch (creases turned less than the most turned are pressed flat, harder the flatter they are,
 /// so of two nearly equal lines one wins); pull again on that branch; close the joints.
-pub fn pull(mesh: &mut Mesh, fixed: &[bool], goal: PointGoal, max_steps: usize, params: &KinematicParams) -> PullOutcome {
+pub fn pull(
+    mesh: &mut Mesh,
+    fixed: &[bool],
+    goal: PointGoal,
+    max_steps: usize,
+    params: &KinematicParams,
+) -> PullOutcome {
     let mut linkage = Linkage::new(mesh, fixed);
     let free = vec![None; linkage.joints.len()];
     let still = KINEMATIC_STILL * mesh.size();
