@@ -6,6 +6,7 @@ use std::hint::black_box;
 
 use criterion::{BatchSize, BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use glam::{DVec2, DVec3};
+use kamiori_core::solver::kinematic::{KinematicParams, Linkage, PointGoal};
 use kamiori_core::solver::{FurutaParams, FurutaSolver, RigidParams, RigidSolver};
 use kamiori_core::{Document, Layers, Mesh, Op, PaperSpec};
 use kamiori_core::{OpContext, cut};
@@ -107,5 +108,32 @@ fn pinned_pull(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, solver_steps, crease_cut, pinned_pull);
+/// One kinematic pull step (Gauss-Newton over every face's placement) on a pinned crease grid, the corner pulled
+/// as in `pinned_pull`: what each of a pull's at most `PULL_STEPS` steps costs.
+fn kinematic_pull_step(c: &mut Criterion) {
+    let mut group = c.benchmark_group("kinematic_pull_step");
+    for n in [8, 16] {
+        let doc = grid(n);
+        let mesh = doc.model().mesh.clone();
+        let pin = DVec2::new(0.2, 0.2);
+        let fixed: Vec<bool> =
+            mesh.face_ids().map(|f| kamiori_core::geometry::in_convex(&mesh.face_sheet(f), pin, 1e-9)).collect();
+        let corner = DVec2::new(0.95, 0.95);
+        let face = mesh.face_ids().find(|&f| kamiori_core::geometry::in_convex(&mesh.face_sheet(f), corner, 1e-9));
+        let goal =
+            PointGoal { face: face.expect("corner face").index(), sheet: corner, goal: DVec3::new(0.9, 0.9, 0.2) };
+        let targets = vec![None; Linkage::new(&mesh, &fixed).joints.len()];
+        let params = KinematicParams::default();
+        group.bench_function(BenchmarkId::from_parameter(format!("grid{}", n * n)), |b| {
+            b.iter_batched(
+                || Linkage::new(&mesh, &fixed),
+                |mut l| black_box(l.step(&targets, Some(&goal), &params)),
+                BatchSize::SmallInput,
+            )
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, solver_steps, crease_cut, pinned_pull, kinematic_pull_step);
 criterion_main!(benches);

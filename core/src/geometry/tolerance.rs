@@ -148,3 +148,6 @@ pub const KINEMATIC_CLOSED: f64 = 1e-8;
 /// A pull whose joints gape more than this (times the sheet size) halfway through its budget bends crossing creases
 /// at once (only first-order rigid): it chooses a branch.
 pub const KINEMATIC_TORN: f64 = 1e-4;
+
+/// A joint turned to within this of a half turn (radians) lies flat-folded: its sign comes from the layer order.
+pub const FLAT_TURN_EPS: f64 = 1e-6;

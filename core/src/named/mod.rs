@@ -14,6 +14,7 @@ pub mod flat_view;
 mod kinds;
 pub mod line;
 mod motion;
+pub mod motion_path;
 mod order;
 mod petal;
 mod squash;
@@ -22,6 +23,7 @@ use serde::{Deserialize, Serialize};
 
 pub use error::NamedFoldError;
 pub use kinds::{NamedFold, fold_named};
+pub use motion_path::fold_frames;
 pub use order::flat_input;
 
 /// Which layers a valley or mountain fold moves (DESIGN.md section 3b).

@@ -172,22 +172,28 @@ impl Linkage {
             size: mesh.size(),
         };
         linkage.fixed.resize(mesh.face_count(), false);
-        linkage.angles = (0..linkage.joints.len()).map(|j| linkage.angle_now(j)).collect();
+        linkage.angles = (0..linkage.joints.len()).map(|j| linkage.angles_now(j)).collect();
         linkage
     }
 
     /// The fold angle of joint `j` as the placements have it, in (-π, π].
-    fn angle_now(&self, j: usize) -> f64 {
+    pub fn angles_now(&self, j: usize) -> f64 {
         let joint = &self.joints[j];
         let q = self.placements[joint.f].rot.inverse() * self.placements[joint.g].rot;
         let b = q * joint.into_g;
         b.dot(joint.axis.cross(joint.into_g)).atan2(b.dot(joint.into_g))
     }
 
+    /// +1 when a positive turn of joint `j` lifts its second face toward the first face's front, else -1.
+    pub fn front_turn(&self, j: usize) -> f64 {
+        let joint = &self.joints[j];
+        joint.axis.cross(joint.into_g).z.signum()
+    }
+
     /// Re-reads the angles after a step, each kept continuous with its last value.
     fn update_angles(&mut self) {
         for j in 0..self.joints.len() {
-            let now = self.angle_now(j);
+            let now = self.angles_now(j);
             let last = self.angles[j];
             let turn = std::f64::consts::TAU;
             self.angles[j] = last + (now - last + std::f64::consts::PI).rem_euclid(turn) - std::f64::consts::PI;
