@@ -149,6 +149,17 @@ impl Animator {
                 }
                 Ok(model)
             }
+            _ if is_named(op) => {
+                // A named fold moves along its creases from the flat state before it to the one after it.
+                let before = self.work.model().mesh.clone();
+                self.apply(op.clone(), applied)?;
+                let mut model = self.work.model().clone();
+                if let Some(frames) = kamiori_core::named::fold_frames(&before, &model.mesh, NAMED_FRAMES) {
+                    let k = ((u * frames.len() as f64).ceil() as usize).clamp(1, frames.len());
+                    model.mesh.set_world_positions(&frames[k - 1]);
+                }
+                Ok(model)
+            }
             _ => {
                 self.apply(op.clone(), applied)?;
                 Ok(self.work.model().clone())
@@ -157,9 +168,28 @@ impl Animator {
     }
 }
 
+/// Frames of a named fold's motion (each shown frame is the nearest of them).
+const NAMED_FRAMES: usize = 24;
+
+/// Whether an op is a named fold (script version 2).
+fn is_named(op: &Op) -> bool {
+    !matches!(
+        op,
+        Op::Crease { .. }
+            | Op::Fold { .. }
+            | Op::TurnOver { .. }
+            | Op::RotateModel { .. }
+            | Op::Pin { .. }
+            | Op::Unpin { .. }
+            | Op::UnpinAll
+            | Op::Drag { .. }
+            | Op::Settle { .. }
+    )
+}
+
 /// Whether an op takes time in an animation.
 fn moves(op: &Op) -> bool {
-    matches!(op, Op::Fold { .. } | Op::TurnOver { .. } | Op::RotateModel { .. } | Op::Drag { .. })
+    matches!(op, Op::Fold { .. } | Op::TurnOver { .. } | Op::RotateModel { .. } | Op::Drag { .. }) || is_named(op)
 }
 
 /// `model` turned rigidly `u` of a half turn about the turn-over axis through its centre (negative: back).
