@@ -167,3 +167,18 @@ pub const MESH_FLAT_ANGLE_RAD: f64 = 0.017_453_3;
 /// OBJ import: a triangle folded flat onto its neighbour is a valley when it lies more than this (times the
 /// mesh's size) on its neighbour's front side, a mountain on its back; within it the fold's direction is unknown.
 pub const MESH_FOLD_SIDE_EPS: f64 = 1e-7;
+/// The kinematic solve's conjugate gradients stop when the residual falls to this fraction of where it began.
+pub const KINEMATIC_CG_TOLERANCE: f64 = 1e-10;
+
+/// A kinematic step that moves no face point more than this (times the sheet size) counts as still.
+pub const KINEMATIC_STILL: f64 = 1e-9;
+
+/// A linkage whose joints are all closer than this (times the sheet size) is whole: its faces meet at their creases.
+pub const KINEMATIC_CLOSED: f64 = 1e-8;
+
+/// A pull whose joints gape more than this (times the sheet size) halfway through its budget bends crossing creases
+/// at once (only first-order rigid): it chooses a branch.
+pub const KINEMATIC_TORN: f64 = 1e-4;
+
+/// A joint turned to within this of a half turn (radians) lies flat-folded: its sign comes from the layer order.
+pub const FLAT_TURN_EPS: f64 = 1e-6;
