@@ -160,7 +160,7 @@ fn a_garbage_crease_pattern_exits_2_with_one_line() {
         ("garbage.cp", "this is not a crease pattern\n", "not a fold script, a FOLD file or a crease pattern"),
         ("broken.cp", "1 0 0 1 0\n2 0 0 1 oops\n", "line 2"),
         ("open.cp", "1 0 0 1 0\n1 1 0 1 1\n", "does not close a sheet"),
-        ("broken.opx", "<?xml version=\"1.0\"?><java class=\"java.beans.XMLDecoder\"><object", "not closed"),
+        ("broken.opx", "<?xml version=\"1.0\"?><java class=\"java.beans.XMLDecoder\"><object", "never closed"),
     ] {
         let path = write(name, text);
         let out = kamiori(&["cp", path.to_str().expect("utf8"), "-o", scratch("x.png").to_str().expect("utf8")]);

@@ -11,11 +11,11 @@ use crate::crease::{CreaseError, cut};
 use crate::fold::{FoldError, FoldPlan, Rotation, flips, landing, plan_fold, rotate};
 use crate::geometry::axioms::{AxiomError, FoldLine, axiom_fold, axiom_folds};
 use crate::geometry::in_convex;
-use crate::geometry::tolerance::{AXIOM_EPS, DRAG_REACHED, DRAG_RIGID, PIN_PICK_RADIUS, WELD_EPS};
+use crate::geometry::tolerance::{AXIOM_EPS, DRAG_REACHED, DRAG_RIGID, FOLDED_ONTO_COS, PIN_PICK_RADIUS, WELD_EPS};
 use crate::layers::{Stacking, restack, stacking};
 use crate::limits::{self, MAX_FACES, MAX_SETTLE_STEPS, TooLarge};
-use crate::mesh::pick::pick_top;
-use crate::mesh::{FaceId, Mesh, MeshError};
+use crate::mesh::pick::{Hit, pick_top};
+use crate::mesh::{FaceId, Mesh, MeshError, VertexId};
 use crate::named::{NamedFold, NamedFoldError, fold_named};
 use crate::op::{Op, TurnAxis};
 use crate::solver::kinematic::{self, KinematicParams, PointGoal};
@@ -339,15 +339,22 @@ impl Model {
                 ..OpReport::default()
             });
         }
-        if cx.mode == SolverMode::Default {
+        // The rigid solve knows no contact: paper already folded onto paper goes by the contact solver's way.
+        if cx.mode == SolverMode::Default && !folded_onto_itself(&self.mesh) {
             // The mechanism's way: rigid faces turning on their creases, at most one frame's budget of steps.
             let fixed: Vec<bool> = {
                 let pinned = self.pinned_faces();
                 self.mesh.face_ids().map(|f| pinned.contains(&f)).collect()
             };
             let goal = PointGoal { face: hit.face.index(), sheet: hit.sheet, goal: to };
+            let before = self.mesh.clone();
             let outcome = kinematic::pull(&mut self.mesh, &fixed, goal, PULL_STEPS, &KinematicParams::default());
             self.velocities.iter_mut().for_each(|v| *v = DVec3::ZERO);
+            if faces_cross(&self.mesh) {
+                // Where it pushed paper through paper, the contact solver's way decides instead.
+                self.mesh = before;
+                return self.drag_with_contact(hit, target, to, &held, cx);
+            }
             let mut report = OpReport { drag_shortfall: Some(outcome.shortfall), ..OpReport::default() };
             if outcome.shortfall > DRAG_REACHED * self.mesh.size() {
                 report.notes.push(format!(
@@ -357,6 +364,20 @@ impl Model {
             }
             return Ok(report);
         }
+        self.drag_with_contact(hit, target, to, &held, cx)
+    }
+
+    /// The drag by the solver with contact: pull, and where the paper cannot end rigid, pull toward a point half as
+    /// far, and so on.
+    fn drag_with_contact(
+        &mut self,
+        hit: Hit,
+        target: DragTarget,
+        to: DVec3,
+        held: &[bool],
+        cx: OpContext,
+    ) -> Result<OpReport, OpError> {
+        let held = held.to_vec();
         // Pull; if the paper cannot end rigid (the pull fought a mechanism near a flat, singular state), try
         // again toward a point half as far, and so on: the drag goes only as far as the paper allows.
         let mut goal = to;
@@ -486,4 +507,25 @@ pub enum OpError {
     Axiom(#[from] AxiomError),
     #[error("{0}")]
     CreaseFields(&'static str),
+}
+
+/// Whether two faces of the mesh pass through each other (faces sharing a vertex are not tested).
+fn faces_cross(mesh: &Mesh) -> bool {
+    let eps = crate::geometry::tolerance::WELD_EPS * mesh.size();
+    let polygons: Vec<(Vec<DVec3>, Vec<VertexId>)> = mesh
+        .faces()
+        .map(|(_, f)| (f.vertices.iter().map(|&v| mesh.vertex(v).world).collect(), f.vertices.clone()))
+        .collect();
+    polygons.iter().enumerate().any(|(i, (p, pv))| {
+        polygons[i + 1..].iter().any(|(q, qv)| !pv.iter().any(|v| qv.contains(v)) && crate::contact::crosses(p, q, eps))
+    })
+}
+
+/// Whether some crease has its two faces folded (nearly) flat onto each other: paper lying on paper.
+fn folded_onto_itself(mesh: &Mesh) -> bool {
+    let sides = mesh.edge_faces();
+    mesh.edges().any(|(e, _)| {
+        let s = sides[e.index()];
+        matches!((s.left, s.right), (Some(l), Some(r)) if mesh.face_normal(l).dot(mesh.face_normal(r)) < FOLDED_ONTO_COS)
+    })
 }

@@ -182,3 +182,7 @@ pub const KINEMATIC_TORN: f64 = 1e-4;
 
 /// A joint turned to within this of a half turn (radians) lies flat-folded: its sign comes from the layer order.
 pub const FLAT_TURN_EPS: f64 = 1e-6;
+
+/// A pinned pull: two faces of a crease whose normals' cosine is below this lie (nearly) folded onto each other
+/// (past about 170°), so the pull goes by the solver with contact rather than the rigid solve, which has none.
+pub const FOLDED_ONTO_COS: f64 = -0.985;

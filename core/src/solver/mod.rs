@@ -11,8 +11,8 @@
 //!   pinned pulls and the motion of named folds.
 
 mod furuta;
-mod lanes;
 pub mod kinematic;
+mod lanes;
 mod rigid;
 
 pub use furuta::{FurutaParams, FurutaSolver};
