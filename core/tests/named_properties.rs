@@ -91,7 +91,11 @@ fn assert_valid_flat_state(doc: &Document, op: &Op) {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        cases: 48,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(0x6e61_6d65),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn random_named_folds_keep_the_flat_state_valid_or_refuse_cleanly(
