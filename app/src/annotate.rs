@@ -74,13 +74,14 @@ impl Annotate {
 pub fn annotate_panel(ui: &mut egui::Ui, annotate: &Annotate, out: &mut Vec<crate::ui::UiCommand>) {
     use crate::ui::UiCommand;
     let label = egui::RichText::new("Annotate").size(17.0);
-    if ui.add(egui::Button::selectable(annotate.on, label)).clicked() {
+    let target = egui::Vec2::new(ui.available_width(), crate::ui::panels::TARGET_PT);
+    if ui.add(egui::Button::selectable(annotate.on, label).min_size(target)).clicked() {
         out.push(UiCommand::Annotate(!annotate.on));
     }
     if annotate.on {
         ui.label(egui::RichText::new("The pen writes on the step; a tap places this note:").small());
         let mut text = annotate.note_text.clone();
-        if ui.text_edit_singleline(&mut text).changed() {
+        if ui.add(egui::TextEdit::singleline(&mut text).min_size(target)).changed() {
             out.push(UiCommand::NoteText(text));
         }
     }
