@@ -60,7 +60,8 @@ pub fn tools_panel(ui: &mut Ui, app: &AppState, out: &mut Vec<UiCommand>) {
         ui.horizontal_wrapped(|ui| {
             for n in 1..=7u8 {
                 let chosen = app.settings.axiom == n;
-                if ui.add(Button::selectable(chosen, RichText::new(n.to_string()).size(16.0))).clicked() {
+                let digit = Button::selectable(chosen, RichText::new(n.to_string()).size(16.0));
+                if ui.add(digit.min_size(Vec2::splat(TARGET_PT))).clicked() {
                     out.push(UiCommand::SetAxiom(n));
                 }
             }
