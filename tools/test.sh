@@ -5,7 +5,7 @@
 set -eu
 cd "$(dirname "$0")/.."
 
-KAMIORI_PACKAGES="mesa-vulkan-drivers libvulkan1 xvfb xauth imagemagick"
+KAMIORI_PACKAGES="mesa-vulkan-drivers libvulkan1 xvfb xauth imagemagick poppler-utils"
 . tools/setup.sh
 
 cargo build --workspace --locked
