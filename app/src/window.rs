@@ -340,6 +340,13 @@ impl WindowApp {
         }
         self.play_input(event_loop, self.clock.now_s());
         let (Some(window), Some(egui_state)) = (self.window.clone(), self.egui_state.as_mut()) else { return Ok(()) };
+        // A window of no size (the page's canvas before the page is laid out, a minimised window) has nothing to
+        // show: egui would lay the panels out against its default 10000-point screen, and the page's tests would
+        // read those places. Its `Resized` asks for the next frame.
+        let size = window.inner_size();
+        if size.width == 0 || size.height == 0 {
+            return Ok(());
+        }
         let now = self.clock.now_s();
         let ui_start = Instant::now();
         if let Some(demo) = &mut self.demo {
