@@ -9,6 +9,9 @@ use glam::DVec2;
 
 use super::{AREA_FRACTION, FlatInput, LayerError, SNAP_FRACTION};
 
+/// How many times the cut pieces are cut again (each round finds what the last one's snapping made cross).
+const RESPLIT_ROUNDS: usize = 8;
+
 /// A piece of folded edge between two arrangement points, with nothing crossing it.
 #[derive(Clone, Debug)]
 pub struct Segment {
@@ -198,9 +201,18 @@ impl Arrangement {
             });
             long[i].1.push(e);
         }
-        let splits = split_points(&mut snapper, &long);
+        // Cutting moves a segment by up to the snapping distance, which can make it cross or touch another it
+        // missed before (near-parallel creases): cut the pieces again until nothing more is found.
+        let mut segments = sub_segments(&long, split_points(&mut snapper, &long));
+        for _ in 0..RESPLIT_ROUNDS {
+            let pieces: Vec<([usize; 2], Vec<usize>)> = segments.iter().map(|s| (s.ends, s.edges.clone())).collect();
+            let splits = split_points(&mut snapper, &pieces);
+            if splits.iter().all(Vec::is_empty) {
+                break;
+            }
+            segments = sub_segments(&pieces, splits);
+        }
         let points = snapper.points;
-        let segments = sub_segments(&long, splits);
         let (cells, segments) = trace_cells(&points, segments)?;
         let cells = cover_cells(input, cells, &segments)?;
         let (pairs, pair_index) = overlap_pairs(input.faces.len(), &cells, min_area);
@@ -325,8 +337,10 @@ fn crossing(points: &[DVec2], eps: f64, [a, b]: [usize; 2], [c, d]: [usize; 2]) 
     }
     let t = cross(q - p, s) / denom;
     let u = cross(q - p, r) / denom;
-    let (mt, mu) = (eps / lr, eps / ls);
-    if t <= mt || t >= 1.0 - mt || u <= mu || u >= 1.0 - mu {
+    // A crossing within eps of an end is kept too: the caller only gets here when neither segment's ends were
+    // found on the other, which happens when the crossing lies near an end of each (two ends a little more than
+    // eps apart). Snapped, the crossing joins the other segment to that end.
+    if !(0.0..=1.0).contains(&t) || !(0.0..=1.0).contains(&u) {
         return None;
     }
     Some((p + r * t, t, u))

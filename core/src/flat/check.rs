@@ -129,7 +129,8 @@ impl Geometry {
         cross(q - p, self.centroids[f] - p) > 0.0
     }
 
-    /// Whether face c's interior holds a piece of segment p-q of positive length (not along one of c's sides).
+    /// Whether face c's interior holds a piece of segment p-q of positive length deeper than the line tolerance
+    /// (not along one of c's sides, nor a sliver beside one).
     fn crosses(&self, c: usize, p: DVec2, q: DVec2) -> bool {
         let poly = &self.polygons[c];
         let d = q - p;
@@ -138,11 +139,8 @@ impl Geometry {
         for i in 0..poly.len() {
             let (a, b) = (poly[i], poly[(i + 1) % poly.len()]);
             let n = (b - a).normalize_or_zero();
-            // Signed distances (inside positive) of the segment's ends from side a-b.
-            let (sp, sq) = (cross(n, p - a), cross(n, q - a));
-            if sp.abs() < self.line_tol && sq.abs() < self.line_tol {
-                return false;
-            }
+            // Signed distances of the segment's ends inside side a-b, less the tolerance: the face shrunk by it.
+            let (sp, sq) = (cross(n, p - a) - self.line_tol, cross(n, q - a) - self.line_tol);
             if sp < 0.0 && sq < 0.0 {
                 return false;
             }
@@ -231,7 +229,7 @@ impl<'a> Checker<'a> {
             match *rule {
                 Rule::Edges(faces, sides) => check_edge_pair(order, faces, sides)?,
                 Rule::Crossing(a, b, c) => {
-                    if between(order, a, b, c)? {
+                    if between(order, a, b, c) == Some(true) {
                         return Err(LayerError::new(
                             vec![a, b, c],
                             format!("face {c} crosses the edge between faces {a} and {b} but lies between them"),
@@ -354,11 +352,11 @@ fn folded_edges(input: &FlatInput, geo: &Geometry) -> Vec<FoldedEdge> {
         .collect()
 }
 
-/// Whether x lies between a and b in the order (an error when a pair is not ordered).
-fn between(order: &LayerOrder, a: usize, b: usize, x: usize) -> Result<bool, LayerError> {
-    let ax = order.above(a, x).ok_or_else(|| missing(a, x))?;
-    let bx = order.above(b, x).ok_or_else(|| missing(b, x))?;
-    Ok(ax != bx)
+/// Whether x lies between a and b in the order; `None` when a pair is not ordered. Every pair that must be ordered
+/// was checked before the rules: one left out overlaps by a sliver (within the tolerance band), and the rule does
+/// not hold over a sliver.
+fn between(order: &LayerOrder, a: usize, b: usize, x: usize) -> Option<bool> {
+    Some(order.above(a, x)? != order.above(b, x)?)
 }
 
 /// Every pair of interior edges overlapping along one line with positive length, and every face crossing an
@@ -410,14 +408,15 @@ fn check_edge_pair(
     }
     match (sa == sb, sc == sd) {
         (true, true) => {
-            if sa == sc && between(order, a, b, c)? != between(order, a, b, d)? {
+            let (Some(c_in), Some(d_in)) = (between(order, a, b, c), between(order, a, b, d)) else { return Ok(()) };
+            if sa == sc && c_in != d_in {
                 return Err(LayerError::new(faces, "two folds on one line interleave"));
             }
         }
         (true, false) | (false, true) => {
             let ((a, b, s), (c, sc, d)) = if sa == sb { ((a, b, sa), (c, sc, d)) } else { ((c, d, sc), (a, sa, b)) };
             let x = if sc == s { c } else { d };
-            if between(order, a, b, x)? {
+            if between(order, a, b, x) == Some(true) {
                 return Err(LayerError::new(
                     faces,
                     format!("face {x} runs across a fold's line but lies inside the fold"),
@@ -427,8 +426,7 @@ fn check_edge_pair(
         (false, false) => {
             // a and the one of c, d on a's side; b and the other.
             let (near, far) = if sc == sa { (c, d) } else { (d, c) };
-            let one = order.above(a, near).ok_or_else(|| missing(a, near))?;
-            let other = order.above(b, far).ok_or_else(|| missing(b, far))?;
+            let (Some(one), Some(other)) = (order.above(a, near), order.above(b, far)) else { return Ok(()) };
             if one != other {
                 return Err(LayerError::new(faces, "two sheets crossing one line swap their order there"));
             }

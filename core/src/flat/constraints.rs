@@ -6,6 +6,8 @@
 
 use std::sync::OnceLock;
 
+use glam::DVec2;
+
 use std::collections::HashSet;
 
 use super::arrangement::{Arrangement, FaceTable};
@@ -48,7 +50,7 @@ impl Kind {
     }
 
     /// Whether a full assignment (bit j: the first face of pair j lies above) is allowed.
-    fn valid(self, bits: u32) -> bool {
+    pub fn valid(self, bits: u32) -> bool {
         let b = |j: u32| bits >> j & 1 == 1;
         match self {
             Kind::TacoTaco => taco_taco_valid().contains(&bits),
@@ -210,18 +212,13 @@ impl System {
         edge_constraints(input, arrangement, &mut keys);
         keys.sort_unstable();
         keys.dedup();
-        let raw: Vec<(Kind, [usize; 4])> = keys.into_iter().map(unpack_constraint).collect();
-        let (kept, pruned) = transitivity(arrangement, &raw, input.faces.len());
-        let mut system = System { pruned_triples: pruned, ..System::default() };
-        let total = raw.len() + kept.len();
-        system.kinds.reserve(total);
-        system.faces.reserve(total);
-        system.slot_start.reserve(total + 1);
-        system.slot_data.reserve(total * 3);
+        let mut raw: Vec<(Kind, [usize; 4])> = keys.into_iter().map(unpack_constraint).collect();
+        let mut system = System::default();
         system.slot_start.push(0);
-        for (kind, faces) in raw {
-            system.push(arrangement, kind, faces);
-        }
+        // Only the constraints kept (every pair overlapping) may stand in for the triples they imply.
+        raw.retain(|&(kind, faces)| system.push(arrangement, kind, faces));
+        let (kept, pruned) = transitivity(arrangement, &raw, input.faces.len());
+        system.pruned_triples = pruned;
         for [a, b, c] in kept {
             system.push(arrangement, Kind::Transitivity, [a, b, c, c]);
         }
@@ -230,13 +227,14 @@ impl System {
         Ok(system)
     }
 
-    fn push(&mut self, arrangement: &Arrangement, kind: Kind, faces: [usize; 4]) {
+    /// Adds a constraint; false (and nothing added) when one of its pairs does not overlap.
+    fn push(&mut self, arrangement: &Arrangement, kind: Kind, faces: [usize; 4]) -> bool {
         let (pairs, k) = kind.pairs(faces);
         let mut slots = [0u32; 6];
         for j in 0..k {
             let (f, g) = pairs[j];
             // A pair that does not overlap means the constraint came from a sliver: it constrains nothing real.
-            let Some((p, rev)) = arrangement.pair_index.get(f, g) else { return };
+            let Some((p, rev)) = arrangement.pair_index.get(f, g) else { return false };
             slots[j] = (p as u32) << 1 | u32::from(rev);
         }
         self.kinds.push(kind);
@@ -244,6 +242,7 @@ impl System {
         self.slot_data.extend_from_slice(&slots[..k]);
         self.slot_start.push(self.slot_data.len() as u32);
         self.counts[kind as usize] += 1;
+        true
     }
 
     /// Constraint c's slots (`pair << 1 | reversed`).
@@ -309,24 +308,37 @@ fn canonical(kind: Kind, f: [usize; 4]) -> (Kind, [usize; 4]) {
 /// Taco-taco, taco-tortilla and tortilla-tortilla from each segment: pairs of crease-pattern edges on it
 /// (edge × edge), and edges with a face crossing the segment (edge × face).
 fn edge_constraints(input: &FlatInput, arrangement: &Arrangement, out: &mut Vec<u128>) {
-    let mut pieces: Vec<Piece> = Vec::new();
+    // Each edge on the segment: its piece, and its own folded direction turned along the segment's.
+    let mut pieces: Vec<(Piece, DVec2, f64)> = Vec::new();
     let mut crossing: Vec<usize> = Vec::new();
-    for (s, seg) in arrangement.segments.iter().enumerate() {
+    for seg in &arrangement.segments {
         pieces.clear();
+        let along = arrangement.points[seg.ends[1]] - arrangement.points[seg.ends[0]];
         for &e in &seg.edges {
             if let [Some(f), Some(g)] = input.edges[e].faces {
-                let (sf, sg) = (arrangement.side(s, f), arrangement.side(s, g));
-                pieces.push(if sf == sg {
+                let [v0, v1] = input.edges[e].ends.map(|v| input.vertices[v]);
+                let d = if (v1 - v0).dot(along) >= 0.0 { v1 - v0 } else { v0 - v1 };
+                // Sides from the edge's own line: a segment snapped short can point elsewhere.
+                let side = |f: usize| if cross(d, arrangement.centroids[f] - v0) > 0.0 { 1i8 } else { -1 };
+                let (sf, sg) = (side(f), side(g));
+                let piece = if sf == sg {
                     Piece::Taco(f, g, sf)
                 } else if sf > 0 {
                     Piece::Tortilla(f, g)
                 } else {
                     Piece::Tortilla(g, f)
-                });
+                };
+                let len = d.length();
+                pieces.push((piece, d / len, len));
             }
         }
-        for (i, &p) in pieces.iter().enumerate() {
-            for &q in &pieces[i + 1..] {
+        for (i, &(p, u, lu)) in pieces.iter().enumerate() {
+            for &(q, w, lw) in &pieces[i + 1..] {
+                // Two edges meet on one segment without lying on one line where snapping merged the ends of a
+                // thin wedge between them: no line constraint joins them there.
+                if cross(u, w).abs() * lu.min(lw) > 2.0 * arrangement.eps {
+                    continue;
+                }
                 if let Some(c) = edge_pair(p, q) {
                     out.push(pack_constraint(canonical(c.0, c.1)));
                 }
@@ -337,7 +349,7 @@ fn edge_constraints(input: &FlatInput, arrangement: &Arrangement, out: &mut Vec<
         crossing.clear();
         intersect(&arrangement.cells[l].faces, &arrangement.cells[r].faces, &mut crossing);
         for &c in &crossing {
-            for &p in &pieces {
+            for &(p, _, _) in &pieces {
                 let (a, b) = match p {
                     Piece::Taco(a, b, _) | Piece::Tortilla(a, b) => (a, b),
                 };
@@ -345,6 +357,10 @@ fn edge_constraints(input: &FlatInput, arrangement: &Arrangement, out: &mut Vec<
             }
         }
     }
+}
+
+fn cross(a: DVec2, b: DVec2) -> f64 {
+    a.x * b.y - a.y * b.x
 }
 
 fn edge_pair(p: Piece, q: Piece) -> Option<(Kind, [usize; 4])> {
