@@ -16,8 +16,8 @@ use crate::input::{
 };
 use crate::tools::crease_tool::CREASE_STEP_TITLE;
 use crate::tools::{
-    AxiomTool, CommitKind, CreaseTool, DragTool, FoldTool, HeldPin, PinTool, Preview, ToolCommand, ToolContext,
-    ToolKind, xy,
+    AxiomTool, CommitKind, CreaseTool, DragTool, FoldTool, HeldPin, NamedChoice, NamedKind, NamedTool, PinTool,
+    Preview, ToolCommand, ToolContext, ToolKind, xy,
 };
 use crate::view::cast;
 
@@ -36,6 +36,10 @@ pub struct Settings {
     pub unfold: bool,
     /// The Huzita–Justin axiom (1 to 7) the axiom tool makes.
     pub axiom: u8,
+    /// The fold the named-fold tool makes.
+    pub named: NamedKind,
+    /// A pleat's or crimp's width (sheet units).
+    pub pleat_width: f64,
 }
 
 impl Default for Settings {
@@ -47,6 +51,8 @@ impl Default for Settings {
             nudge_view: true,
             unfold: false,
             axiom: 1,
+            named: NamedKind::Valley,
+            pleat_width: 0.1,
         }
     }
 }
@@ -66,6 +72,7 @@ struct Tools {
     pin: PinTool,
     drag: DragTool,
     axiom: AxiomTool,
+    named: NamedTool,
 }
 
 /// A file offered beside the document, to open with a tap (in the browser: the file a link names, when a
@@ -389,6 +396,12 @@ impl AppState {
                     self.tools.axiom = next;
                     out
                 }
+                ToolKind::Named => {
+                    let choice = NamedChoice { kind: self.settings.named, width: self.settings.pleat_width };
+                    let (next, out) = std::mem::take(&mut self.tools.named).handle(g, &cx, choice);
+                    self.tools.named = next;
+                    out
+                }
             }
         };
         for c in commands {
@@ -420,7 +433,9 @@ impl AppState {
     /// The pen creases; a finger folds once a pen has been seen (else it uses the active tool, as the mouse).
     fn tool_for(&self, kind: PointerKind) -> ToolKind {
         match kind {
-            PointerKind::Pen if self.settings.active == ToolKind::Axiom => ToolKind::Axiom,
+            PointerKind::Pen if matches!(self.settings.active, ToolKind::Axiom | ToolKind::Named) => {
+                self.settings.active
+            }
             PointerKind::Pen => ToolKind::Crease,
             PointerKind::Finger
                 if self.pen_seen && matches!(self.settings.active, ToolKind::Crease | ToolKind::Axiom) =>
@@ -563,6 +578,7 @@ impl AppState {
         }
         self.tools.fold = FoldTool::Idle;
         self.tools.axiom = AxiomTool::default();
+        self.tools.named = NamedTool::Idle;
         self.preview = Preview::default();
         self.commit(vec![op], title, CommitKind::Other);
     }

@@ -414,3 +414,106 @@ fn the_axiom_tool_says_when_there_is_no_solution_and_starts_over() {
     pen_tap(&mut app, 0.5, 0.8, DVec2::ZERO, 4.0);
     assert!(crease_along(app.doc(), DVec2::new(0.5, 0.0), DVec2::Y), "{:?}", app.message);
 }
+
+/// The preliminary-base sample's first `steps` steps, in the app.
+fn preliminary_after(steps: usize) -> (AppState, Script) {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../assets/scripts/preliminary-base.json"))
+        .expect("sample");
+    let full = Script::parse(&text).expect("parses");
+    let mut script = full.clone();
+    script.steps.truncate(steps);
+    (AppState::new(Document::from_script(&script).expect("replays"), VIEWPORT, free()), full)
+}
+
+/// A stroke by `kind` from world (x, y) `a` to `b` on the table.
+fn stroke(app: &mut AppState, id: u64, kind: PointerKind, a: DVec2, b: DVec2, t0: f64) -> f64 {
+    app.handle(event(id, kind, Phase::Down, px(app, a.x, a.y), t0));
+    let t = drag(app, id, kind, a, b, t0, 10);
+    app.handle(event(id, kind, Phase::Up, px(app, b.x, b.y), t + 0.016));
+    t + 0.016
+}
+
+fn said(app: &AppState) -> String {
+    app.message.as_ref().map(|m| m.text.clone()).unwrap_or_default()
+}
+
+#[test]
+fn a_named_valley_is_a_line_then_a_touch_on_the_flap_and_one_undo_step() {
+    use crate::tools::{NamedKind, ToolKind};
+    let (mut app, _) = preliminary_after(0);
+    app.settings.active = ToolKind::Named;
+    app.settings.named = NamedKind::Valley;
+    // A finger draws the line (there is none yet): across the sheet at y = 0.5, beyond both edges.
+    let t = stroke(&mut app, 1, PointerKind::Finger, DVec2::new(-0.1, 0.5), DVec2::new(1.1, 0.5), 0.0);
+    assert!(app.doc().steps().is_empty(), "the line alone makes nothing");
+    assert!(said(&app).contains("touch the flap"), "{}", said(&app));
+    // The touch on the upper half shows the fold made before the finger lifts...
+    let at = px(&app, 0.5, 0.8);
+    app.handle(event(2, PointerKind::Finger, Phase::Down, at, t + 0.5));
+    let shown = app.display_model().into_owned();
+    assert!(shown.mesh.vertices().all(|(_, v)| v.world.y <= 0.5 + 1e-9), "the preview shows the half folded down");
+    assert!(app.doc().steps().is_empty(), "still nothing made");
+    // ...and the lift makes it: one step, one op, version 2, the paper as previewed.
+    app.handle(event(2, PointerKind::Finger, Phase::Up, at, t + 0.55));
+    assert_eq!(app.doc().steps().len(), 1, "{}", said(&app));
+    match app.doc().steps()[0].ops.as_slice() {
+        [Op::Valley { from, to, at, .. }] => {
+            assert!((from[1] - 0.5).abs() < 1e-9 && (to[1] - 0.5).abs() < 1e-9, "the line y = 0.5: {from:?} {to:?}");
+            assert!((at[1] - 0.8).abs() < 1e-6, "the flap touched: {at:?}");
+        }
+        other => panic!("expected one valley, got {other:?}"),
+    }
+    assert_eq!(app.doc().script().version, 2);
+    let mesh = &app.doc().model().mesh;
+    assert!(mesh.vertices().all(|(_, v)| v.world.y <= 0.5 + 1e-9 && v.world.z.abs() < 1e-6), "folded flat in half");
+    app.undo();
+    assert!(app.doc().steps().is_empty(), "one undo takes it back");
+}
+
+#[test]
+fn a_named_squash_on_the_preliminary_flap_makes_what_the_script_makes() {
+    use crate::tools::{NamedKind, ToolKind};
+    let (mut app, full) = preliminary_after(2);
+    app.settings.active = ToolKind::Named;
+    app.settings.named = NamedKind::Squash;
+    // The pen draws the spine's ray (from the centre toward the corner), a finger touches the flap.
+    let t = stroke(&mut app, 1, PointerKind::Pen, DVec2::new(0.5, 0.5), DVec2::new(1.0, 0.0), 0.0);
+    let at = px(&app, 0.45, 0.2);
+    app.handle(event(2, PointerKind::Finger, Phase::Down, at, t + 0.5));
+    app.handle(event(2, PointerKind::Finger, Phase::Up, at, t + 0.55));
+    assert_eq!(app.doc().steps().len(), 3, "{}", said(&app));
+    assert!(matches!(app.doc().steps()[2].ops.as_slice(), [Op::Squash { .. }]));
+    let mut three = full.clone();
+    three.steps.truncate(3);
+    let want = Document::from_script(&three).expect("replays");
+    let (got, want) = (&app.doc().model().mesh, &want.model().mesh);
+    assert_eq!(got.faces().count(), want.faces().count());
+    let far = got.vertices().map(|(_, v)| {
+        want.vertices()
+            .map(|(_, w)| (w.sheet - v.sheet).length() + (w.world - v.world).length())
+            .fold(f64::MAX, f64::min)
+    });
+    assert!(far.fold(0.0, f64::max) < 1e-6, "the squash the script makes");
+}
+
+#[test]
+fn a_named_fold_the_paper_refuses_says_why_keeps_the_line_and_changes_nothing() {
+    use crate::tools::{NamedKind, ToolKind};
+    let (mut app, _) = preliminary_after(0);
+    app.settings.active = ToolKind::Named;
+    app.settings.named = NamedKind::Squash;
+    let before = fingerprint(&app);
+    let t = stroke(&mut app, 1, PointerKind::Pen, DVec2::new(0.5, 0.5), DVec2::new(1.0, 0.0), 0.0);
+    let at = px(&app, 0.45, 0.2);
+    app.handle(event(2, PointerKind::Finger, Phase::Down, at, t + 0.5));
+    app.handle(event(2, PointerKind::Finger, Phase::Up, at, t + 0.55));
+    assert_eq!(fingerprint(&app), before, "nothing made");
+    let text = said(&app);
+    assert!(text.starts_with("Squash: ") && text.contains("Touch another flap"), "{text}");
+    assert!(app.overlays().stroke.is_some(), "the line stays");
+    // With the line kept, the palette's valley takes the next touch.
+    app.settings.named = NamedKind::Valley;
+    app.handle(event(3, PointerKind::Finger, Phase::Down, at, t + 1.0));
+    app.handle(event(3, PointerKind::Finger, Phase::Up, at, t + 1.05));
+    assert!(matches!(app.doc().steps().last().map(|s| s.ops.as_slice()), Some([Op::Valley { .. }])), "{}", said(&app));
+}

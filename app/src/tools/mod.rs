@@ -6,6 +6,7 @@ pub mod axiom_tool;
 pub mod crease_tool;
 pub mod drag_tool;
 pub mod fold_tool;
+pub mod named_tool;
 pub mod pin_tool;
 pub mod snap;
 
@@ -18,6 +19,7 @@ pub use axiom_tool::AxiomTool;
 pub use crease_tool::CreaseTool;
 pub use drag_tool::DragTool;
 pub use fold_tool::FoldTool;
+pub use named_tool::{NamedChoice, NamedKind, NamedTool};
 pub use pin_tool::PinTool;
 
 /// The tools of the canvas.
@@ -30,6 +32,8 @@ pub enum ToolKind {
     Drag,
     /// Crease on a Huzita–Justin axiom's line (the pen's, while chosen).
     Axiom,
+    /// A fold diagrams name (valley, reverse, squash, petal, sink...), from the palette (the pen's, while chosen).
+    Named,
 }
 
 impl ToolKind {
@@ -40,6 +44,7 @@ impl ToolKind {
             ToolKind::Pin => "Pin",
             ToolKind::Drag => "Pull",
             ToolKind::Axiom => "Axiom",
+            ToolKind::Named => "Named fold",
         }
     }
 }

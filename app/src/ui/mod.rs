@@ -26,6 +26,10 @@ pub enum UiCommand {
     SetTool(ToolKind),
     /// The axiom (1 to 7) the axiom tool makes.
     SetAxiom(u8),
+    /// The fold the named-fold tool makes.
+    SetNamed(crate::tools::NamedKind),
+    /// A pleat's or crimp's width.
+    PleatWidth(f64),
     /// Annotate mode on or off (see [`crate::annotate`]).
     Annotate(bool),
     /// The text a tap places in Annotate mode.
@@ -347,6 +351,8 @@ pub fn apply(app: &mut AppState, command: UiCommand) -> Option<PathBuf> {
     match command {
         UiCommand::SetTool(kind) => app.settings.active = kind,
         UiCommand::SetAxiom(n) => app.settings.axiom = n,
+        UiCommand::SetNamed(kind) => app.settings.named = kind,
+        UiCommand::PleatWidth(w) => app.settings.pleat_width = w,
         UiCommand::Annotate(on) => app.annotate.on = on,
         UiCommand::NoteText(text) => app.annotate.note_text = text,
         UiCommand::ExportDone => {

@@ -7,7 +7,7 @@ use kamiori_core::{Layers, SolverMode};
 use super::{FileAction, UiCommand, UiState};
 use crate::app_state::AppState;
 use crate::camera_control::NamedView;
-use crate::tools::ToolKind;
+use crate::tools::{NamedKind, ToolKind};
 
 /// Every button is at least this big, in points: a finger's target.
 pub const TARGET_PT: f32 = 44.0;
@@ -45,13 +45,40 @@ fn axiom_hint(n: u8) -> &'static str {
     }
 }
 
+/// The named folds, two to a row, with the hint for the one chosen (and the width of a pleat or crimp).
+fn named_palette(ui: &mut Ui, app: &AppState, out: &mut Vec<UiCommand>) {
+    for row in NamedKind::ALL.chunks(2) {
+        let a = (row[0].label(), app.settings.named == row[0]);
+        if let [_, second] = row {
+            let (x, y) = pair(ui, a, (second.label(), app.settings.named == *second));
+            if x {
+                out.push(UiCommand::SetNamed(row[0]));
+            }
+            if y {
+                out.push(UiCommand::SetNamed(*second));
+            }
+        } else if big(ui, a.0, a.1) {
+            out.push(UiCommand::SetNamed(row[0]));
+        }
+    }
+    let kind = app.settings.named;
+    if matches!(kind, NamedKind::Pleat | NamedKind::Crimp) {
+        let mut width = app.settings.pleat_width;
+        let slider = egui::Slider::new(&mut width, 0.02..=0.5).text("width").fixed_decimals(2);
+        if ui.add_sized(Vec2::new(ui.available_width(), TARGET_PT), slider).changed() {
+            out.push(UiCommand::PleatWidth(width));
+        }
+    }
+    ui.label(RichText::new(format!("{}, then touch the flap that moves.", kind.line_hint())).small());
+}
+
 /// The left panel: tools, layers, pins, undo, the view and the model's turns, the solver.
 pub fn tools_panel(ui: &mut Ui, app: &AppState, out: &mut Vec<UiCommand>) {
     ui.add_space(6.0);
     ui.heading("Kamiori");
     ui.separator();
     ui.label("Tool (finger, mouse)");
-    for kind in [ToolKind::Fold, ToolKind::Crease, ToolKind::Pin, ToolKind::Drag, ToolKind::Axiom] {
+    for kind in [ToolKind::Fold, ToolKind::Crease, ToolKind::Pin, ToolKind::Drag, ToolKind::Axiom, ToolKind::Named] {
         if big(ui, kind.label(), app.settings.active == kind) {
             out.push(UiCommand::SetTool(kind));
         }
@@ -67,6 +94,9 @@ pub fn tools_panel(ui: &mut Ui, app: &AppState, out: &mut Vec<UiCommand>) {
             }
         });
         ui.label(RichText::new(axiom_hint(app.settings.axiom)).small());
+    }
+    if app.settings.active == ToolKind::Named {
+        named_palette(ui, app, out);
     }
     ui.label(RichText::new("A pen always creases.").small());
     crate::annotate::annotate_panel(ui, &app.annotate, out);
