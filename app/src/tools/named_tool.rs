@@ -30,18 +30,15 @@ pub enum NamedKind {
 }
 
 impl NamedKind {
-    pub const ALL: [NamedKind; 11] = [
-        NamedKind::Valley,
-        NamedKind::Mountain,
-        NamedKind::ReverseInside,
-        NamedKind::ReverseOutside,
-        NamedKind::Squash,
-        NamedKind::Petal,
-        NamedKind::SinkOpen,
-        NamedKind::SinkClosed,
-        NamedKind::RabbitEar,
-        NamedKind::Pleat,
-        NamedKind::Crimp,
+    /// The palette's rows: pairs, and the reverse folds each on a row of its own (their names are long).
+    pub const PALETTE: [&'static [NamedKind]; 7] = [
+        &[NamedKind::Valley, NamedKind::Mountain],
+        &[NamedKind::ReverseInside],
+        &[NamedKind::ReverseOutside],
+        &[NamedKind::Squash, NamedKind::Petal],
+        &[NamedKind::SinkOpen, NamedKind::SinkClosed],
+        &[NamedKind::RabbitEar, NamedKind::Pleat],
+        &[NamedKind::Crimp],
     ];
 
     /// The palette's label.
@@ -49,8 +46,8 @@ impl NamedKind {
         match self {
             NamedKind::Valley => "Valley",
             NamedKind::Mountain => "Mountain",
-            NamedKind::ReverseInside => "Inside rev.",
-            NamedKind::ReverseOutside => "Outside rev.",
+            NamedKind::ReverseInside => "Inside reverse",
+            NamedKind::ReverseOutside => "Outside reverse",
             NamedKind::Squash => "Squash",
             NamedKind::Petal => "Petal",
             NamedKind::SinkOpen => "Open sink",
@@ -188,7 +185,8 @@ impl NamedTool {
                             title: choice.kind.title().into(),
                             kind: CommitKind::Fold,
                         };
-                        (NamedTool::Idle, vec![ToolCommand::Preview(Box::default()), commit])
+                        let done = ToolCommand::Message(format!("{} made.", choice.kind.title()));
+                        (NamedTool::Idle, vec![ToolCommand::Preview(Box::default()), commit, done])
                     }
                     Err(reason) => {
                         let text = format!("{}: {reason} Touch another flap, or draw a new line.", choice.kind.label());

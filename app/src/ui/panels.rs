@@ -45,21 +45,21 @@ fn axiom_hint(n: u8) -> &'static str {
     }
 }
 
-/// The named folds, two to a row, with the hint for the one chosen (and the width of a pleat or crimp).
+/// The named folds in the palette's rows (a pair shares the panel's width, its labels cut short rather than
+/// widening the row), with the hint for the one chosen (and the width of a pleat or crimp).
 fn named_palette(ui: &mut Ui, app: &AppState, out: &mut Vec<UiCommand>) {
-    for row in NamedKind::ALL.chunks(2) {
-        let a = (row[0].label(), app.settings.named == row[0]);
-        if let [_, second] = row {
-            let (x, y) = pair(ui, a, (second.label(), app.settings.named == *second));
-            if x {
-                out.push(UiCommand::SetNamed(row[0]));
+    let gap = ui.spacing().item_spacing.x;
+    for row in NamedKind::PALETTE {
+        let w = (ui.available_width() - gap * (row.len() - 1) as f32) / row.len() as f32;
+        ui.horizontal(|ui| {
+            for &kind in row {
+                let label = RichText::new(kind.label()).size(14.0);
+                let button = Button::selectable(app.settings.named == kind, label).truncate();
+                if ui.add_sized(Vec2::new(w, TARGET_PT), button).clicked() {
+                    out.push(UiCommand::SetNamed(kind));
+                }
             }
-            if y {
-                out.push(UiCommand::SetNamed(*second));
-            }
-        } else if big(ui, a.0, a.1) {
-            out.push(UiCommand::SetNamed(row[0]));
-        }
+        });
     }
     let kind = app.settings.named;
     if matches!(kind, NamedKind::Pleat | NamedKind::Crimp) {

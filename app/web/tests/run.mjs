@@ -259,6 +259,39 @@ const tests = {
   },
 
   /**
+   * The named-fold palette: tap "Named fold" (the left panel's sixth row), then "Squash" (the palette's fourth row),
+   * draw the spine's ray with the pen and touch the flap with a finger: the preliminary base's first squash,
+   * recorded as the named op, every palette button a finger target.
+   */
+  async 'named fold: a squash from the palette, pen line and finger touch'(browser, backend) {
+    const t = await openApp(browser, backend, '&open=/fixtures/preliminary-two-folds.json');
+    assert.equal(ops(await snapshot(t)).length, 2, 'the two folds of the fixture');
+    // The left panel's buttons, without its scroll bar (as tall as the panel).
+    const buttons = async () => (await widgetRows(t, 'left'))
+      .map((row) => row.filter((w) => w.full[3] - w.full[1] <= 3 * TARGET_CSS)).filter((row) => row.length);
+    const before = (await buttons()).length;
+    await tapWidget(t, (await buttons())[5][0]);
+    // The tap is seen as the button lifts; the palette is laid out on a later frame.
+    for (let i = 0; i < 20 && (await buttons()).length <= before; i++) await frame(t);
+    const rows = await buttons();
+    const palette = rows.slice(6, 13);
+    assert.deepEqual(palette.map((r) => r.length), [2, 1, 1, 2, 2, 2, 1], `the palette's rows: ${JSON.stringify(rows)}`);
+    for (const w of palette.flat()) assert.ok(w.full[3] - w.full[1] >= TARGET_CSS - 0.5, `a finger target: ${JSON.stringify(w)}`);
+    await tapWidget(t, palette[3][0]);
+    await penStroke(t, [0.5, 0.5], [1.0, 0.0], 10, [0.5, 0.5]);
+    assert.match((await snapshot(t)).message ?? '', /Squash: now touch the flap/);
+    await fingerDrag(t, new Map(), 1, [0.45, 0.2], [0.45, 0.2], 1);
+    const snap = await snapshot(t);
+    const squash = ops(snap).at(-1);
+    assert.equal(squash.op, 'squash', `the squash was made: ${snap.message} ${JSON.stringify(snap.script)}`);
+    assert.equal(snap.script.version, 2);
+    near(squash.at[0], 0.45, 0.02, 'the flap touched, x');
+    near(squash.at[1], 0.2, 0.02, 'the flap touched, y');
+    await shot(t, 'named-squash');
+    return t;
+  },
+
+  /**
    * An ORIPA crease pattern (.cp, MIT corpus) dropped on the page opens as a flat sheet carrying its creases:
    * per assignment, the document's creases are as long in all as the file's lines (scaled to the sheet).
    */
