@@ -61,13 +61,24 @@ impl Tree {
     pub fn build(pattern: &Pattern, root: usize) -> Self {
         let edge_of: HashMap<(usize, usize), usize> =
             pattern.edges.iter().enumerate().map(|(e, &([a, b], _))| ((a.min(b), a.max(b)), e)).collect();
-        let mut sides: HashMap<usize, Vec<usize>> = HashMap::new();
-        for (f, face) in pattern.faces.iter().enumerate() {
-            for (i, &a) in face.iter().enumerate() {
-                let b = face[(i + 1) % face.len()];
-                if let Some(&e) = edge_of.get(&(a.min(b), a.max(b))) {
-                    sides.entry(e).or_default().push(f);
-                }
+        // Each face's sides by edge (looked up once), and the faces beside each edge (two at most in a pattern).
+        let face_edges: Vec<Vec<Option<usize>>> = pattern
+            .faces
+            .iter()
+            .map(|face| {
+                (0..face.len())
+                    .map(|i| {
+                        let (a, b) = (face[i], face[(i + 1) % face.len()]);
+                        edge_of.get(&(a.min(b), a.max(b))).copied()
+                    })
+                    .collect()
+            })
+            .collect();
+        let mut sides = vec![[usize::MAX; 2]; pattern.edges.len()];
+        for (f, edges) in face_edges.iter().enumerate() {
+            for &e in edges.iter().flatten() {
+                let side = &mut sides[e];
+                if side[0] == usize::MAX { side[0] = f } else { side[1] = f }
             }
         }
         let mut reached = vec![false; pattern.faces.len()];
@@ -83,9 +94,9 @@ impl Tree {
             let face = &pattern.faces[f];
             for (i, &a) in face.iter().enumerate() {
                 let b = face[(i + 1) % face.len()];
-                let Some(&e) = edge_of.get(&(a.min(b), a.max(b))) else { continue };
-                for &g in sides.get(&e).into_iter().flatten() {
-                    if g != f && !reached[g] {
+                let Some(e) = face_edges[f][i] else { continue };
+                for &g in &sides[e] {
+                    if g != usize::MAX && g != f && !reached[g] {
                         let len = pattern.sheet[a].distance(pattern.sheet[b]);
                         let crossing = Crossing { child: g, parent: f, a, b, edge: e };
                         heap.push((Reverse(depth + 1), len.to_bits(), g, Some(crossing)));
