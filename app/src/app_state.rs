@@ -109,6 +109,8 @@ pub struct AppState {
     pub message: Option<Message>,
     /// Showing the model as it was after this step (from 0) instead of now; the tools rest meanwhile.
     pub viewing_step: Option<usize>,
+    /// A named fold was just made: the timeline plays its step once and returns to now (the UI takes it).
+    pub play_last_step: bool,
     /// The timeline's model (a moment of `viewing_step`), drawn instead of the step's end while it plays.
     pub playback: Option<std::sync::Arc<Model>>,
     /// Bumped whenever what is drawn may have changed (the frame rebuilds its scene when it differs).
@@ -165,6 +167,7 @@ impl AppState {
             camera_before_nudge: None,
             message: None,
             viewing_step: None,
+            play_last_step: false,
             playback: None,
             revision: 0,
             doc_revision: 0,
@@ -453,6 +456,7 @@ impl AppState {
                 self.commit(ops, &title, kind);
             }
             ToolCommand::Message(text) => self.say(text),
+            ToolCommand::PlayLastStep => self.play_last_step = true,
             ToolCommand::NudgeView { toward, angle_rad } => {
                 if self.settings.nudge_view && self.camera_before_nudge.is_none() {
                     self.camera_before_nudge = Some(self.view);

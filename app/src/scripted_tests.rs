@@ -464,6 +464,7 @@ fn a_named_valley_is_a_line_then_a_touch_on_the_flap_and_one_undo_step() {
         other => panic!("expected one valley, got {other:?}"),
     }
     assert_eq!(app.doc().script().version, 2);
+    assert!(app.play_last_step, "the fold made plays itself on the canvas");
     let mesh = &app.doc().model().mesh;
     assert!(mesh.vertices().all(|(_, v)| v.world.y <= 0.5 + 1e-9 && v.world.z.abs() < 1e-6), "folded flat in half");
     app.undo();

@@ -114,6 +114,9 @@ pub enum ToolCommand {
     Commit { ops: Vec<Op>, title: String, kind: CommitKind },
     /// Tell the user something (why a fold cannot be made, ...).
     Message(String),
+    /// Play the step just made on the canvas (a named fold moving from one flat state to the next), then show
+    /// the paper as it is now.
+    PlayLastStep,
     /// Tilt the view by `angle_rad` so that the view direction leans along the world direction `toward`
     /// (the 2006 paper's nudge when the rotation plane is seen edge-on).
     NudgeView { toward: DVec3, angle_rad: f64 },

@@ -1,6 +1,7 @@
 //! The named-fold tool: the folds diagrams name (DESIGN.md section 3b) as one gesture each. The kind comes from
 //! the palette; a stroke draws the fold's line (its ends snap, as a crease's do); then a touch on the flap picks
-//! the part that moves, and while it is down the paper shows the fold made. Lifting makes it (one undo step);
+//! the part that moves, and while it is down the paper shows the fold made. Lifting makes it (one undo step) and
+//! plays it on the canvas, the paper moving from one flat state to the next (the timeline's motion);
 //! a fold the paper refuses says why and keeps the line, to touch another flap. A pen always draws a new line;
 //! a finger or the mouse draws one when there is none. A touch off the paper drops the line.
 
@@ -186,7 +187,8 @@ impl NamedTool {
                             kind: CommitKind::Fold,
                         };
                         let done = ToolCommand::Message(format!("{} made.", choice.kind.title()));
-                        (NamedTool::Idle, vec![ToolCommand::Preview(Box::default()), commit, done])
+                        let play = ToolCommand::PlayLastStep;
+                        (NamedTool::Idle, vec![ToolCommand::Preview(Box::default()), commit, done, play])
                     }
                     Err(reason) => {
                         let text = format!("{}: {reason} Touch another flap, or draw a new line.", choice.kind.label());

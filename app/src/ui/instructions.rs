@@ -25,6 +25,8 @@ impl PartialEq for Shown {
 
 /// Steps a second while playing.
 const STEPS_PER_SECOND: f64 = 0.8;
+/// Steps a second when a named fold just made plays itself (short: the tools rest while it plays).
+const JUST_MADE_STEPS_PER_SECOND: f64 = 1.6;
 /// Side of the preview's picture, in pixels.
 const PREVIEW_PX: u32 = 420;
 
@@ -38,6 +40,8 @@ pub struct Timeline {
     pub active: bool,
     /// The position shown last, so an unchanged slider computes nothing.
     shown: Option<f64>,
+    /// Playing the step just made: at its end the canvas goes back to now by itself.
+    just_made: bool,
     last_time: Option<f64>,
 }
 
@@ -55,6 +59,7 @@ impl Clone for Timeline {
             playing: self.playing,
             active: false,
             shown: None,
+            just_made: false,
             last_time: None,
         }
     }
@@ -89,9 +94,23 @@ pub fn timeline_bar(ui: &mut egui::Ui, app: &AppState, st: &mut UiState, out: &m
         return;
     }
     let now = ui.input(|i| i.time);
+    if app.play_last_step {
+        out.push(UiCommand::PlayLastStepTaken);
+        if !tl.active {
+            *tl = Timeline {
+                animator: tl.animator.take(),
+                position: (steps - 1) as f64,
+                playing: true,
+                active: true,
+                just_made: true,
+                ..Timeline::default()
+            };
+        }
+    }
     ui.horizontal(|ui| {
         let label = if tl.playing { "Pause" } else { "Play" };
         if ui.add(Button::new(RichText::new(label).size(16.0)).min_size(Vec2::new(90.0, TARGET_PT))).clicked() {
+            tl.just_made = false;
             tl.playing = !tl.playing;
             tl.active = true;
             if tl.playing && tl.position >= steps as f64 {
@@ -103,12 +122,14 @@ pub fn timeline_bar(ui: &mut egui::Ui, app: &AppState, st: &mut UiState, out: &m
         ui.spacing_mut().slider_width = width;
         let slider = egui::Slider::new(&mut tl.position, 0.0..=steps as f64).show_value(false);
         if ui.add(slider).changed() {
+            tl.just_made = false;
             tl.playing = false;
             tl.active = true;
         }
         if ui.add(Button::new(RichText::new("Now").size(16.0)).min_size(Vec2::new(90.0, TARGET_PT))).clicked() {
             tl.playing = false;
             tl.active = false;
+            tl.just_made = false;
             tl.shown = None;
             tl.position = steps as f64;
             out.push(UiCommand::Playback(None));
@@ -121,10 +142,19 @@ pub fn timeline_bar(ui: &mut egui::Ui, app: &AppState, st: &mut UiState, out: &m
     }
     if tl.playing {
         let dt = tl.last_time.map_or(0.0, |t| now - t);
-        tl.position = (tl.position + dt * STEPS_PER_SECOND).min(steps as f64);
+        let speed = if tl.just_made { JUST_MADE_STEPS_PER_SECOND } else { STEPS_PER_SECOND };
+        tl.position = (tl.position + dt * speed).min(steps as f64);
         tl.last_time = Some(now);
         if tl.position >= steps as f64 {
             tl.playing = false;
+            if tl.just_made {
+                // As "Now": back to the document's paper and the tools.
+                tl.just_made = false;
+                tl.active = false;
+                tl.shown = None;
+                out.push(UiCommand::Playback(None));
+                return;
+            }
         }
         ui.ctx().request_repaint();
     }
@@ -271,6 +301,44 @@ mod tests {
         super::super::apply(&mut app, UiCommand::Playback(None));
         assert_eq!(app.viewing_step, None);
         assert!(app.playback.is_none());
+    }
+
+    /// One egui frame of the timeline bar at `time` seconds; its commands, applied to the app.
+    fn timeline_frame_at(app: &mut AppState, st: &mut UiState, time: f64) -> Vec<UiCommand> {
+        let ctx = egui::Context::default();
+        let mut out = Vec::new();
+        let input = egui::RawInput { time: Some(time), ..Default::default() };
+        let mut output = ctx.run_ui(input, |ui| timeline_bar(ui, app, st, &mut out));
+        output.textures_delta.clear();
+        for c in out.clone() {
+            super::super::apply(app, c);
+        }
+        out
+    }
+
+    #[test]
+    fn a_step_just_made_plays_itself_once_and_gives_the_canvas_back() {
+        let mut app = app();
+        let mut st = UiState::default();
+        app.play_last_step = true;
+        let first = timeline_frame_at(&mut app, &mut st, 10.0);
+        assert!(
+            matches!(first.as_slice(), [UiCommand::PlayLastStepTaken, UiCommand::Playback(Some((0, _)))]),
+            "{first:?}"
+        );
+        assert!(!app.play_last_step, "taken once");
+        // A third of a second later the fold is on its way: the top edge off the table.
+        let midway = timeline_frame_at(&mut app, &mut st, 10.3);
+        let [UiCommand::Playback(Some((0, shown)))] = midway.as_slice() else { panic!("{midway:?}") };
+        let lifted = shown.0.mesh.vertices().map(|(_, v)| v.world.z).fold(0.0, f64::max);
+        assert!(lifted > 0.1, "the paper moves: {lifted}");
+        assert_eq!(app.viewing_step, Some(0));
+        // At the step's end the canvas is given back, as "Now" would.
+        let end = timeline_frame_at(&mut app, &mut st, 11.0);
+        assert!(matches!(end.as_slice(), [UiCommand::Playback(None)]), "{end:?}");
+        assert_eq!(app.viewing_step, None);
+        assert!(app.playback.is_none() && !st.timeline.active);
+        assert!(timeline_frame_at(&mut app, &mut st, 12.0).is_empty(), "and stays quiet");
     }
 
     #[test]

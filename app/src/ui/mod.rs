@@ -62,6 +62,8 @@ pub enum UiCommand {
     Say(String),
     /// The fold slider moved (percent, live: one transaction while dragging).
     CollapseTo(f64),
+    /// The timeline has started playing the step just made.
+    PlayLastStepTaken,
     /// The fold slider let go: the drag becomes one undo step.
     CollapseRelease,
     /// Show flat state n (from 0) of the collapsed pattern.
@@ -409,6 +411,7 @@ pub fn apply(app: &mut AppState, command: UiCommand) -> Option<PathBuf> {
         }
         UiCommand::Say(text) => app.say(text),
         UiCommand::CollapseTo(percent) => app.collapse_to(percent),
+        UiCommand::PlayLastStepTaken => app.play_last_step = false,
         UiCommand::CollapseRelease => app.collapse_release(),
         UiCommand::CollapseState(state) => app.collapse_state(state),
     }
