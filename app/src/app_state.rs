@@ -111,6 +111,8 @@ pub struct AppState {
     pub viewing_step: Option<usize>,
     /// A named fold was just made: the timeline plays its step once and returns to now (the UI takes it).
     pub play_last_step: bool,
+    /// Whether the tools' last commit was made (a step to play), or refused.
+    last_commit_made: bool,
     /// The timeline's model (a moment of `viewing_step`), drawn instead of the step's end while it plays.
     pub playback: Option<std::sync::Arc<Model>>,
     /// Bumped whenever what is drawn may have changed (the frame rebuilds its scene when it differs).
@@ -168,6 +170,7 @@ impl AppState {
             message: None,
             viewing_step: None,
             play_last_step: false,
+            last_commit_made: false,
             playback: None,
             revision: 0,
             doc_revision: 0,
@@ -453,10 +456,10 @@ impl AppState {
         match command {
             ToolCommand::Preview(p) => self.preview = *p,
             ToolCommand::Commit { ops, title, kind } => {
-                self.commit(ops, &title, kind);
+                self.last_commit_made = self.commit(ops, &title, kind);
             }
             ToolCommand::Message(text) => self.say(text),
-            ToolCommand::PlayLastStep => self.play_last_step = true,
+            ToolCommand::PlayLastStep => self.play_last_step = self.last_commit_made,
             ToolCommand::NudgeView { toward, angle_rad } => {
                 if self.settings.nudge_view && self.camera_before_nudge.is_none() {
                     self.camera_before_nudge = Some(self.view);

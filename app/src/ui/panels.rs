@@ -98,7 +98,7 @@ pub fn tools_panel(ui: &mut Ui, app: &AppState, out: &mut Vec<UiCommand>) {
     if app.settings.active == ToolKind::Named {
         named_palette(ui, app, out);
     }
-    ui.label(RichText::new("A pen always creases.").small());
+    ui.label(RichText::new("A pen creases (or draws the axiom's or the named fold's line).").small());
     crate::annotate::annotate_panel(ui, &app.annotate, out);
     ui.separator();
     ui.label("Layers");
