@@ -10,7 +10,7 @@ target=${1:-all}
 seconds=${2:-60}
 shift $(( $# > 2 ? 2 : $# ))
 extra=("$@")
-targets=(script fold cp opx ops)
+targets=(script fold cp opx svg ops)
 
 if ! cargo +nightly fuzz --version >/dev/null 2>&1; then
     echo "installing cargo-fuzz" >&2
@@ -23,9 +23,9 @@ seed() { # TARGET: copies the seed files into fuzz/corpus/TARGET
     case $1 in
         script) cp assets/scripts/*.json "$dir"/ ;;
         fold) cp ../shared/corpus/fold/*.fold "$dir"/ 2>/dev/null || true ;;
-        cp) cp ../shared/corpus/cp/*.cp "$dir"/ 2>/dev/null || true ;;
+        cp) cp ../shared/corpus/cp/*.cp fuzz/regressions/cp/*.cp "$dir"/ 2>/dev/null || true ;;
         opx) cp ../shared/corpus/cp/*.opx "$dir"/ 2>/dev/null || true ;;
-        # The SVG reader lands from another branch: seed ../shared/corpus/svg/*.svg here with its target.
+        svg) cp ../shared/corpus/svg/*.svg tests/fixtures/origami-simulator/*.svg "$dir"/ 2>/dev/null || true ;;
         ops) printf '\x00\x00\x64\xff\x64\x02\x80\xb4\x80\x80\x0a\x00\x00\x00\x00\x0b\x00\x00\x00\x00' > "$dir/half-fold" ;;
     esac
 }

@@ -4,7 +4,8 @@
 //! beyond that is said at each.
 
 use kamiori_core::{
-    CreasePattern, Document, Layers, Op, Script, TurnAxis, import_cp, import_fold, import_opx, read_document,
+    CreasePattern, Document, Layers, Op, Script, TurnAxis, import_cp, import_fold, import_opx, import_svg,
+    read_document,
 };
 
 /// Every target: its name (as `cargo fuzz run NAME` and tools/fuzz.sh take it), its body, and the seed folders
@@ -12,11 +13,14 @@ use kamiori_core::{
 pub const TARGETS: &[Target] = &[
     Target { name: "script", body: script, seeds: &[("assets/scripts", "json")] },
     Target { name: "fold", body: fold, seeds: &[("../shared/corpus/fold", "fold")] },
-    Target { name: "cp", body: cp, seeds: &[("../shared/corpus/cp", "cp")] },
+    // fuzz/regressions/TARGET holds inputs a fuzz run once found failing (kept as seeds, so CI replays them).
+    Target { name: "cp", body: cp, seeds: &[("../shared/corpus/cp", "cp"), ("fuzz/regressions/cp", "cp")] },
     Target { name: "opx", body: opx, seeds: &[("../shared/corpus/cp", "opx")] },
-    // SVG: the SVG reader is being added on another branch. When it lands, add
-    // `Target { name: "svg", body: svg, seeds: &[("../shared/corpus/svg", "svg")] }` here, a `svg` body below
-    // (the reader, then `Document::new` on its paper) and fuzz/fuzz_targets/svg.rs calling it.
+    Target {
+        name: "svg",
+        body: svg,
+        seeds: &[("../shared/corpus/svg", "svg"), ("tests/fixtures/origami-simulator", "svg")],
+    },
     Target { name: "ops", body: ops, seeds: &[] },
 ];
 
@@ -65,6 +69,14 @@ pub fn opx(data: &[u8]) {
         let _ = Document::new(imported.paper);
     }
     open(text);
+}
+
+/// An Origami Simulator SVG crease pattern (also read by `open`).
+pub fn svg(data: &[u8]) {
+    let Ok(text) = std::str::from_utf8(data) else { return };
+    if let Ok(imported) = import_svg(text) {
+        let _ = Document::new(imported.paper);
+    }
 }
 
 /// A sequence of ops (with undo and redo) on a square sheet, read from the bytes 5 at a time: a kind and four

@@ -130,7 +130,7 @@ impl Snapper {
         let mut best: Option<(f64, usize)> = None;
         for dx in -1..=1 {
             for dy in -1..=1 {
-                for &i in self.grid.get(&(kx + dx, ky + dy)).into_iter().flatten() {
+                for &i in self.grid.get(&(kx.saturating_add(dx), ky.saturating_add(dy))).into_iter().flatten() {
                     let d = self.points[i].distance(p);
                     if d < self.eps && best.is_none_or(|(bd, _)| d < bd) {
                         best = Some((d, i));

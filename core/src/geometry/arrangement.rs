@@ -583,7 +583,7 @@ impl Welder {
         let (cx, cy) = self.key(p);
         for dx in -1..=1 {
             for dy in -1..=1 {
-                if let Some(list) = self.cells.get(&(cx + dx, cy + dy))
+                if let Some(list) = self.cells.get(&(cx.saturating_add(dx), cy.saturating_add(dy)))
                     && let Some(&v) = list.iter().find(|&&v| self.points[v].distance(p) <= self.weld)
                 {
                     return v;
@@ -673,7 +673,8 @@ impl PointGrid {
     fn in_box(&self, lo: DVec2, hi: DVec2) -> impl Iterator<Item = usize> + '_ {
         let (x0, y0) = ((lo.x / self.cell).floor() as i64, (lo.y / self.cell).floor() as i64);
         let (x1, y1) = ((hi.x / self.cell).floor() as i64, (hi.y / self.cell).floor() as i64);
-        let cells_in_box = (x1 - x0 + 1).saturating_mul(y1 - y0 + 1);
+        let cells_in_box =
+            x1.saturating_sub(x0).saturating_add(1).saturating_mul(y1.saturating_sub(y0).saturating_add(1));
         let by_cells = cells_in_box <= self.cells.len() as i64;
         let direct: Vec<usize> = if by_cells {
             (x0..=x1)
