@@ -21,6 +21,7 @@ type Lanes = [f64; LANES];
 
 /// The spring constants the lanes need.
 #[derive(Clone, Copy, Debug)]
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
 pub(super) struct LaneParams {
     pub(super) k: f64,
     pub(super) damping: f64,
@@ -46,6 +47,7 @@ struct Group {
 /// Every face of at most `MAX_CORNERS` corners, grouped by corner count.
 #[derive(Clone, Debug)]
 pub(super) struct SpringLanes {
+    #[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
     groups: Vec<Group>,
     /// Whether the CPU runs AVX (checked once, when built).
     #[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
