@@ -13,9 +13,9 @@
 
 use glam::{DMat3, DQuat, DVec2, DVec3};
 
-use crate::geometry::tolerance::{
-    KINEMATIC_CG_TOLERANCE, KINEMATIC_CLOSED, KINEMATIC_STILL, KINEMATIC_TORN, POLAR_SINGULAR_EPS,
-};
+use crate::geometry::tolerance::{KINEMATIC_CG_TOLERANCE, KINEMATIC_CLOSED, KINEMATIC_STILL, KINEMATIC_TORN};
+use crate::mesh::{EdgeKind, Mesh};
+use crate::solver::rigid::closest_orthonormal_pair;
 
 /// The most a face point may move in one step (times the sheet size).
 const KINEMATIC_TRUST: f64 = 0.2;
@@ -29,7 +29,6 @@ const KINEMATIC_TIE_BREAK: f64 = 0.05;
 const KINEMATIC_PRESSED: f64 = 0.1;
 /// ... softly (this times the drag's weight): lines parallel to the chosen ones may still give way.
 const KINEMATIC_PRESSED_WEIGHT: f64 = 0.1;
-use crate::mesh::{EdgeKind, Mesh};
 
 /// Tunables of the kinematic solve.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -73,25 +72,10 @@ impl Placement {
             au += x * q.x;
             av += x * q.y;
         }
-        let [u, v] = orthonormal_pair(au, av)?;
+        let [u, v] = closest_orthonormal_pair(au, av)?;
         let rot = DQuat::from_mat3(&DMat3::from_cols(u, v, u.cross(v))).normalize();
         Some(Self { rot, t: cw - rot * cs.extend(0.0) })
     }
-}
-
-/// The polar factor of the 3×2 matrix with columns (u, v): the nearest orthonormal pair.
-fn orthonormal_pair(u: DVec3, v: DVec3) -> Option<[DVec3; 2]> {
-    let (a, b, d) = (u.dot(u), u.dot(v), v.dot(v));
-    let det = a * d - b * b;
-    if det.is_nan() || det <= POLAR_SINGULAR_EPS * (a + d) * (a + d) {
-        return None;
-    }
-    let s = det.sqrt();
-    let t = (a + d + 2.0 * s).sqrt();
-    let (p, q, r) = ((a + s) / t, b / t, (d + s) / t);
-    let inv = 1.0 / (p * r - q * q);
-    let (ip, iq, ir) = (r * inv, -q * inv, p * inv);
-    Some([u * ip + v * iq, u * iq + v * ir])
 }
 
 /// An edge shared by two faces: its sheet ends, its sheet direction and the sheet direction into `g`.

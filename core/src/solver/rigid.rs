@@ -248,7 +248,7 @@ fn match_free_face(positions: &mut [DVec3], verts: &[usize], offsets: &[DVec2]) 
 }
 
 /// The orthonormal pair nearest to the columns (u, v): the polar factor A (AᵀA)^(-1/2), in closed form for 2x2.
-fn closest_orthonormal_pair(u: DVec3, v: DVec3) -> Option<[DVec3; 2]> {
+pub(super) fn closest_orthonormal_pair(u: DVec3, v: DVec3) -> Option<[DVec3; 2]> {
     let (a, b, d) = (u.dot(u), u.dot(v), v.dot(v));
     let det = a * d - b * b;
     if det.is_nan() || det <= POLAR_SINGULAR_EPS * (a + d) * (a + d) {
