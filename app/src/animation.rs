@@ -171,20 +171,9 @@ impl Animator {
 /// Frames of a named fold's motion (each shown frame is the nearest of them).
 const NAMED_FRAMES: usize = 24;
 
-/// Whether an op is a named fold (script version 2).
+/// Whether an op is a named fold (script version 2; an axiom's crease is a crease).
 fn is_named(op: &Op) -> bool {
-    !matches!(
-        op,
-        Op::Crease { .. }
-            | Op::Fold { .. }
-            | Op::TurnOver { .. }
-            | Op::RotateModel { .. }
-            | Op::Pin { .. }
-            | Op::Unpin { .. }
-            | Op::UnpinAll
-            | Op::Drag { .. }
-            | Op::Settle { .. }
-    )
+    !matches!(op, Op::Crease { .. }) && op.version() >= 2
 }
 
 /// Whether an op takes time in an animation.
