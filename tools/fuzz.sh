@@ -3,7 +3,8 @@
 # each in turn (default: all, 60 s each). Installs cargo-fuzz when it is missing; needs the nightly toolchain.
 # Each target's corpus (fuzz/corpus/TARGET, kept between runs, ignored by git) is seeded from the corpus of real
 # crease patterns (../shared/corpus) and the sample scripts (assets/scripts). Crashes land in
-# fuzz/artifacts/TARGET; the run stops at the first. Extra arguments after SECONDS go to libFuzzer.
+# fuzz/artifacts/TARGET; the run stops at the first. An input that runs past 30 s under ASan (about 1 s in a
+# release build) counts as a hang. Extra arguments after SECONDS go to libFuzzer.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 target=${1:-all}
@@ -22,7 +23,7 @@ seed() { # TARGET: copies the seed files into fuzz/corpus/TARGET
     mkdir -p "$dir"
     case $1 in
         script) cp assets/scripts/*.json "$dir"/ ;;
-        fold) cp ../shared/corpus/fold/*.fold "$dir"/ 2>/dev/null || true ;;
+        fold) cp ../shared/corpus/fold/*.fold fuzz/regressions/fold/*.fold "$dir"/ 2>/dev/null || true ;;
         cp) cp ../shared/corpus/cp/*.cp fuzz/regressions/cp/*.cp "$dir"/ 2>/dev/null || true ;;
         opx) cp ../shared/corpus/cp/*.opx "$dir"/ 2>/dev/null || true ;;
         svg) cp ../shared/corpus/svg/*.svg tests/fixtures/origami-simulator/*.svg "$dir"/ 2>/dev/null || true ;;
@@ -33,7 +34,7 @@ seed() { # TARGET: copies the seed files into fuzz/corpus/TARGET
 run() { # TARGET
     seed "$1"
     echo "== fuzzing $1 for ${seconds}s" >&2
-    cargo +nightly fuzz run "$1" "fuzz/corpus/$1" -- -max_total_time="$seconds" -timeout=10 \
+    cargo +nightly fuzz run "$1" "fuzz/corpus/$1" -- -max_total_time="$seconds" -timeout=30 \
         -rss_limit_mb=2048 -max_len=262144 ${extra[@]+"${extra[@]}"}
 }
 

@@ -145,6 +145,16 @@ fn lines_that_cross_into_too_many_pieces_are_refused() {
 }
 
 #[test]
+fn lines_that_cross_into_more_creases_than_a_sheet_takes_say_so_as_the_sheet_not_as_a_script() {
+    // 2n lines crossing into (2n)(n + 1) crease pieces: under the pieces limit, over the sheet's crease limit.
+    let n = ((MAX_CREASE_LINES / 2) as f64).sqrt() as usize + 2;
+    assert!(2 * n * (n + 1) > MAX_CREASE_LINES && 2 * n * (n + 1) < MAX_ARRANGEMENT_PIECES);
+    let message = refusal(&crossing_cp(n));
+    assert!(message.starts_with("its sheet: "), "{message}");
+    assert!(message.contains("paper creases") && !message.contains("kamiori:script"), "{message}");
+}
+
+#[test]
 fn fold_files_past_their_limits_are_refused() {
     let edges = vec![[0, 1]; MAX_CREASE_LINES + 1];
     let fold = json!({ "vertices_coords": [[0, 0], [1, 0]], "edges_vertices": edges });

@@ -652,44 +652,94 @@ impl SegmentGrid {
     }
 }
 
-/// Points bucketed in square cells, for box queries.
+/// Points bucketed in square cells at several sizes (each 8 times the last), for box queries: a query uses the
+/// finest level on which its box spans few cells, so a short piece among crowded points and a long one across the
+/// sheet both look at few points (one cell size for both made an import with one far-off vertex quadratic).
 struct PointGrid {
+    levels: Vec<GridLevel>,
+}
+
+/// One cell size of a [`PointGrid`].
+struct GridLevel {
     cell: f64,
     cells: HashMap<(i64, i64), Vec<usize>>,
 }
 
 impl PointGrid {
+    /// Cells a query may span on the level it uses (beyond this it goes a level coarser).
+    const QUERY_CELLS: i64 = 64;
+    /// Each level's cell is this many times the one below.
+    const LEVEL_RATIO: f64 = 8.0;
+
     fn new(points: &[DVec2], cell: f64) -> Self {
         let extent = points.iter().fold(0.0f64, |m, p| m.max(p.abs().max_element()));
-        // Cells no smaller than 1/4096 of the extent keep long segments' queries short.
-        let cell = cell.max(extent / 4096.0).max(f64::MIN_POSITIVE);
-        let mut cells: HashMap<(i64, i64), Vec<usize>> = HashMap::new();
-        for (i, p) in points.iter().enumerate() {
-            cells.entry(((p.x / cell).floor() as i64, (p.y / cell).floor() as i64)).or_default().push(i);
+        let mut cell = cell.max(extent / (1u64 << 40) as f64).max(f64::MIN_POSITIVE);
+        let mut levels = Vec::new();
+        loop {
+            let mut cells: HashMap<(i64, i64), Vec<usize>> = HashMap::new();
+            for (i, p) in points.iter().enumerate() {
+                cells.entry(Self::key(*p, cell)).or_default().push(i);
+            }
+            let coarse = cell >= extent / 16.0 || cells.len() <= 1;
+            levels.push(GridLevel { cell, cells });
+            if coarse || !cell.is_finite() {
+                break;
+            }
+            cell *= Self::LEVEL_RATIO;
         }
-        Self { cell, cells }
+        Self { levels }
     }
 
+    fn key(p: DVec2, cell: f64) -> (i64, i64) {
+        ((p.x / cell).floor() as i64, (p.y / cell).floor() as i64)
+    }
+
+    /// The points in the box from `lo` to `hi` (and some near it).
     fn in_box(&self, lo: DVec2, hi: DVec2) -> impl Iterator<Item = usize> + '_ {
-        let (x0, y0) = ((lo.x / self.cell).floor() as i64, (lo.y / self.cell).floor() as i64);
-        let (x1, y1) = ((hi.x / self.cell).floor() as i64, (hi.y / self.cell).floor() as i64);
-        let cells_in_box =
-            x1.saturating_sub(x0).saturating_add(1).saturating_mul(y1.saturating_sub(y0).saturating_add(1));
-        let by_cells = cells_in_box <= self.cells.len() as i64;
-        let direct: Vec<usize> = if by_cells {
+        let span = |level: &GridLevel| {
+            let ((x0, y0), (x1, y1)) = (Self::key(lo, level.cell), Self::key(hi, level.cell));
+            let count = x1.saturating_sub(x0).saturating_add(1).saturating_mul(y1.saturating_sub(y0).saturating_add(1));
+            (x0, y0, x1, y1, count)
+        };
+        let last = self.levels.len() - 1;
+        let level = self.levels.iter().find(|l| span(l).4 <= Self::QUERY_CELLS).unwrap_or(&self.levels[last]);
+        let (x0, y0, x1, y1, count) = span(level);
+        let direct: Vec<usize> = if count <= level.cells.len() as i64 {
             (x0..=x1)
                 .flat_map(|x| (y0..=y1).map(move |y| (x, y)))
-                .filter_map(|k| self.cells.get(&k))
+                .filter_map(|k| level.cells.get(&k))
                 .flatten()
                 .copied()
                 .collect()
         } else {
-            self.cells
+            level
+                .cells
                 .iter()
                 .filter(|((x, y), _)| (x0..=x1).contains(x) && (y0..=y1).contains(y))
                 .flat_map(|(_, v)| v.iter().copied())
                 .collect()
         };
         direct.into_iter()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_point_grid_query_among_crowded_points_looks_at_few_even_with_one_point_far_off() {
+        // 1,000 points in a square of side 1e-6 and one point a unit away: the weld-sized query near one of the
+        // crowded points must not be handed all of them (one cell size for all queries handed it every point).
+        let mut points: Vec<DVec2> =
+            (0..1000).map(|i| DVec2::new((i % 40) as f64 * 2.5e-8, (i / 40) as f64 * 4e-8)).collect();
+        points.push(DVec2::new(1.0, 0.0));
+        let grid = PointGrid::new(&points, 1e-9 * 64.0);
+        let near: Vec<usize> = grid.in_box(points[0] - DVec2::splat(1e-9), points[0] + DVec2::splat(1e-9)).collect();
+        assert!(near.contains(&0));
+        assert!(near.len() < 50, "{} candidates", near.len());
+        // A box over everything still finds everything, the far point too.
+        let all: Vec<usize> = grid.in_box(DVec2::splat(-1.0), DVec2::splat(2.0)).collect();
+        assert_eq!(all.len(), points.len());
     }
 }

@@ -54,6 +54,9 @@ pub enum FoldFormatError {
     Import(#[from] ImportError),
     #[error("the file is {0}")]
     TooLarge(TooLarge),
+    /// The sheet a crease pattern (FOLD of another tool, .cp, .opx, SVG, OBJ) imports to cannot be made.
+    #[error("its sheet: {0}")]
+    Sheet(PaperError),
     /// A frame was asked of something that is not a foreign FOLD file.
     #[error("frame {frame}: only a FOLD file of another tool has frames to choose from (this is {what})")]
     NoFrames { frame: usize, what: &'static str },
@@ -133,7 +136,7 @@ pub fn read_document_at_frame(text: &str, frame: Option<usize>) -> Result<(Docum
             obj_import::import_obj(text)?.imported
         }
     };
-    Ok((Document::new(imported.paper)?, imported.notes))
+    Ok((Document::new(imported.paper).map_err(FoldFormatError::Sheet)?, imported.notes))
 }
 
 /// An XML crease pattern: ORIPA's `.opx` (java.beans XML), else an SVG.
