@@ -1,6 +1,7 @@
 //! Named folds (script version 2) on flat models: one fold's whole cost (flap, creases, motion, the layer solve and
 //! its check) on the bird base and on the crane so far (issue 11's target: 5 ms on a crane-sized model), and
-//! folding a square in half through all layers n times (`layers: all`).
+//! folding a square in half through all layers n times (`layers: all`); and the crane's tail reverse fold played as
+//! 15 frames of motion.
 
 use std::hint::black_box;
 
@@ -50,6 +51,14 @@ fn named(c: &mut Criterion) {
     let faces = neck.model().mesh.face_count();
     group.bench_with_input(BenchmarkId::new("reverse on the crane", faces), &last.ops[0], |b, op| {
         b.iter(|| black_box(neck.clone()).apply(op.clone()).expect("folds"))
+    });
+    // The same reverse fold played as an animation (`named::fold_frames`, as the timeline and `kamiori animate`
+    // play it): 15 frames, so a frame's solver time is this over 15 (issue 12's target: 2 ms a frame).
+    let mut tail = neck.clone();
+    tail.apply(last.ops[0].clone()).expect("folds");
+    let (from, to) = (neck.model().mesh.clone(), tail.model().mesh.clone());
+    group.bench_function(BenchmarkId::new("15 frames of the reverse on the crane", faces), |b| {
+        b.iter(|| black_box(kamiori_core::named::fold_frames(&from, &to, 15)).expect("frames"))
     });
     for n in [4usize, 6] {
         let doc = halved(n - 1);

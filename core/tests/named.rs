@@ -283,10 +283,72 @@ fn the_crane_so_far_narrows_the_bird_base_and_reverse_folds_the_neck_and_tail() 
     assert!((neck.x - centre.x) * (tail.x - centre.x) < 0.0, "one each side");
 }
 
+/// The frog base's first half: the preliminary base with each of its four flaps squashed, book folds between.
+#[test]
+fn the_squashed_preliminary_base_squashes_all_four_flaps_with_eight_layers_each_side() {
+    let doc = sample("squashed-preliminary-base.json");
+    assert_flat_state(&doc);
+    assert_every_step_valid(&doc);
+    // Sixteen rays from the centre: the eight squash creases one way; the four diagonals and the two midlines that
+    // the book folds fold again the other way; the midlines of the two flaps squashed last flat.
+    let (m, v, f) = common::crease_counts(&doc);
+    assert_eq!((m.min(v), m.max(v), f), (6, 8, 2), "M {m} V {v} F {f}");
+    // Every flap's folded edge lies on the centre line, half a side from the closed point.
+    let centre = common::world_at(&doc, [0.5, 0.5]);
+    let midpoints = [[0.5, 0.0], [1.0, 0.5], [0.5, 1.0], [0.0, 0.5]].map(|p| common::world_at(&doc, p));
+    for p in midpoints {
+        assert!(p.distance(midpoints[0]) < 1e-9 && (p.distance(centre) - 0.5).abs() < 1e-9, "{p} {centre}");
+    }
+    // Balanced as the frog base wants it: eight layers on each side of the centre line, a flat kite in front.
+    let open = common::world_at(&doc, [0.0, 0.0]);
+    let along = (open - centre).truncate().normalize();
+    let across = glam::DVec2::new(-along.y, along.x);
+    let mesh = &doc.model().mesh;
+    for side in [-1.0, 1.0] {
+        let p = centre.truncate() + along * 0.3 + across * (0.05 * side);
+        let under = kamiori_core::mesh::pick::faces_under(mesh, p);
+        assert_eq!(under.len(), 8, "layers at {p}");
+    }
+}
+
 #[test]
 fn a_kite_folded_in_half_takes_an_inside_and_an_outside_reverse_fold() {
     let doc = sample("kite-reverse-folds.json");
     assert_flat_state(&doc);
+}
+
+/// A strip of two layers (a square folded in half, its fold along y = 0.5) crimped across at x = 0.6 and 0.7: the
+/// layers at (0.55, 0.25) from the top, each named by the sheet half it is of (`A` the upper, folded down, `B`) and
+/// its part (`base` x < 0.6, `mid` to 0.7, `tip` beyond).
+fn crimped_strip(kind: &str) -> Vec<String> {
+    let half = r#"{ "op": "valley", "from": [0, 0.5], "to": [1, 0.5], "at": [0.5, 0.8], "layers": "all" }"#;
+    let crimp = format!(
+        r#"{{ "op": "crimp", "from": [0.6, 0], "to": [0.6, 0.5], "at": [0.9, 0.25], "width": 0.1, "kind": "{kind}" }}"#
+    );
+    let doc = replay(&script(&[("Fold in half", half), ("Crimp", &crimp)]));
+    assert_flat_state(&doc);
+    let mesh = &doc.model().mesh;
+    kamiori_core::mesh::pick::faces_under(mesh, glam::DVec2::new(0.55, 0.25))
+        .iter()
+        .map(|hit| {
+            let sheet = mesh.face_sheet(hit.face);
+            let c = sheet.iter().copied().sum::<glam::DVec2>() / sheet.len() as f64;
+            let part = if c.x < 0.6 {
+                "base"
+            } else if c.x < 0.7 {
+                "mid"
+            } else {
+                "tip"
+            };
+            format!("{}{part}", if c.y > 0.5 { "A" } else { "B" })
+        })
+        .collect()
+}
+
+#[test]
+fn an_inside_crimp_zig_zags_each_layer_inside_the_flap_and_an_outside_one_round_it() {
+    assert_eq!(crimped_strip("inside"), ["Abase", "Amid", "Atip", "Btip", "Bmid", "Bbase"]);
+    assert_eq!(crimped_strip("outside"), ["Atip", "Amid", "Abase", "Bbase", "Bmid", "Btip"]);
 }
 
 /// The preliminary base with its closed point sunk along a line across its top.

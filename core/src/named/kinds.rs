@@ -358,9 +358,9 @@ fn crimp(
     let moved = reverse(mesh, pins, line, at, kind, Pick::Layers(FlapLayers::FLAP), step)?;
     let mirrored = [second[0], second[1]].map(|p| first.reflect(p.extend(0.0)).truncate());
     let at_mirrored = first.reflect(at.extend(0.0)).truncate();
-    let back = match kind {
-        ReverseKind::Inside => ReverseKind::Outside,
-        ReverseKind::Outside => ReverseKind::Inside,
-    };
-    reverse(mesh, pins, mirrored, at_mirrored, back, Pick::Faces(moved), step).map(|_| ())
+    // The far part turns back between the middle part's own layers, for both crimps: then each layer zig-zags
+    // (base, middle, far part stacked in that order), inside the flap for an inside crimp, round it for an
+    // outside one. (An outside second reverse would wrap the far part round the middle's layers and through the
+    // first fold's hinge: no flat state.)
+    reverse(mesh, pins, mirrored, at_mirrored, ReverseKind::Inside, Pick::Faces(moved), step).map(|_| ())
 }
