@@ -95,10 +95,10 @@ fn a_pull_against_a_pin_on_a_16_by_16_grid_ends_within_budget_rigid_and_says_how
 }
 
 #[test]
-#[ignore = "known short: the diagonal pull of a flat grid ends where it started (its nearest untorn state found)"]
 fn a_pull_against_a_pin_on_crease_grids_ends_at_the_nearest_reachable_state() {
     for n in [8, 16] {
         let shortfall = pull_against_a_pin(n);
+        eprintln!("{n}×{n}: the corner ends {shortfall:.4} from its goal");
         assert!(shortfall < 0.05 + 0.03, "{n}×{n}: ends near the nearest reachable state (0.05 off): {shortfall}");
     }
 }

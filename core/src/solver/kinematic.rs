@@ -15,6 +15,7 @@ use glam::{DMat3, DQuat, DVec2, DVec3};
 
 use crate::geometry::tolerance::{KINEMATIC_CG_TOLERANCE, KINEMATIC_CLOSED, KINEMATIC_STILL, KINEMATIC_TORN};
 use crate::mesh::{EdgeKind, Mesh};
+use crate::solver::hinge_turn::{best_hinge_turn, goal_point};
 use crate::solver::rigid::closest_orthonormal_pair;
 
 /// The most a face point may move in one step (times the sheet size).
@@ -534,9 +535,16 @@ pub fn pull(
     max_steps: usize,
     params: &KinematicParams,
 ) -> PullOutcome {
+    let still = KINEMATIC_STILL * mesh.size();
+    // First the best turn about one straight line of creases, where it brings the point nearer (a pull from a flat
+    // crease grid cannot find it by itself: see `hinge_turn`).
+    if let (Some(turn), Some(now)) = (best_hinge_turn(mesh, fixed, &goal), goal_point(mesh, &goal))
+        && turn.shortfall < (now - goal.goal).length() - still
+    {
+        turn.apply(mesh);
+    }
     let mut linkage = Linkage::new(mesh, fixed);
     let free = vec![None; linkage.joints.len()];
-    let still = KINEMATIC_STILL * mesh.size();
     let closed = KINEMATIC_CLOSED * mesh.size();
     let shortfall = |l: &Linkage| (l.world_of(goal.face, goal.sheet) - goal.goal).length();
     // The nearest whole (untorn) state met on the way: where the pull ends if the last one does not close.

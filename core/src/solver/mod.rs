@@ -11,6 +11,7 @@
 //!   pinned pulls and the motion of named folds.
 
 mod furuta;
+pub mod hinge_turn;
 pub mod kinematic;
 mod lanes;
 mod rigid;
