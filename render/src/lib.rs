@@ -6,3 +6,4 @@
 pub mod cp;
 pub mod diagram;
 pub mod gpu;
+pub mod png;

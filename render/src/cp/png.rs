@@ -28,33 +28,13 @@ pub fn render_pixmap(cp: &CreasePattern, opts: &CpOptions) -> Result<Pixmap, CpR
 
 /// Draws the crease pattern and encodes it as PNG: 8-bit RGB on white, RGBA when transparent.
 pub fn render_png(cp: &CreasePattern, opts: &CpOptions) -> Result<Vec<u8>, CpRenderError> {
-    encode(render_pixmap(cp, opts)?, !opts.transparent).map_err(|e| CpRenderError::Encode(e.to_string()))
+    crate::png::encode_pixmap(render_pixmap(cp, opts)?, !opts.transparent, PNG_COMPRESSION)
+        .map_err(|e| CpRenderError::Encode(e.to_string()))
 }
 
 /// PNG compression level. `Balanced` (zlib) takes about 85 ms at 2048 px and writes files 2.5 times smaller than
 /// `Fast` (fdeflate, about 20 ms): a crease-pattern file is kept and shared more often than it is rewritten.
-const PNG_COMPRESSION: ::png::Compression = ::png::Compression::Balanced;
-
-/// Encodes a picture as PNG. An `opaque` one (every alpha 255, so premultiplied is straight colour) is written as
-/// RGB without demultiplying.
-fn encode(pixmap: Pixmap, opaque: bool) -> Result<Vec<u8>, ::png::EncodingError> {
-    let (width, height) = (pixmap.width(), pixmap.height());
-    let (color, data) = if opaque {
-        let rgb = pixmap.take().chunks_exact(4).flat_map(|p| [p[0], p[1], p[2]]).collect();
-        (::png::ColorType::Rgb, rgb)
-    } else {
-        (::png::ColorType::Rgba, pixmap.take_demultiplied())
-    };
-    let mut out = Vec::new();
-    let mut encoder = ::png::Encoder::new(&mut out, width, height);
-    encoder.set_color(color);
-    encoder.set_depth(::png::BitDepth::Eight);
-    encoder.set_compression(PNG_COMPRESSION);
-    let mut writer = encoder.write_header()?;
-    writer.write_image_data(&data)?;
-    writer.finish()?;
-    Ok(out)
-}
+const PNG_COMPRESSION: crate::png::Compression = crate::png::Compression::Balanced;
 
 /// Strokes every line of one assignment as one path, so dashes restart at each line's first end.
 fn stroke_lines(pixmap: &mut Pixmap, cp: &CreasePattern, assignment: Assignment, style: LineStyle, layout: &Layout) {

@@ -25,26 +25,8 @@ pub fn render_pixmap(drawing: &Drawing, size_px: u32) -> Result<Pixmap, DiagramE
 /// [`render_pixmap`] encoded as an 8-bit RGB PNG.
 pub fn render_png(drawing: &Drawing, size_px: u32) -> Result<Vec<u8>, DiagramError> {
     let pixmap = render_pixmap(drawing, size_px)?;
-    encode_rgb(&pixmap).map_err(|e| DiagramError::Encode(e.to_string()))
-}
-
-/// An opaque picture as an RGB PNG (premultiplied is straight colour when every alpha is 255).
-pub(crate) fn encode_rgb(pixmap: &Pixmap) -> Result<Vec<u8>, ::png::EncodingError> {
-    // A plain loop: iterator adapters over every pixel cost most of the time in unoptimised builds.
-    let data = pixmap.data();
-    let mut rgb = Vec::with_capacity(data.len() / 4 * 3);
-    for p in data.chunks_exact(4) {
-        rgb.extend_from_slice(&p[..3]);
-    }
-    let mut out = Vec::new();
-    let mut encoder = ::png::Encoder::new(&mut out, pixmap.width(), pixmap.height());
-    encoder.set_color(::png::ColorType::Rgb);
-    encoder.set_depth(::png::BitDepth::Eight);
-    encoder.set_compression(::png::Compression::Balanced);
-    let mut writer = encoder.write_header()?;
-    writer.write_image_data(&rgb)?;
-    writer.finish()?;
-    Ok(out)
+    crate::png::encode_pixmap(pixmap, true, crate::png::Compression::Balanced)
+        .map_err(|e| DiagramError::Encode(e.to_string()))
 }
 
 fn draw_shape(pixmap: &mut Pixmap, shape: &Shape, transform: Transform, scale: f32) {

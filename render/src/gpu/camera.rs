@@ -92,7 +92,7 @@ impl Camera {
     }
 
     /// Keeps the view's direction and projection and refits it to a world-space box (zoom 1).
-    fn fit_box(&mut self, min: DVec3, max: DVec3) {
+    pub fn fit_box(&mut self, min: DVec3, max: DVec3) {
         let (min, max) = if min.cmple(max).all() && (max - min).is_finite() { (min, max) } else { return };
         // A folded model's points (a tail, a head) reach the box's sides: a little more room than the sheet gets.
         let half = (max - min) / 2.0 * (1.0 + MODEL_BOX_MARGIN);

@@ -87,18 +87,18 @@ impl RgbaImage {
     }
 }
 
+/// `image` as an 8-bit RGBA PNG (sRGB), in memory.
+pub fn png_bytes(image: &RgbaImage) -> Result<Vec<u8>, crate::png::EncodingError> {
+    let pixels = crate::png::Pixels::Rgba(&image.pixels);
+    crate::png::encode(image.width, image.height, pixels, crate::png::Compression::default(), true)
+}
+
 /// Writes `image` as an 8-bit RGBA PNG.
 pub fn save_png(image: &RgbaImage, path: impl AsRef<Path>) -> Result<(), RenderError> {
     let path = path.as_ref();
     let fail = |message: String| RenderError::Png { path: path.display().to_string(), message };
-    let file = std::fs::File::create(path).map_err(|e| fail(e.to_string()))?;
-    let mut encoder = png::Encoder::new(std::io::BufWriter::new(file), image.width, image.height);
-    encoder.set_color(png::ColorType::Rgba);
-    encoder.set_depth(png::BitDepth::Eight);
-    encoder.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
-    let mut writer = encoder.write_header().map_err(|e| fail(e.to_string()))?;
-    writer.write_image_data(&image.pixels).map_err(|e| fail(e.to_string()))?;
-    writer.finish().map_err(|e| fail(e.to_string()))
+    let bytes = png_bytes(image).map_err(|e| fail(e.to_string()))?;
+    std::fs::write(path, bytes).map_err(|e| fail(e.to_string()))
 }
 
 /// Reads an 8-bit RGBA PNG (as [`save_png`] writes them; golden images).

@@ -237,6 +237,12 @@ impl PendingReadback {
         Self { buffer, size, padded_row, bgra, mapped, taken: false }
     }
 
+    /// Waits for the GPU and gives the image: the blocking read-back (the app's screenshots and pictures).
+    pub fn wait(mut self, device: &wgpu::Device) -> Result<RgbaImage, RenderError> {
+        device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| RenderError::Readback(e.to_string()))?;
+        self.poll(device).unwrap_or_else(|| Err(RenderError::Readback("the GPU did not map the picture".into())))
+    }
+
     /// The picture's size in pixels.
     pub fn size(&self) -> [u32; 2] {
         self.size
