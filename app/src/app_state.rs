@@ -16,7 +16,7 @@ use crate::input::{
 };
 use crate::tools::crease_tool::CREASE_STEP_TITLE;
 use crate::tools::{
-    AxiomTool, CommitKind, CreaseTool, DragTool, FoldTool, HeldPin, NamedChoice, NamedKind, NamedTool, PinTool,
+    self, AxiomTool, CommitKind, CreaseTool, DragTool, FoldTool, HeldPin, NamedChoice, NamedKind, NamedTool, PinTool,
     Preview, ToolCommand, ToolContext, ToolKind, xy,
 };
 use crate::view::cast;
@@ -75,6 +75,20 @@ struct Tools {
     named: NamedTool,
 }
 
+impl Tools {
+    /// One increment of a tool gesture through the tool of `kind`.
+    fn drive(&mut self, kind: ToolKind, g: &ToolGesture, cx: &ToolContext) -> Vec<ToolCommand> {
+        match kind {
+            ToolKind::Crease => tools::drive(&mut self.crease, g, cx),
+            ToolKind::Fold => tools::drive(&mut self.fold, g, cx),
+            ToolKind::Pin => tools::drive(&mut self.pin, g, cx),
+            ToolKind::Drag => tools::drive(&mut self.drag, g, cx),
+            ToolKind::Axiom => tools::drive(&mut self.axiom, g, cx),
+            ToolKind::Named => tools::drive(&mut self.named, g, cx),
+        }
+    }
+}
+
 /// A file offered beside the document, to open with a tap (in the browser: the file a link names, when a
 /// reload has kept the stored work instead).
 #[derive(Clone, Debug)]
@@ -104,7 +118,12 @@ pub struct AppState {
     pen_seen: bool,
     preview: Preview,
     held: Vec<Held>,
-    camera_before_gesture: Option<ViewCamera>,
+    camera_before_gesture: Option<(ViewCamera, Option<NamedView>)>,
+    /// The named view the camera keeps the model framed in after every change of the document; `None` once the
+    /// user has moved the camera (until a view button frames it again).
+    pub auto_frame: Option<NamedView>,
+    /// The document changed since the model was last framed.
+    refit_pending: bool,
     camera_before_nudge: Option<ViewCamera>,
     pub message: Option<Message>,
     /// Showing the model as it was after this step (from 0) instead of now; the tools rest meanwhile.
@@ -166,6 +185,8 @@ impl AppState {
             preview: Preview::default(),
             held: Vec::new(),
             camera_before_gesture: None,
+            auto_frame: Some(NamedView::Top),
+            refit_pending: false,
             camera_before_nudge: None,
             message: None,
             viewing_step: None,
@@ -260,8 +281,26 @@ impl AppState {
     }
 
     fn doc_changed(&mut self) {
+        self.doc_changed_keeping_view();
+        self.refit_pending = true;
+        if self.gesture_tool.is_none() {
+            self.refit();
+        }
+    }
+
+    fn doc_changed_keeping_view(&mut self) {
         self.doc_revision = self.doc_revision.wrapping_add(1);
         self.touch();
+    }
+
+    /// After a change of the document: frames the model again in the kept named view (unless the user has
+    /// moved the camera since), so a folded model stays in the middle of the canvas at a size that fills it.
+    fn refit(&mut self) {
+        if std::mem::take(&mut self.refit_pending)
+            && let Some(named) = self.auto_frame
+        {
+            self.frame(named);
+        }
     }
 
     /// Replaces the document (new sheet, open): undo starts from it, tools and pins start over; the view is
@@ -286,13 +325,18 @@ impl AppState {
         self.doc = doc.clone();
         self.doc.mark_undo_floor();
         self.preview = Preview::default();
-        self.doc_changed();
+        self.doc_changed_keeping_view();
     }
 
-    /// Frames the sheet in a named view.
+    /// Frames the model in a named view: the sheet's box while the paper lies as it started, else the folded
+    /// model's box; the camera then keeps it framed in that view after each change (see [`Self::auto_frame`]).
     pub fn frame(&mut self, named: NamedView) {
         let (min, max) = sheet_box(&self.doc);
-        self.view.frame(named, min, max);
+        match model_box(&self.doc) {
+            Some((lo, hi)) if !same_box(lo, hi, min, max) => self.view.frame_box(named, lo, hi),
+            _ => self.view.frame(named, min, max),
+        }
+        self.auto_frame = Some(named);
         self.touch();
     }
 
@@ -303,7 +347,7 @@ impl AppState {
         }
         self.view.viewport_px = viewport_px;
         self.view.free_px = free_px;
-        self.frame(NamedView::Top);
+        self.frame(self.auto_frame.unwrap_or(NamedView::Top));
     }
 
     fn touch(&mut self) {
@@ -368,6 +412,8 @@ impl AppState {
                 layers: self.settings.layers,
                 held: &held,
                 unfold: self.settings.unfold,
+                axiom: self.settings.axiom,
+                named: NamedChoice { kind: self.settings.named, width: self.settings.pleat_width },
                 ops: OpContext {
                     mode: self.doc.solver(),
                     params: self.doc.params(),
@@ -375,40 +421,7 @@ impl AppState {
                     thickness: self.doc.thickness(),
                 },
             };
-            match kind {
-                ToolKind::Crease => {
-                    let (next, out) = std::mem::take(&mut self.tools.crease).handle(g, &cx);
-                    self.tools.crease = next;
-                    out
-                }
-                ToolKind::Fold => {
-                    let (next, out) = std::mem::take(&mut self.tools.fold).handle(g, &cx);
-                    self.tools.fold = next;
-                    out
-                }
-                ToolKind::Pin => {
-                    let (next, out) = self.tools.pin.handle(g, &cx);
-                    self.tools.pin = next;
-                    out
-                }
-                ToolKind::Drag => {
-                    let (next, out) = std::mem::take(&mut self.tools.drag).handle(g, &cx);
-                    self.tools.drag = next;
-                    out
-                }
-                ToolKind::Axiom => {
-                    let tool = std::mem::take(&mut self.tools.axiom).for_axiom(self.settings.axiom);
-                    let (next, out) = tool.handle(g, &cx);
-                    self.tools.axiom = next;
-                    out
-                }
-                ToolKind::Named => {
-                    let choice = NamedChoice { kind: self.settings.named, width: self.settings.pleat_width };
-                    let (next, out) = std::mem::take(&mut self.tools.named).handle(g, &cx, choice);
-                    self.tools.named = next;
-                    out
-                }
-            }
+            self.tools.drive(kind, g, &cx)
         };
         for c in commands {
             self.run(c);
@@ -418,6 +431,7 @@ impl AppState {
             if let Some(before) = self.camera_before_nudge.take() {
                 self.view.camera = before.camera;
             }
+            self.refit();
         }
     }
 
@@ -485,12 +499,16 @@ impl AppState {
 
     fn camera_gesture(&mut self, c: CameraGesture) {
         match c {
-            CameraGesture::Begin => self.camera_before_gesture = Some(self.view),
-            CameraGesture::Move(mv) => self.view.apply(&mv),
+            CameraGesture::Begin => self.camera_before_gesture = Some((self.view, self.auto_frame)),
+            CameraGesture::Move(mv) => {
+                self.view.apply(&mv);
+                self.auto_frame = None;
+            }
             CameraGesture::End => self.camera_before_gesture = None,
             CameraGesture::Cancel => {
-                if let Some(before) = self.camera_before_gesture.take() {
-                    self.view = before;
+                if let Some((view, auto_frame)) = self.camera_before_gesture.take() {
+                    self.view = view;
+                    self.auto_frame = auto_frame;
                 }
             }
         }
@@ -657,6 +675,22 @@ fn place_step(doc: &mut Document, title: &str, kind: CommitKind) {
 /// The unfolded sheet's bounding box (the framing of the named views).
 pub fn sheet_box(doc: &Document) -> (DVec2, DVec2) {
     doc.model().mesh.outline().iter().fold((DVec2::MAX, DVec2::MIN), |(lo, hi), &p| (lo.min(p), hi.max(p)))
+}
+
+/// The box of the model's vertices in the world, or `None` for a model without vertices or not finite.
+fn model_box(doc: &Document) -> Option<(DVec3, DVec3)> {
+    let (lo, hi) = doc
+        .model()
+        .mesh
+        .vertices()
+        .fold((DVec3::MAX, DVec3::MIN), |(lo, hi), (_, v)| (lo.min(v.world), hi.max(v.world)));
+    (lo.cmple(hi).all() && (hi - lo).is_finite()).then_some((lo, hi))
+}
+
+/// Whether a world box is the sheet's box on the table (the paper lies as it started, or just as wide).
+fn same_box(lo: DVec3, hi: DVec3, min: DVec2, max: DVec2) -> bool {
+    let eps = 1e-9 * (max - min).max_element().max(1.0);
+    lo.truncate().abs_diff_eq(min, eps) && hi.truncate().abs_diff_eq(max, eps) && (hi.z - lo.z).abs() <= eps
 }
 
 fn capitalise(text: &str) -> String {

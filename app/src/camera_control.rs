@@ -33,6 +33,17 @@ pub enum NamedView {
     Iso,
 }
 
+impl NamedView {
+    /// The renderer's camera of this view, fitting a box of the table (z = 0) at zoom 1.
+    fn camera(self, min: DVec2, max: DVec2) -> Camera {
+        match self {
+            NamedView::Top => Camera::top(min, max),
+            NamedView::Bottom => Camera::bottom(min, max),
+            NamedView::Iso => Camera::iso(min, max),
+        }
+    }
+}
+
 impl ViewCamera {
     /// The top view of a sheet's box, framed in the free part of the window.
     pub fn new(sheet_min: DVec2, sheet_max: DVec2, viewport_px: [u32; 2], free_px: [DVec2; 2]) -> Self {
@@ -43,11 +54,20 @@ impl ViewCamera {
 
     /// Frames the sheet's box in a named view, centred in the free part of the window.
     pub fn frame(&mut self, named: NamedView, sheet_min: DVec2, sheet_max: DVec2) {
-        self.camera = match named {
-            NamedView::Top => Camera::top(sheet_min, sheet_max),
-            NamedView::Bottom => Camera::bottom(sheet_min, sheet_max),
-            NamedView::Iso => Camera::iso(sheet_min, sheet_max),
-        };
+        self.camera = named.camera(sheet_min, sheet_max);
+        self.fit_free();
+    }
+
+    /// Frames a folded model's world box in a named view (a little margin round it, as `kamiori render` frames
+    /// it), centred in the free part of the window.
+    pub fn frame_box(&mut self, named: NamedView, min: DVec3, max: DVec3) {
+        self.camera = named.camera(min.truncate(), max.truncate());
+        self.camera.fit_box(min, max);
+        self.fit_free();
+    }
+
+    /// Scales and moves the camera's zoom-1 framing (which fits the whole window) into the free rectangle.
+    fn fit_free(&mut self) {
         let [w, h] = self.viewport_px.map(|v| f64::from(v.max(1)));
         let free = (self.free_px[1] - self.free_px[0]).max(DVec2::ONE);
         // Fit in the free part: scale so the framing that fits the window fits the free rectangle instead.

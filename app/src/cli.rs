@@ -102,9 +102,10 @@ pub struct AnimateArgs {
     /// Seconds each step's folds take.
     #[arg(long, default_value_t = 1.0)]
     pub step_seconds: f64,
-    /// `top`, `bottom` or `iso`.
-    #[arg(long, default_value = "iso")]
-    pub view: String,
+    /// `top`, `bottom` or `iso`, for every frame; without it each step is seen from its own `view` (as its diagram
+    /// is), and from `iso` where it sets none.
+    #[arg(long)]
+    pub view: Option<String>,
 }
 
 /// Arguments of `kamiori cp`.

@@ -23,6 +23,8 @@ use crate::cmd_render::{line_scale, parse_size};
 const FINAL_HOLD_CS: u16 = 200;
 const MAX_FPS: u32 = 100;
 const MAX_STEP_SECONDS: f64 = 60.0;
+/// The view of a step that sets none, when --view is not given.
+const DEFAULT_VIEW: &str = "iso";
 /// GIF's NeuQuant: 1 learns from every pixel of the sample frames (best), 30 from one in 30 (fastest).
 const GIF_SAMPLE_FACTOR: i32 = 10;
 
@@ -40,23 +42,31 @@ struct Timings {
     encode_s: f64,
 }
 
+/// What an animation is made with (the command line's flags, or the app's defaults).
+#[derive(Clone, Debug, PartialEq)]
+pub struct AnimationOptions {
+    /// Frame size in pixels.
+    pub size: [u32; 2],
+    pub fps: u32,
+    /// Seconds each step's folds take.
+    pub step_seconds: f64,
+    /// One view for every frame; `None`: each step's own (iso where it sets none).
+    pub view: Option<String>,
+}
+
+impl Default for AnimationOptions {
+    /// As `kamiori animate` without flags: 600×600, 15 frames a second, a second a step, each step's own view.
+    fn default() -> Self {
+        Self { size: [600, 600], fps: 15, step_seconds: 1.0, view: None }
+    }
+}
+
 pub fn run(args: &AnimateArgs) -> Result<(), Failure> {
-    let format = output_format(&args.output)?;
     let size = parse_size(&args.size).ok_or_else(|| {
         Failure::BadInput(format!("--size `{}` is not WIDTHxHEIGHT in pixels (e.g. 600x600)", args.size))
     })?;
-    if format == Format::Gif && size.iter().any(|&s| s > u32::from(u16::MAX)) {
-        return Err(Failure::BadInput(format!("--size {}: a GIF is at most 65535 pixels a side", args.size)));
-    }
-    if args.fps == 0 || args.fps > MAX_FPS {
-        return Err(Failure::BadInput(format!("--fps {}: give 1 to {MAX_FPS} frames a second", args.fps)));
-    }
-    if !(args.step_seconds.is_finite() && args.step_seconds > 0.0 && args.step_seconds <= MAX_STEP_SECONDS) {
-        return Err(Failure::BadInput(format!(
-            "--step-seconds {}: give a time above 0 and up to {MAX_STEP_SECONDS}",
-            args.step_seconds
-        )));
-    }
+    let options = AnimationOptions { size, fps: args.fps, step_seconds: args.step_seconds, view: args.view.clone() };
+    check_options(&args.output, &options)?;
     let doc = load_document(&args.input)?;
     if doc.steps().is_empty() {
         return Err(Failure::BadInput(format!(
@@ -64,69 +74,133 @@ pub fn run(args: &AnimateArgs) -> Result<(), Failure> {
             args.input.display()
         )));
     }
-    let mut animator = Animator::new(&doc).map_err(|e| Failure::Internal(format!("{}: {e}", args.input.display())))?;
-    let start = animator.model_at(0, 0.0).map_err(Failure::Internal)?;
-    let first = Scene::from_model(&start, doc.paper(), doc.thickness());
-    let camera = Camera::named(&args.view, first.sheet_min, first.sheet_max).ok_or_else(|| {
-        Failure::BadInput(format!("--view `{}` is not one of {}", args.view, Camera::VIEW_NAMES.join(", ")))
-    })?;
-    let per_step = ((f64::from(args.fps) * args.step_seconds).round() as usize).max(1);
-    let times = frame_times(doc.steps().len(), per_step);
-
-    let mut offscreen = Offscreen::new().map_err(|e| Failure::Internal(e.to_string()))?;
-    offscreen.renderer_mut().pixels_per_point = line_scale(size);
-    let mut draw = |model: &Model| -> Result<RgbaImage, Failure> {
-        let scene = Scene::from_model(model, doc.paper(), doc.thickness());
-        // Each frame framed to the model as it stands, as `kamiori render` frames it: the camera follows the
-        // paper as it folds smaller.
-        let (min, max) = scene.world_bounds();
-        let framed = Camera::named_box(&args.view, min.as_dvec3(), max.as_dvec3()).unwrap_or(camera);
-        offscreen.render(&scene, &Overlays::default(), &framed, size).map_err(|e| match e {
-            RenderError::BadSize { .. } => Failure::BadInput(format!("--size {}: {e}", args.size)),
-            other => Failure::Internal(other.to_string()),
-        })
-    };
-
     let cancelled = Arc::new(AtomicBool::new(false));
     let flag = cancelled.clone();
     // Only one handler per process: a second animation in one process keeps the first handler (same flag role).
     let _ = ctrlc::set_handler(move || flag.store(true, Ordering::SeqCst));
+    let bar = progress_bar(0);
+    let result = write_animation(&doc, &args.output, &options, &mut |done, total| {
+        bar.set_length(total as u64);
+        bar.set_position(done as u64);
+        !cancelled.load(Ordering::SeqCst)
+    });
+    match &result {
+        Ok(()) => bar.finish_and_clear(),
+        Err(_) => bar.abandon(),
+    }
+    result.map_err(|e| match e {
+        Failure::Internal(m) => Failure::Internal(format!("{}: {m}", args.input.display())),
+        other => other,
+    })
+}
 
-    let part = part_path(&args.output);
+/// Refuses what no animation can be made with: the output's kind, a size, a frame rate or a step time.
+pub fn check_options(output: &Path, options: &AnimationOptions) -> Result<(), Failure> {
+    let format = output_format(output)?;
+    let size = options.size;
+    let shown = format!("{}x{}", size[0], size[1]);
+    if format == Format::Gif && size.iter().any(|&s| s > u32::from(u16::MAX)) {
+        return Err(Failure::BadInput(format!("--size {shown}: a GIF is at most 65535 pixels a side")));
+    }
+    if options.fps == 0 || options.fps > MAX_FPS {
+        return Err(Failure::BadInput(format!("--fps {}: give 1 to {MAX_FPS} frames a second", options.fps)));
+    }
+    let seconds = options.step_seconds;
+    if !(seconds.is_finite() && seconds > 0.0 && seconds <= MAX_STEP_SECONDS) {
+        return Err(Failure::BadInput(format!(
+            "--step-seconds {seconds}: give a time above 0 and up to {MAX_STEP_SECONDS}"
+        )));
+    }
+    if let Some(view) = &options.view
+        && !Camera::VIEW_NAMES.contains(&view.as_str())
+    {
+        return Err(Failure::BadInput(format!("--view `{view}` is not one of {}", Camera::VIEW_NAMES.join(", "))));
+    }
+    Ok(())
+}
+
+/// Draws `doc`'s folding and writes it to `output` (.gif or .apng): into `OUT.part`, renamed at the end, removed
+/// on failure. `progress(frames done, frames in all)` is called before each frame; it returns `false` to stop
+/// (then nothing is written and the error is [`Failure::Cancelled`]).
+pub fn write_animation(
+    doc: &kamiori_core::Document,
+    output: &Path,
+    options: &AnimationOptions,
+    progress: &mut dyn FnMut(usize, usize) -> bool,
+) -> Result<(), Failure> {
+    check_options(output, options)?;
+    let format = output_format(output)?;
+    let size = options.size;
+    if doc.steps().is_empty() {
+        return Err(Failure::BadInput("there are no steps to animate yet".into()));
+    }
+    let mut animator = Animator::new(doc).map_err(Failure::Internal)?;
+    let start = animator.model_at(0, 0.0).map_err(Failure::Internal)?;
+    let first = Scene::from_model(&start, doc.paper(), doc.thickness());
+    // The view of each step's frames: the one asked for, else the step's own, else iso.
+    let step_views: Vec<&str> = doc
+        .steps()
+        .iter()
+        .map(|step| options.view.as_deref().unwrap_or_else(|| step.view.map_or(DEFAULT_VIEW, |v| v.name())))
+        .collect();
+    let first_view = step_views.first().copied().unwrap_or(DEFAULT_VIEW);
+    let camera = Camera::named(first_view, first.sheet_min, first.sheet_max)
+        .ok_or_else(|| Failure::Internal(format!("view `{first_view}` has no camera")))?;
+    let per_step = ((f64::from(options.fps) * options.step_seconds).round() as usize).max(1);
+    let times = frame_times(doc.steps().len(), per_step);
+
+    let mut offscreen = Offscreen::new().map_err(|e| Failure::Internal(e.to_string()))?;
+    offscreen.renderer_mut().pixels_per_point = line_scale(size);
+    let shown_size = format!("{}x{}", size[0], size[1]);
+    let mut draw = |model: &Model, view: &str| -> Result<RgbaImage, Failure> {
+        let scene = Scene::from_model(model, doc.paper(), doc.thickness());
+        // Each frame framed to the model as it stands, as `kamiori render` frames it: the camera follows the
+        // paper as it folds smaller.
+        let (min, max) = scene.world_bounds();
+        let framed = Camera::named_box(view, min.as_dvec3(), max.as_dvec3()).unwrap_or(camera);
+        offscreen.render(&scene, &Overlays::default(), &framed, size).map_err(|e| match e {
+            RenderError::BadSize { .. } => Failure::BadInput(format!("--size {shown_size}: {e}")),
+            other => Failure::Internal(other.to_string()),
+        })
+    };
+
+    let part = part_path(output);
     let file =
-        File::create(&part).map_err(|e| Failure::BadInput(format!("{}: cannot write: {e}", args.output.display())))?;
+        File::create(&part).map_err(|e| Failure::BadInput(format!("{}: cannot write: {e}", output.display())))?;
     let result = (|| {
         let mut timings = Timings::default();
         let started = Instant::now();
         let mut encoder = match format {
             Format::Gif => {
                 // One palette for every frame, learnt from the flat sheet, the first step and the finished model.
-                let sample = [draw(&start)?, draw(&doc.model_after_step(0))?, draw(doc.model())?];
+                let last_view = step_views.last().copied().unwrap_or(DEFAULT_VIEW);
+                let sample = [
+                    draw(&start, first_view)?,
+                    draw(&doc.model_after_step(0), first_view)?,
+                    draw(doc.model(), last_view)?,
+                ];
                 Encoder::gif(BufWriter::new(file), size, &sample)?
             }
-            Format::Apng => Encoder::apng(BufWriter::new(file), size, times.len(), args.fps)?,
+            Format::Apng => Encoder::apng(BufWriter::new(file), size, times.len(), options.fps)?,
         };
-        let bar = progress_bar(times.len() as u64);
-        let delay_cs = (100.0 / f64::from(args.fps)).round().max(1.0) as u16;
+        let delay_cs = (100.0 / f64::from(options.fps)).round().max(1.0) as u16;
         for (k, &(step, t)) in times.iter().enumerate() {
-            if cancelled.load(Ordering::SeqCst) {
-                bar.abandon();
-                return Err(Failure::Cancelled(format!("{}: cancelled; nothing written", args.output.display())));
+            if !progress(k, times.len()) {
+                return Err(Failure::Cancelled(format!("{}: cancelled; nothing written", output.display())));
             }
             let clock = Instant::now();
             let model = animator.model_at(step, t).map_err(Failure::Internal)?;
             timings.models_s += clock.elapsed().as_secs_f64();
             let clock = Instant::now();
-            let image = draw(&model)?;
+            let image = draw(&model, step_views[step])?;
             timings.render_s += clock.elapsed().as_secs_f64();
             let clock = Instant::now();
             let last = k + 1 == times.len();
             encoder.frame(&image, if last { FINAL_HOLD_CS } else { delay_cs }, last)?;
             timings.encode_s += clock.elapsed().as_secs_f64();
-            bar.inc(1);
         }
+        progress(times.len(), times.len());
         encoder.finish()?;
-        bar.finish_and_clear();
         if std::env::var("KAMIORI_TIMINGS").is_ok_and(|v| v == "1") {
             eprintln!(
                 "timings: {} frames in {:.2} s (models {:.2} s, rendering {:.2} s, encoding {:.2} s)",
@@ -140,8 +214,8 @@ pub fn run(args: &AnimateArgs) -> Result<(), Failure> {
         Ok(())
     })();
     match result {
-        Ok(()) => std::fs::rename(&part, &args.output)
-            .map_err(|e| Failure::BadInput(format!("{}: cannot write: {e}", args.output.display()))),
+        Ok(()) => std::fs::rename(&part, output)
+            .map_err(|e| Failure::BadInput(format!("{}: cannot write: {e}", output.display()))),
         Err(e) => {
             let _ = std::fs::remove_file(&part);
             Err(e)

@@ -148,8 +148,9 @@ fn a_finger_drag_of_180_degrees_folds_in_half() {
     let corner =
         app.doc().model().mesh.vertices().find(|(_, v)| v.sheet == DVec2::new(0.0, 1.0)).expect("corner").1.world;
     assert!(corner.length() < 1e-9, "the top left corner lies on the bottom left: {corner}");
-    assert_eq!(app.view, camera, "the nudge is undone on lift");
+    assert_eq!(app.view.camera.rotation, camera.camera.rotation, "the nudge is undone on lift");
     app.undo();
+    assert_eq!(app.view, camera, "undo frames the whole sheet again");
     assert_eq!(app.doc().steps()[0].title, "Crease", "undo gives the step its title back");
     assert_eq!(app.doc().steps()[0].ops.len(), 1);
     app.redo();
@@ -220,6 +221,45 @@ fn two_fingers_on_the_table_move_the_camera_and_change_nothing_in_the_document()
     assert!(app.view.camera.zoom > camera.camera.zoom, "spreading the fingers zooms in");
     assert_eq!(fingerprint(&app), before);
     assert!(!app.can_undo());
+}
+
+/// The middle of the free part of the window and its width, in pixels.
+fn free_centre_and_width() -> (DVec2, f64) {
+    let [lo, hi] = free();
+    ((lo + hi) / 2.0, hi.x - lo.x)
+}
+
+#[test]
+fn after_a_fold_the_model_stays_framed_until_the_user_moves_the_camera() {
+    let mut app = creased_in_half();
+    let (centre, width) = free_centre_and_width();
+    let sheet_width = px(&app, 1.0, 0.25).x - px(&app, 0.0, 0.25).x;
+    fold_down(&mut app, 0.0);
+    // The folded half (y from 0 to 0.5) sits in the middle of the canvas (not in its lower half, where the sheet's
+    // framing left it), as wide as the canvas but for a margin.
+    let middle = px(&app, 0.5, 0.25);
+    assert!((middle - centre).length() < 1.0, "the half's middle {middle} at the canvas's {centre}");
+    let half_width = px(&app, 1.0, 0.25).x - px(&app, 0.0, 0.25).x;
+    assert!(half_width > 0.85 * width && half_width < width, "{half_width} px (the sheet {sheet_width}, free {width})");
+    // Two fingers on the table move the camera: the next fold keeps that view.
+    let (a, b) = (DVec2::new(985.0, 700.0), DVec2::new(992.0, 750.0));
+    app.handle(event(1, PointerKind::Finger, Phase::Down, a, 1.0));
+    app.handle(event(2, PointerKind::Finger, Phase::Down, b, 1.02));
+    for i in 1..=8 {
+        let t = 1.02 + 0.016 * f64::from(i);
+        app.handle(event(1, PointerKind::Finger, Phase::Move, a - DVec2::new(4.0, 0.0) * f64::from(i), t));
+        app.handle(event(2, PointerKind::Finger, Phase::Move, b - DVec2::new(4.0, 0.0) * f64::from(i), t));
+    }
+    app.handle(event(1, PointerKind::Finger, Phase::Up, a, 1.3));
+    app.handle(event(2, PointerKind::Finger, Phase::Up, b, 1.31));
+    assert!(app.auto_frame.is_none(), "a camera move ends the framing");
+    let moved = app.view;
+    app.undo();
+    assert_eq!(app.view, moved, "undo keeps the view the user chose");
+    // A view button frames the model again, and the framing holds after the next change.
+    app.frame(crate::camera_control::NamedView::Top);
+    fold_down(&mut app, 2.0);
+    assert!((px(&app, 0.5, 0.25) - centre).length() < 1.0, "framed again after the view button");
 }
 
 /// Runs `setup`, cancels contact 1 (and 2), and checks the document, the preview and the view are as before.
@@ -495,6 +535,111 @@ fn a_named_squash_on_the_preliminary_flap_makes_what_the_script_makes() {
             .fold(f64::MAX, f64::min)
     });
     assert!(far.fold(0.0, f64::max) < 1e-6, "the squash the script makes");
+}
+
+/// The first `steps` steps of a sample script, as a document.
+fn sample_after(name: &str, steps: usize) -> Document {
+    let path = format!("{}/../assets/scripts/{name}", env!("CARGO_MANIFEST_DIR"));
+    let mut script = Script::parse(&std::fs::read_to_string(&path).expect("sample")).expect("parses");
+    script.steps.truncate(steps);
+    Document::from_script(&script).expect("replays")
+}
+
+/// How far apart two meshes' paper lies: for each vertex of `got`, the nearest of `want` in sheet and world.
+fn paper_distance(got: &kamiori_core::Mesh, want: &kamiori_core::Mesh) -> f64 {
+    got.vertices()
+        .map(|(_, v)| {
+            want.vertices()
+                .map(|(_, w)| (w.sheet - v.sheet).length() + (w.world - v.world).length())
+                .fold(f64::MAX, f64::min)
+        })
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn every_named_fold_of_the_palette_made_by_pen_and_finger_is_the_fold_its_script_op_makes() {
+    use crate::tools::{NamedKind, ToolKind};
+    let plain = || sample_after("kite.json", 0);
+    // A plain square folded in half along from -> to, the part on `at`'s side over.
+    let in_half = |from: [f64; 2], to: [f64; 2], at: [f64; 2]| {
+        let mut doc = plain();
+        doc.begin_step("Fold in half");
+        doc.apply(Op::Valley { from, to, at, layers: kamiori_core::FlapLayers::ALL }).expect("in half");
+        doc
+    };
+    let diagonal = || in_half([0.0, 0.0], [1.0, 1.0], [0.2, 0.8]);
+    let halved = || in_half([0.0, 0.5], [1.0, 0.5], [0.5, 0.8]);
+    // (what, the paper before, the palette's fold, the pen's line from -> to, the finger's touch)
+    type Case = (&'static str, Document, NamedKind, [f64; 2], [f64; 2], [f64; 2]);
+    let cases: Vec<Case> = vec![
+        ("mountain", plain(), NamedKind::Mountain, [0.0, 0.5], [1.0, 0.5], [0.5, 0.8]),
+        (
+            "inside reverse",
+            sample_after("kite-reverse-folds.json", 3),
+            NamedKind::ReverseInside,
+            [0.35, 0.25],
+            [0.25, 0.45],
+            [0.1, 0.1],
+        ),
+        (
+            "outside reverse",
+            sample_after("kite-reverse-folds.json", 4),
+            NamedKind::ReverseOutside,
+            [0.9, 0.8],
+            [0.8, 1.0],
+            [0.97, 0.97],
+        ),
+        (
+            "petal",
+            sample_after("bird-base.json", 6),
+            NamedKind::Petal,
+            [0.792893218813, 0.5],
+            [0.5, 0.207106781187],
+            [0.9, 0.1],
+        ),
+        (
+            "open sink",
+            sample_after("preliminary-base.json", 5),
+            NamedKind::SinkOpen,
+            [0.5, 0.3],
+            [0.3, 0.5],
+            [0.45, 0.45],
+        ),
+        (
+            "closed sink",
+            sample_after("preliminary-base.json", 5),
+            NamedKind::SinkClosed,
+            [0.5, 0.3],
+            [0.3, 0.5],
+            [0.45, 0.45],
+        ),
+        ("rabbit ear", diagonal(), NamedKind::RabbitEar, [1.0, 0.0], [1.0, 1.0], [0.7, 0.3]),
+        ("pleat", plain(), NamedKind::Pleat, [0.0, 0.5], [1.0, 0.5], [0.5, 0.8]),
+        ("crimp", halved(), NamedKind::Crimp, [0.6, 0.0], [0.6, 0.5], [0.9, 0.25]),
+    ];
+    for (what, before, kind, from, to, at) in cases {
+        let width = 0.1;
+        let mut want = before.clone();
+        want.begin_step(kind.title());
+        want.apply(kind.op(from, to, at, width)).unwrap_or_else(|e| panic!("{what}: the script op: {e}"));
+        let steps = before.steps().len();
+        let mut app = AppState::new(before, VIEWPORT, free());
+        app.settings.active = ToolKind::Named;
+        app.settings.named = kind;
+        app.settings.pleat_width = width;
+        let t = stroke(&mut app, 1, PointerKind::Pen, DVec2::from(from), DVec2::from(to), 0.0);
+        let touch = px(&app, at[0], at[1]);
+        app.handle(event(2, PointerKind::Finger, Phase::Down, touch, t + 0.5));
+        app.handle(event(2, PointerKind::Finger, Phase::Up, touch, t + 0.55));
+        assert_eq!(app.doc().steps().len(), steps + 1, "{what}: one step made: {}", said(&app));
+        let made = &app.doc().steps()[steps].ops;
+        assert_eq!(made.len(), 1, "{what}: one op");
+        assert_eq!(std::mem::discriminant(&made[0]), std::mem::discriminant(&kind.op(from, to, at, width)), "{what}");
+        let far = paper_distance(&app.doc().model().mesh, &want.model().mesh);
+        assert!(far < 1e-6, "{what}: the paper as the script op leaves it ({far} off)");
+        app.undo();
+        assert_eq!(app.doc().steps().len(), steps, "{what}: one undo takes it back");
+    }
 }
 
 #[test]

@@ -14,7 +14,7 @@ use std::rc::Rc;
 
 use glam::DVec3;
 use kamiori_core::{Document, PaperSpec, Script, fold_file};
-use kamiori_render::gpu::{PendingReadback, RgbaImage};
+use kamiori_render::gpu::PendingReadback;
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 
@@ -382,7 +382,7 @@ impl WebSide {
             for p in image.pixels.chunks_exact_mut(4) {
                 p[3] = 255; // the canvas is opaque
             }
-            let png = encode_png(&image)?;
+            let png = kamiori_render::gpu::png_bytes(&image).map_err(|e| e.to_string())?;
             crate::platform::write_bytes(&path, &png)
         });
         match saved {
@@ -424,19 +424,6 @@ impl WebSide {
         shared.offer = state.offer.as_ref().map(|o| o.name.clone());
         shared.demo_done = demo_done;
     }
-}
-
-/// An 8-bit RGBA PNG of `image`, in memory.
-fn encode_png(image: &RgbaImage) -> Result<Vec<u8>, String> {
-    let mut bytes = Vec::new();
-    let mut encoder = png::Encoder::new(&mut bytes, image.width, image.height);
-    encoder.set_color(png::ColorType::Rgba);
-    encoder.set_depth(png::BitDepth::Eight);
-    encoder.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
-    let mut writer = encoder.write_header().map_err(|e| e.to_string())?;
-    writer.write_image_data(&image.pixels).map_err(|e| e.to_string())?;
-    writer.finish().map_err(|e| e.to_string())?;
-    Ok(bytes)
 }
 
 /// A capture-phase listener on the page sees each pointer event before winit's own listener on the canvas.

@@ -803,57 +803,13 @@ impl Gpu {
         camera: &kamiori_render::gpu::Camera,
         egui: Option<(&[egui::ClippedPrimitive], &egui_wgpu::ScreenDescriptor)>,
     ) -> Result<RgbaImage, String> {
-        let extent = wgpu::Extent3d { width: size[0], height: size[1], depth_or_array_layers: 1 };
         let texture = self.draw_to_texture(size, scene, overlays, camera, egui);
-        let padded_row =
-            (size[0] * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-        let buffer = self.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("kamiori capture readback"),
-            size: u64::from(padded_row) * u64::from(size[1]),
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
-        let mut encoder =
-            self.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("kamiori capture copy") });
-        encoder.copy_texture_to_buffer(
-            texture.as_image_copy(),
-            wgpu::TexelCopyBufferInfo {
-                buffer: &buffer,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(padded_row),
-                    rows_per_image: Some(size[1]),
-                },
-            },
-            extent,
-        );
-        self.queue.submit(std::iter::once(encoder.finish()));
-        let (sender, receiver) = std::sync::mpsc::channel();
-        let slice = buffer.slice(..);
-        slice.map_async(wgpu::MapMode::Read, move |r| {
-            let _ = sender.send(r);
-        });
-        self.device
-            .poll(wgpu::PollType::wait_indefinitely())
+        let mut image = kamiori_render::gpu::PendingReadback::start(&self.device, &self.queue, &texture)
+            .wait(&self.device)
             .map_err(|e| format!("reading the frame back failed: {e}"))?;
-        receiver.recv().map_err(|e| e.to_string())?.map_err(|e| format!("reading the frame back failed: {e}"))?;
-        let row = (size[0] * 4) as usize;
-        let mut pixels = Vec::with_capacity(row * size[1] as usize);
-        {
-            let mapped = slice.get_mapped_range().map_err(|e| format!("reading the frame back failed: {e}"))?;
-            for chunk in mapped.chunks(padded_row as usize).take(size[1] as usize) {
-                pixels.extend_from_slice(&chunk[..row]);
-            }
-        }
-        buffer.unmap();
-        if matches!(self.config.format, wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb) {
-            for p in pixels.chunks_exact_mut(4) {
-                p.swap(0, 2);
-            }
-        }
-        for p in pixels.chunks_exact_mut(4) {
+        for p in image.pixels.chunks_exact_mut(4) {
             p[3] = 255; // the window is opaque
         }
-        Ok(RgbaImage { width: size[0], height: size[1], pixels })
+        Ok(image)
     }
 }

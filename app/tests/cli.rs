@@ -325,6 +325,49 @@ fn animate_writes_a_gif_and_an_apng_with_a_frame_per_moment_ending_as_render_doe
     assert!(mean_difference(&frames[0], &png_rgba(&flat_png)) < 3.0);
 }
 
+/// The last frame of an APNG.
+fn last_apng_frame(path: &Path) -> Vec<u8> {
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).expect("apng")));
+    let mut reader = decoder.read_info().expect("apng header");
+    let frames = reader.info().animation_control().expect("animated").num_frames;
+    let mut buf = vec![0; reader.output_buffer_size().expect("size")];
+    let mut last = Vec::new();
+    for _ in 0..frames {
+        let info = reader.next_frame(&mut buf).expect("apng frame");
+        last = buf[..info.buffer_size()].to_vec();
+    }
+    last
+}
+
+#[test]
+fn animate_shows_each_step_from_its_own_view_unless_view_is_given() {
+    // A creased sheet whose step says it is seen from below (the back colour), as its diagram is drawn.
+    let script = write(
+        "crease-from-below.json",
+        r##"{ "format": "kamiori-script", "version": 2,
+              "paper": { "shape": "square", "front": "#1f6fb2", "back": "#f4f1ea" },
+              "steps": [ { "title": "Crease in half", "view": "bottom",
+                           "ops": [ { "op": "crease", "from": [0, 0.5], "to": [1, 0.5] } ] } ] }"##,
+    );
+    let render = |view: &str| {
+        let png = scratch(&format!("half-{view}.png"));
+        assert_ok(&kamiori(&["render", utf8(&script), "-o", utf8(&png), "--size", "64x64", "--view", view]));
+        png_rgba(&png)
+    };
+    let (bottom, top) = (render("bottom"), render("top"));
+    assert!(bottom != top, "the two views differ");
+    let animate = |name: &str, extra: &[&str]| {
+        let out = scratch(name);
+        let args = [&["animate", utf8(&script), "-o", utf8(&out), "--size", "64x64", "--fps", "4"][..], extra].concat();
+        assert_ok(&kamiori(&args));
+        last_apng_frame(&out)
+    };
+    assert!(animate("own-view.apng", &[]) == bottom, "the step's own view");
+    assert!(animate("given-view.apng", &["--view", "top"]) == top, "--view wins");
+    let out = kamiori(&["animate", utf8(&script), "-o", utf8(&scratch("x.apng")), "--view", "side"]);
+    assert_eq!(out.status.code(), Some(2), "an unknown view is bad input");
+}
+
 #[cfg(unix)]
 #[test]
 fn ctrl_c_stops_an_animation_and_removes_the_partial_file() {

@@ -8,7 +8,7 @@ use kamiori_core::{FoldLine, Op};
 
 use super::crease_tool::{CREASE_STEP_TITLE, planned_creases};
 use super::snap::{SNAP_RADIUS_PX, snap_start};
-use super::{CommitKind, Preview, ToolCommand, ToolContext, screen_distance_to_segment, xy};
+use super::{CommitKind, Preview, Tool, ToolCommand, ToolContext, screen_distance_to_segment, xy};
 use crate::input::{ToolGesture, ToolPhase};
 use crate::view::cast;
 
@@ -55,7 +55,7 @@ impl AxiomTool {
     }
 
     /// One gesture event in (it acts on taps), the next state and the commands out.
-    pub fn handle(mut self, g: &ToolGesture, cx: &ToolContext) -> (Self, Vec<ToolCommand>) {
+    fn step(mut self, g: &ToolGesture, cx: &ToolContext) -> (Self, Vec<ToolCommand>) {
         let ToolPhase::End { tap: true } = g.phase else { return (self, Vec::new()) };
         if !self.solutions.is_empty() {
             return self.take_solution(g.pos_px, cx);
@@ -135,5 +135,12 @@ impl AxiomTool {
             .flat_map(|(_, [a, b])| planned_creases(cx.model, at(a.to_array()), at(b.to_array()), cx.layers))
             .collect();
         Preview { cut_preview, snap_markers, ..Preview::default() }
+    }
+}
+
+impl Tool for AxiomTool {
+    /// Works the axiom the app has chosen (a new choice starts over), one gesture event at a time.
+    fn handle(self, g: &ToolGesture, cx: &ToolContext) -> (Self, Vec<ToolCommand>) {
+        self.for_axiom(cx.axiom).step(g, cx)
     }
 }

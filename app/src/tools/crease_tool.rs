@@ -9,7 +9,7 @@ use glam::DVec3;
 use kamiori_core::{Model, Op, cut};
 
 use super::snap::{SnapKind, Snapped, snap_end, snap_start};
-use super::{CommitKind, Preview, ToolCommand, ToolContext, xy};
+use super::{CommitKind, Preview, Tool, ToolCommand, ToolContext, xy};
 use crate::input::{PointerId, ToolGesture, ToolPhase};
 use crate::view::cast;
 
@@ -28,9 +28,9 @@ pub enum CreaseTool {
     },
 }
 
-impl CreaseTool {
+impl Tool for CreaseTool {
     /// One gesture event in, the next state and the commands out.
-    pub fn handle(self, g: &ToolGesture, cx: &ToolContext) -> (Self, Vec<ToolCommand>) {
+    fn handle(self, g: &ToolGesture, cx: &ToolContext) -> (Self, Vec<ToolCommand>) {
         match (self, g.phase) {
             (CreaseTool::Idle, ToolPhase::Begin) => {
                 let mesh = &cx.model.mesh;

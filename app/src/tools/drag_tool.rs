@@ -8,7 +8,7 @@
 use glam::{DVec2, DVec3};
 use kamiori_core::{DragTarget, Model, Op, SolverParams, pick_top, settle};
 
-use super::{CommitKind, Preview, ToolCommand, ToolContext, xy};
+use super::{CommitKind, Preview, Tool, ToolCommand, ToolContext, xy};
 use crate::input::gesture::TAP_SLOP_PX;
 use crate::input::{PointerId, ToolGesture, ToolPhase};
 use crate::view::{cast, ray_plane};
@@ -26,9 +26,9 @@ pub enum DragTool {
     Pulling { pointer: PointerId, start_px: DVec2, grab: DVec3, target: DVec3, live: Option<Box<Model>> },
 }
 
-impl DragTool {
+impl Tool for DragTool {
     /// One gesture event in, the next state and the commands out.
-    pub fn handle(self, g: &ToolGesture, cx: &ToolContext) -> (Self, Vec<ToolCommand>) {
+    fn handle(self, g: &ToolGesture, cx: &ToolContext) -> (Self, Vec<ToolCommand>) {
         match (self, g.phase) {
             (DragTool::Idle, ToolPhase::Begin) => grab(g, cx),
             (DragTool::Pulling { pointer, start_px, grab, live, .. }, ToolPhase::Move) if pointer == g.pointer => {
@@ -147,13 +147,14 @@ mod tests {
 
     use super::*;
     use crate::input::PointerKind;
-    use crate::tools::HeldPin;
+    use crate::tools::{HeldPin, NamedChoice, NamedKind};
     use crate::view::{ScreenView, TopView};
     use kamiori_core::{Document, Layers, OpContext, PaperSpec};
 
     fn context<'a>(doc: &'a Document, view: &'a TopView, held: &'a [HeldPin]) -> ToolContext<'a> {
         let ops = OpContext { mode: doc.solver(), params: doc.params(), step: 0, thickness: doc.thickness() };
-        ToolContext { model: doc.model(), view, layers: Layers::All, held, unfold: false, ops }
+        let named = NamedChoice { kind: NamedKind::Valley, width: 0.1 };
+        ToolContext { model: doc.model(), view, layers: Layers::All, held, unfold: false, axiom: 1, named, ops }
     }
 
     fn preview_model(out: &[ToolCommand]) -> Option<&Model> {

@@ -10,7 +10,7 @@ use glam::{DVec2, DVec3};
 use kamiori_core::{EdgeKind, FaceId, FoldPlan, Model, Op, pick_top, plan_fold, rotate};
 
 use super::snap::SNAP_RADIUS_PX;
-use super::{CommitKind, GuideCircle, Preview, ToolCommand, ToolContext, screen_distance_to_segment, xy};
+use super::{CommitKind, GuideCircle, Preview, Tool, ToolCommand, ToolContext, screen_distance_to_segment, xy};
 use crate::input::gesture::TAP_SLOP_PX;
 use crate::input::{PointerId, ToolGesture, ToolPhase};
 use crate::view::{ScreenView, cast, ray_plane};
@@ -56,9 +56,9 @@ pub enum FoldTool {
     Rotating { pointer: PointerId, grip: Grip, angle_rad: f64, before: Option<Grip> },
 }
 
-impl FoldTool {
+impl Tool for FoldTool {
     /// One gesture event in, the next state and the commands out.
-    pub fn handle(self, g: &ToolGesture, cx: &ToolContext) -> (Self, Vec<ToolCommand>) {
+    fn handle(self, g: &ToolGesture, cx: &ToolContext) -> (Self, Vec<ToolCommand>) {
         match (self, g.phase) {
             (FoldTool::Idle, ToolPhase::Begin) => press(None, g, cx),
             (FoldTool::Selected(sel), ToolPhase::Begin) => press(Some(sel), g, cx),

@@ -13,6 +13,7 @@ pub mod snap;
 use glam::{DVec2, DVec3};
 use kamiori_core::{FaceId, Layers, Model, Op, OpContext};
 
+use crate::input::ToolGesture;
 use crate::view::ScreenView;
 
 pub use axiom_tool::AxiomTool;
@@ -66,8 +67,25 @@ pub struct ToolContext<'a> {
     pub held: &'a [HeldPin],
     /// Folds return flat after folding (a precrease: `unfold: true`).
     pub unfold: bool,
+    /// The Huzita–Justin axiom the axiom tool works (1–7).
+    pub axiom: u8,
+    /// The named fold (and pleat width) the named-fold tool makes.
+    pub named: NamedChoice,
     /// The document's solver settings, for previews that run an op on a copy (the pull).
     pub ops: OpContext<'a>,
+}
+
+/// A tool of the canvas: a state machine that takes one increment of a tool gesture and gives its next state and
+/// what it asks of the app. The app drives every tool through this one method ([`drive`]).
+pub trait Tool: Default + Sized {
+    fn handle(self, g: &ToolGesture, cx: &ToolContext) -> (Self, Vec<ToolCommand>);
+}
+
+/// Runs one gesture increment through the tool in `slot`, leaving its next state there.
+pub fn drive<T: Tool>(slot: &mut T, g: &ToolGesture, cx: &ToolContext) -> Vec<ToolCommand> {
+    let (next, out) = std::mem::take(slot).handle(g, cx);
+    *slot = next;
+    out
 }
 
 /// A circle drawn in 3D (the fold's rotation guide).

@@ -10,7 +10,7 @@ use kamiori_core::{Model, Op, ReverseKind, SinkKind};
 
 use super::crease_tool::MIN_STROKE_PX;
 use super::snap::{Snapped, snap_end, snap_start};
-use super::{CommitKind, Preview, ToolCommand, ToolContext, xy};
+use super::{CommitKind, Preview, Tool, ToolCommand, ToolContext, xy};
 use crate::input::{PointerId, PointerKind, ToolGesture, ToolPhase};
 use crate::view::cast;
 
@@ -125,9 +125,10 @@ pub struct NamedChoice {
     pub width: f64,
 }
 
-impl NamedTool {
+impl Tool for NamedTool {
     /// One gesture event in, the next state and the commands out.
-    pub fn handle(self, g: &ToolGesture, cx: &ToolContext, choice: NamedChoice) -> (Self, Vec<ToolCommand>) {
+    fn handle(self, g: &ToolGesture, cx: &ToolContext) -> (Self, Vec<ToolCommand>) {
+        let choice = cx.named;
         let mesh = &cx.model.mesh;
         match (self, g.phase) {
             (NamedTool::Idle, ToolPhase::Begin) => start_line(g, cx),

@@ -4,7 +4,7 @@
 use kamiori_core::Op;
 
 use super::snap::SNAP_RADIUS_PX;
-use super::{CommitKind, ToolCommand, ToolContext, xy};
+use super::{CommitKind, Tool, ToolCommand, ToolContext, xy};
 use crate::input::{ToolGesture, ToolPhase};
 use crate::view::cast;
 
@@ -12,8 +12,8 @@ use crate::view::cast;
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct PinTool;
 
-impl PinTool {
-    pub fn handle(self, g: &ToolGesture, cx: &ToolContext) -> (Self, Vec<ToolCommand>) {
+impl Tool for PinTool {
+    fn handle(self, g: &ToolGesture, cx: &ToolContext) -> (Self, Vec<ToolCommand>) {
         let ToolPhase::End { tap: true } = g.phase else { return (self, Vec::new()) };
         let near = cx
             .model

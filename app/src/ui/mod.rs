@@ -79,6 +79,8 @@ pub enum FileAction {
     ExportCp,
     ExportPicture,
     ExportDiagrams,
+    /// The folding as an animation (GIF or APNG), drawn off the UI thread (desktop).
+    ExportAnimation,
     /// The paper in 3D: OBJ, STL or glTF binary.
     ExportModel,
 }
@@ -92,6 +94,7 @@ impl FileAction {
             FileAction::ExportCp => "Export the crease pattern (.png or .svg)",
             FileAction::ExportPicture => "Export a picture of the model (.png)",
             FileAction::ExportDiagrams => "Export the instruction diagrams (.pdf or .svg)",
+            FileAction::ExportAnimation => "Export the folding as an animation (.gif or .apng)",
             FileAction::ExportModel => "Export the model in 3D (.glb animated, .obj or .stl)",
         }
     }
@@ -102,6 +105,7 @@ impl FileAction {
             FileAction::ExportCp => "kamiori-cp.svg",
             FileAction::ExportPicture => "kamiori.png",
             FileAction::ExportDiagrams => "kamiori-diagrams.pdf",
+            FileAction::ExportAnimation => "kamiori.gif",
             FileAction::ExportModel => "kamiori.glb",
         }
     }
@@ -264,6 +268,9 @@ fn file_window(ctx: &egui::Context, st: &mut UiState, out: &mut Vec<UiCommand>) 
         if action == FileAction::ExportDiagrams {
             format_buttons(ui, &mut st.path_text, &["pdf", "svg"]);
         }
+        if action == FileAction::ExportAnimation {
+            format_buttons(ui, &mut st.path_text, &["gif", "apng"]);
+        }
         if action == FileAction::ExportModel {
             format_buttons(ui, &mut st.path_text, &["glb", "obj", "stl"]);
         }
@@ -370,6 +377,7 @@ pub fn apply(app: &mut AppState, command: UiCommand) -> Option<PathBuf> {
         UiCommand::Redo => app.redo(),
         UiCommand::LookDown => {
             app.view.look_down();
+            app.auto_frame = None;
             app.revision += 1;
         }
         UiCommand::Frame(named) => app.frame(named),
@@ -497,6 +505,19 @@ fn file_action(app: &mut AppState, action: FileAction, path: &Path) -> Result<St
             let bytes = instructions::export_diagrams(app, path)?;
             platform::write_bytes(path, &bytes)?;
             Ok(format!("Exported the diagrams to {}.", path.display()))
+        }
+        #[cfg(not(target_arch = "wasm32"))]
+        FileAction::ExportAnimation => {
+            if app.export.is_some() {
+                return Err("An export is running: wait for it or cancel it.".into());
+            }
+            let options = crate::cmd_animate::AnimationOptions::default();
+            app.export = Some(crate::export_job::ExportJob::start_animation(app.doc(), path, options)?);
+            Ok(format!("Exporting the animation to {}…", path.display()))
+        }
+        #[cfg(target_arch = "wasm32")]
+        FileAction::ExportAnimation => {
+            Err("Animations are made by the desktop app or `kamiori animate`, not in the browser.".into())
         }
         FileAction::ExportModel => {
             let format = Format3d::of(path)?;
