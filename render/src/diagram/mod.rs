@@ -36,6 +36,7 @@ pub mod sheet;
 mod steps;
 mod svg;
 mod symbol;
+mod view_choice;
 
 use glam::DVec2;
 use kamiori_core::Color;

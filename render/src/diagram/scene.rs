@@ -74,27 +74,15 @@ impl ViewFrame {
 pub fn paper_shapes(model: &Model, paper: &PaperSpec, thickness: f64, frame: &ViewFrame) -> Vec<Shape> {
     let mesh = &model.mesh;
     let positions = mesh.world_positions();
-    let thickness = if thickness.is_finite() { thickness.max(0.0) } else { 0.0 };
-    let offsets = model.stacking().offsets(thickness);
     let toward = if frame.view == View::Bottom { -1.0 } else { 1.0 };
     let normals: Vec<DVec3> = mesh.face_ids().map(|f| mesh.face_normal(f)).collect();
-    // Bottom to top: the mean height of the face lifted to its layer, seen from the view's side; ties by rank.
-    let mut order: Vec<(f64, i64, usize)> = mesh
-        .faces()
-        .map(|(id, face)| {
-            let i = id.index();
-            let z = face.vertices.iter().map(|v| positions[v.index()].z + offsets[i].z).sum::<f64>()
-                / face.vertices.len().max(1) as f64;
-            (toward * z, (toward as i64) * face.stack, i)
-        })
-        .collect();
-    order.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)).then(b.2.cmp(&a.2)));
+    let order = draw_order(model, thickness, frame.view);
     let sides = mesh.edge_faces();
     let folded_cos = FOLDED_EDGE_DEG.to_radians().cos();
     let outline_pen = Pen { width: OUTLINE_WIDTH, color: INK, dash: Vec::new(), round: true };
     let crease_pen = Pen { width: CREASE_WIDTH, color: CREASE_COLOR, dash: Vec::new(), round: true };
     let mut shapes = Vec::with_capacity(3 * order.len());
-    for &(_, _, i) in &order {
+    for &i in &order {
         let face = mesh.face(kamiori_core::FaceId::from_index(i));
         let pts: Vec<DVec2> = face.vertices.iter().map(|v| frame.to_drawing(positions[v.index()].truncate())).collect();
         if pts.len() < 3 {
@@ -144,12 +132,34 @@ pub fn paper_shapes(model: &Model, paper: &PaperSpec, thickness: f64, frame: &Vi
     shapes
 }
 
+/// The indices of `model`'s faces from the farthest to the nearest as seen from `view`: by the mean height of each
+/// face lifted to its layer (`thickness` apart), ties by stack rank. A diagram paints them in this order.
+pub(crate) fn draw_order(model: &Model, thickness: f64, view: View) -> Vec<usize> {
+    let mesh = &model.mesh;
+    let positions = mesh.world_positions();
+    let thickness = if thickness.is_finite() { thickness.max(0.0) } else { 0.0 };
+    let offsets = model.stacking().offsets(thickness);
+    let toward = if view == View::Bottom { -1.0 } else { 1.0 };
+    let mut order: Vec<(f64, i64, usize)> = mesh
+        .faces()
+        .map(|(id, face)| {
+            let i = id.index();
+            let z = face.vertices.iter().map(|v| positions[v.index()].z + offsets[i].z).sum::<f64>()
+                / face.vertices.len().max(1) as f64;
+            (toward * z, (toward as i64) * face.stack, i)
+        })
+        .collect();
+    order.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)).then(b.2.cmp(&a.2)));
+    order.into_iter().map(|(_, _, i)| i).collect()
+}
+
 /// A drawing of `model` with `symbols`, framed to the model's bounding box and the symbols' points.
 pub fn model_drawing(model: &Model, paper: &PaperSpec, thickness: f64, symbols: &[Symbol], view: View) -> Drawing {
     step_drawing(model, paper, thickness, symbols, &[], view)
 }
 
-/// [`model_drawing`] with the step's pen notes over it (framed to hold them too).
+/// [`model_drawing`] with the step's pen notes over it (framed to hold them too). `symbols` are as seen from the
+/// top; from the bottom they are drawn as a reader there sees them ([`Symbol::seen_from_below`]).
 pub fn step_drawing(
     model: &Model,
     paper: &PaperSpec,
@@ -170,7 +180,11 @@ pub fn step_drawing(
     let corner = symbols.iter().any(|s| matches!(s, Symbol::TurnOver { .. } | Symbol::Rotate { .. }));
     let frame = ViewFrame::fit_with_margin(points, view, if corner { CORNER_MARGIN_FRACTION } else { MARGIN_FRACTION });
     let mut shapes = paper_shapes(model, paper, thickness, &frame);
-    let (symbol_shapes, texts) = symbol_shapes(symbols, &frame, centre);
+    let seen: Vec<Symbol> = match view {
+        View::Top => symbols.to_vec(),
+        View::Bottom => symbols.iter().map(Symbol::seen_from_below).collect(),
+    };
+    let (symbol_shapes, texts) = symbol_shapes(&seen, &frame, centre);
     shapes.extend(symbol_shapes);
     let (ink, note_texts) = note_shapes(notes, &frame);
     shapes.extend(ink);

@@ -3,9 +3,11 @@
 //! its flap lands).
 
 use glam::{DVec2, DVec3};
-use kamiori_core::{Document, EdgeKind, Model, Op, Script, ScriptStep, StepView};
+use kamiori_core::geom::in_convex;
+use kamiori_core::{Document, EdgeKind, Model, Op, Script, ScriptStep, StepView, TurnAxis};
 
 use super::scene::{View, model_drawing, step_drawing};
+use super::view_choice::chosen_view;
 use super::{DiagramError, Drawing, Motion, Segment, Symbol};
 
 /// A vertex that moved less than this (times the sheet size) stayed (on a fold's hinge).
@@ -67,6 +69,8 @@ pub fn diagram_steps_with_progress(
     work.set_params(*doc.params());
     let (paper, thickness) = (script.paper.clone(), work.thickness());
     let mut steps = Vec::with_capacity(script.steps.len());
+    // The side each step is seen from (its own view, else chosen: `view_choice`).
+    let mut views: Vec<View> = Vec::with_capacity(script.steps.len());
     for (s, step) in script.steps.iter().enumerate() {
         if !progress(s, script.steps.len()) {
             return Err(DiagramError::Cancelled);
@@ -79,7 +83,13 @@ pub fn diagram_steps_with_progress(
             name: step.ops[o].name(),
             message,
         })?;
-        let drawing = step_drawing(&before, &paper, thickness, &symbols, &step.notes, drawing_view(step.view));
+        let previous = views.last().copied().unwrap_or_default();
+        let view = match step.view {
+            Some(view) => drawing_view(view),
+            None => chosen_view(&before, work.model(), thickness, previous).unwrap_or(previous),
+        };
+        views.push(view);
+        let drawing = step_drawing(&before, &paper, thickness, &symbols, &step.notes, view);
         steps.push(DiagramStep {
             number: s + 1,
             title: step.title.clone(),
@@ -89,7 +99,8 @@ pub fn diagram_steps_with_progress(
             repeated_in: None,
         });
     }
-    mark_repeats_behind(&script.steps, &mut steps, &paper, thickness);
+    mark_turns_of_view(&script.steps, &mut steps, &views, &paper, thickness);
+    mark_repeats_behind(&script.steps, &mut steps, &views, &paper, thickness);
     if !progress(script.steps.len(), script.steps.len()) {
         return Err(DiagramError::Cancelled);
     }
@@ -98,10 +109,30 @@ pub fn diagram_steps_with_progress(
 }
 
 /// The diagram view of a step's view: an iso step is drawn from the top (diagrams are flat).
-fn drawing_view(view: Option<StepView>) -> View {
+fn drawing_view(view: StepView) -> View {
     match view {
-        Some(StepView::Bottom) => View::Bottom,
+        StepView::Bottom => View::Bottom,
         _ => View::Top,
+    }
+}
+
+/// A step seen from another side than the step before it: the reader turns the paper over between them, so the
+/// step before gets the turn-over symbol (about the vertical axis: a bottom view is drawn mirrored in x) unless it
+/// has one.
+fn mark_turns_of_view(
+    script: &[ScriptStep],
+    steps: &mut [DiagramStep],
+    views: &[View],
+    paper: &kamiori_core::PaperSpec,
+    thickness: f64,
+) {
+    for k in 1..steps.len() {
+        let host = &mut steps[k - 1];
+        if views[k] != views[k - 1] && !host.symbols.iter().any(|s| matches!(s, Symbol::TurnOver { .. })) {
+            host.symbols.push(Symbol::TurnOver { axis: TurnAxis::Vertical });
+            host.drawing =
+                step_drawing(&host.model, paper, thickness, &host.symbols, &script[k - 1].notes, views[k - 1]);
+        }
     }
 }
 
@@ -111,6 +142,7 @@ fn drawing_view(view: Option<StepView>) -> View {
 fn mark_repeats_behind(
     script: &[ScriptStep],
     steps: &mut [DiagramStep],
+    views: &[View],
     paper: &kamiori_core::PaperSpec,
     thickness: f64,
 ) {
@@ -131,14 +163,8 @@ fn mark_repeats_behind(
             let motion = Motion { from, to: from + DVec2::new(REPEAT_ARROW * extent, -REPEAT_ARROW * extent) };
             let host = &mut steps[k - 2];
             host.symbols.push(Symbol::Repeat { motion, times: 1, behind: true });
-            host.drawing = step_drawing(
-                &host.model,
-                paper,
-                thickness,
-                &host.symbols,
-                &script[k - 2].notes,
-                drawing_view(script[k - 2].view),
-            );
+            host.drawing =
+                step_drawing(&host.model, paper, thickness, &host.symbols, &script[k - 2].notes, views[k - 2]);
             steps[k - 1].repeated_in = Some(k - 2);
             steps[k].repeated_in = Some(k - 2);
             k += 3;
@@ -279,8 +305,10 @@ pub fn symbols_for_ops(work: &mut Document, ops: &[Op]) -> Result<Vec<Symbol>, (
                 work.apply(op.clone()).map_err(fail)?;
             }
             _ => {
-                let before = work.model().mesh.world_positions();
+                // A named fold makes its own creases: their vertices were where the faces they cut lay.
+                let mesh_before = work.model().mesh.clone();
                 work.apply(op.clone()).map_err(fail)?;
+                let before = positions_before(&mesh_before, &work.model().mesh);
                 let after = work.model().mesh.world_positions();
                 if let Some((line, motion)) = fold_motion(work.model(), &before, &after, size) {
                     symbols.retain(|s| !matches!(s, Symbol::Crease { line: c } if line.collinear(c, SAME_LINE * size)));
@@ -290,6 +318,19 @@ pub fn symbols_for_ops(work: &mut Document, ops: &[Op]) -> Result<Vec<Symbol>, (
         }
     }
     Ok(symbols)
+}
+
+/// Where each vertex of `after` (a mesh that `before` became: vertices are only ever added) was in `before`: its
+/// own place, or for a vertex added since, the place of its sheet point on the face of `before` that held it.
+fn positions_before(before: &kamiori_core::Mesh, after: &kamiori_core::Mesh) -> Vec<DVec3> {
+    let mut positions = before.world_positions();
+    let eps = 1e-9 * before.size();
+    let faces: Vec<_> = before.face_ids().map(|f| (before.face_sheet(f), before.face_map(f))).collect();
+    for (id, v) in after.vertices().skip(positions.len()) {
+        let on = faces.iter().find_map(|(sheet, map)| map.filter(|_| in_convex(sheet, v.sheet, eps)));
+        positions.push(on.map_or(after.vertex(id).world, |map| map.world_of(v.sheet)));
+    }
+    positions
 }
 
 /// The symbol of a named fold (script version 2), given its hinge line and moving point.
@@ -477,5 +518,42 @@ mod tests {
         assert_eq!(d.steps[0].model.mesh.face_count(), 1, "before the step: the flat sheet");
         assert_eq!(d.steps[0].drawing.symbol_kinds(), vec![super::super::SymbolKind::ValleyFold]);
         assert!(d.finished.symbol_kinds().is_empty());
+    }
+
+    #[test]
+    fn a_step_seen_from_below_draws_its_valley_as_a_mountain_and_the_step_before_says_turn_over() {
+        let text = r#"{ "format": "kamiori-script", "version": 2, "paper": { "shape": "square" },
+            "steps": [
+              { "title": "crease", "ops": [ { "op": "crease", "from": [0.0, 0.5], "to": [1.0, 0.5] } ] },
+              { "title": "fold from below", "view": "bottom",
+                "ops": [ { "op": "valley", "from": [0.5, 0.0], "to": [0.5, 1.0], "at": [0.8, 0.7] } ] },
+              { "title": "again", "ops": [ { "op": "valley", "from": [0.0, 0.8], "to": [0.2, 1.0], "at": [0.05, 0.95] } ] }
+            ] }"#;
+        let script = Script::parse(text).expect("script parses");
+        let d = diagram_steps(&Document::from_script(&script).expect("replays")).expect("diagrams");
+        use super::super::SymbolKind;
+        assert_eq!(d.steps[0].drawing.symbol_kinds(), vec![SymbolKind::Crease, SymbolKind::TurnOver]);
+        // Folded toward the top, seen from below: away from the reader.
+        assert!(
+            matches!(d.steps[1].symbols.as_slice(), [Symbol::ValleyFold { .. }, Symbol::TurnOver { .. }]),
+            "data stay as seen from the top"
+        );
+        assert_eq!(d.steps[1].drawing.symbol_kinds(), vec![SymbolKind::MountainFold, SymbolKind::TurnOver]);
+        // The third step sets no view; it folds a corner of the layer the second step folded over, on top and
+        // hidden from below: it is seen from the top again, so the second step ends with a turn over too.
+        assert_eq!(d.steps[2].drawing.symbol_kinds(), vec![SymbolKind::ValleyFold]);
+    }
+
+    #[test]
+    fn named_folds_on_lines_not_yet_creased_show_their_symbols() {
+        // Each fold of this sample makes its own crease (the hinge's vertices are new): the symbols must still come.
+        let script = Script::parse(include_str!("../../../assets/scripts/kite-reverse-folds.json")).expect("parses");
+        let d = diagram_steps(&Document::from_script(&script).expect("replays")).expect("diagrams");
+        use super::super::SymbolKind::*;
+        let kinds: Vec<_> = d.steps.iter().map(|s| s.drawing.symbol_kinds()).collect();
+        assert_eq!(
+            kinds,
+            vec![vec![Crease], vec![ValleyFold], vec![ValleyFold], vec![InsideReverse], vec![OutsideReverse]]
+        );
     }
 }

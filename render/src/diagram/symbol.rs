@@ -73,6 +73,23 @@ pub enum Symbol {
     Repeat { motion: Motion, times: u32, behind: bool },
 }
 
+impl Symbol {
+    /// The symbol as a reader sees it from below: a fold toward the top is a fold away from them (valley and
+    /// mountain swap, in crimps and pleats too) and a turn in the view plane goes the other way. Its points stay
+    /// world (x, y): the view's frame mirrors them.
+    pub fn seen_from_below(&self) -> Symbol {
+        match self.clone() {
+            Self::ValleyFold { line, motion } => Self::MountainFold { line, motion },
+            Self::MountainFold { line, motion } => Self::ValleyFold { line, motion },
+            Self::FoldUnfold { line, mountain, motion } => Self::FoldUnfold { line, mountain: !mountain, motion },
+            Self::Crimp { mountain, valley, motion } => Self::Crimp { mountain: valley, valley: mountain, motion },
+            Self::Pleat { mountain, valley, motion } => Self::Pleat { mountain: valley, valley: mountain, motion },
+            Self::Rotate { degrees } => Self::Rotate { degrees: -degrees },
+            other => other,
+        }
+    }
+}
+
 /// The kind of a symbol: the SVG class of its group, and what tests check.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum SymbolKind {
