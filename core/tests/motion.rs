@@ -63,8 +63,6 @@ fn a_valley_fold_of_a_folded_flap_moves_rigidly_through_3d() {
 }
 
 #[test]
-#[ignore = "known short: the reverse fold's frames stay rigid and apart but hardly leave the flat (the flat-folded \
-            spine is a singular state the angle targets do not open); the fold lands at the last frame"]
 fn an_inside_reverse_fold_moves_rigidly_through_3d_without_crossing() {
     let doc = replay(&script(r#"{ "op": "valley", "from": [0, 0], "to": [1, 1], "at": [0.2, 0.8], "layers": "all" }"#));
     let op: Op = serde_json::from_str(
