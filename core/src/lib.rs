@@ -78,10 +78,10 @@ pub use fold::{FoldError, FoldPlan, Rotation, plan_fold, rotate};
 pub use geometry::UnfoldError;
 pub use geometry::axioms::{AxiomError, FoldLine, axiom_fold, axiom_folds};
 pub use io::{
-    CreaseLine, CreasePattern, CreasePatternError, FoldFormatError, Format, Frames, ImportError, Imported, MeshCrease,
-    ObjFiles, ObjImport, Origin, SCRIPT_KEY, SheetBounds, Surface, import_cp, import_fold, import_obj, import_opx,
-    import_svg, is_kamiori_json, read_document, read_document_at_frame, read_document_with_notes, sniff, to_fold,
-    to_glb, to_obj, to_stl,
+    CreaseLine, CreasePattern, CreasePatternError, FOLDED_FORM_STEP, FoldFormatError, Format, Frames, ImportError,
+    Imported, MeshCrease, ObjFiles, ObjImport, Origin, SCRIPT_KEY, SheetBounds, Surface, import_cp, import_fold,
+    import_obj, import_opx, import_svg, is_kamiori_json, read_document, read_document_at_frame,
+    read_document_with_notes, sniff, to_fold, to_glb, to_obj, to_stl,
 };
 pub use layers::{Stacking, face_orders, stacking};
 pub use limits::TooLarge;

@@ -8,7 +8,7 @@ use crate::geometry::arrangement::{self, ArrangeError, Segment};
 use crate::geometry::tolerance::{IMPORT_WELD_EPS, OUTLINE_AREA_EPS, OUTLINE_STRAIGHT_EPS};
 use crate::geometry::{bounds, cross2, segments_touch, signed_area};
 use crate::limits::{self, MAX_CREASE_LINES, MAX_OUTLINE_POINTS, TooLarge};
-use crate::mesh::{Assignment, Mesh};
+use crate::mesh::{Assignment, Mesh, PlannedLine};
 
 /// Why a `paper` spec describes no sheet.
 #[derive(Debug, Error, PartialEq)]
@@ -238,7 +238,8 @@ impl PaperSpec {
             if !a.is_finite() || !b.is_finite() {
                 return Err(PaperError::CreaseNotFinite(i));
             }
-            segments.push(Segment { a, b, assignment: c.assignment.into(), source: i });
+            let planned = PlannedLine { assignment: c.assignment.into(), angle_deg: c.angle };
+            segments.push(Segment { a, b, assignment: planned, source: i });
         }
         let (min, max) = bounds(outline.iter().copied());
         let weld = IMPORT_WELD_EPS * (max - min).max_element();

@@ -425,3 +425,98 @@ fn rabbit_ear_fold_files_open() {
 fn name_of(path: &Path) -> String {
     path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default()
 }
+
+/// The world extent of the model, per axis.
+fn extent(doc: &Document) -> glam::DVec3 {
+    let mesh = &doc.model().mesh;
+    let (lo, hi) = mesh
+        .vertices()
+        .fold((glam::DVec3::MAX, glam::DVec3::MIN), |(lo, hi), (_, v)| (lo.min(v.world), hi.max(v.world)));
+    hi - lo
+}
+
+#[test]
+fn a_3d_folded_form_opens_folded_as_in_the_file_and_its_slider_goes_back_to_flat() {
+    // The unit square folded at 90 degrees along x = 0.5: the right half stands up on the left half's front.
+    let form = r#"{ "file_spec": 1.1, "frame_classes": ["foldedForm"],
+        "vertices_coords": [[0, 0, 0], [0.5, 0, 0], [0.5, 1, 0], [0, 1, 0], [0.5, 0, 0.5], [0.5, 1, 0.5]],
+        "edges_vertices": [[0, 1], [1, 4], [4, 5], [5, 2], [2, 3], [3, 0], [1, 2]],
+        "edges_assignment": ["B", "B", "B", "B", "B", "B", "V"],
+        "faces_vertices": [[0, 1, 2, 3], [1, 4, 5, 2]] }"#;
+    let (doc, notes) = read_document_with_notes(form).expect("opens");
+    assert_eq!(doc.script().steps.len(), 1, "{notes:?}");
+    assert_eq!(doc.script().steps[0].title, kamiori_core::FOLDED_FORM_STEP);
+    assert!(matches!(doc.script().steps[0].ops.as_slice(), [Op::Collapse { .. }]));
+    let mesh = &doc.model().mesh;
+    mesh.validate().expect("valid");
+    assert!(mesh.rigidity_error() < 1e-9);
+    let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
+    let folds = edge_folds(mesh, &mesh.world_positions(), &stacks, None);
+    let crease: Vec<_> = mesh.edges().zip(&folds).filter(|((_, e), _)| e.kind == EdgeKind::Crease).collect();
+    assert_eq!(crease.len(), 1);
+    assert!((crease[0].1.angle_deg - 90.0).abs() < 1e-6, "folded 90 degrees as a valley: {:?}", crease[0].1);
+    let size = extent(&doc);
+    assert!((size.z - 0.5).abs() < 1e-9 && (size.x - 0.5).abs() < 1e-9, "the half stands up: {size}");
+    // The saved script reopens to the same form; the slider (a collapse at a percent) goes part of the way.
+    let reopened = Document::from_script(doc.script()).expect("replays");
+    assert!((extent(&reopened) - size).length() < 1e-12);
+    let mut half = reopened.clone();
+    half.apply(Op::Collapse { percent: 50.0, state: 0 }).expect("half way");
+    let z = extent(&half).z;
+    assert!((z - 0.5 * std::f64::consts::FRAC_PI_4.sin()).abs() < 1e-6, "45 degrees half way: {z}");
+}
+
+#[test]
+fn the_corpus_3d_folded_forms_open_folded_with_the_angles_of_the_file() {
+    // re-pleats-angle-3d.fold gives its own edges_foldAngle: the angles measured on the form agree with them.
+    let path = corpus_path("fold/re-pleats-angle-3d.fold");
+    let Ok(text) = std::fs::read_to_string(&path) else { return };
+    let (doc, notes) = read_document_with_notes(&text).expect("opens");
+    assert_eq!(doc.script().steps.first().map(|s| s.title.as_str()), Some(kamiori_core::FOLDED_FORM_STEP), "{notes:?}");
+    let mesh = &doc.model().mesh;
+    assert!(mesh.rigidity_error() < 1e-6 * mesh.size(), "rigid: {}", mesh.rigidity_error());
+    let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
+    let folds = edge_folds(mesh, &mesh.world_positions(), &stacks, None);
+    let mut angles: Vec<i64> = mesh
+        .edges()
+        .zip(&folds)
+        .filter(|((_, e), _)| matches!(e.planned, Some(Assignment::Mountain | Assignment::Valley)))
+        .map(|(_, f)| f.angle_deg.round() as i64)
+        .collect();
+    // Folded flat, a crease's sign is the layers' (edge_folds reads it off the stack): compare the size there.
+    let flat_as_size = |a: i64| if a.abs() == 180 { 180 } else { a };
+    let file: serde_json::Value = serde_json::from_str(&text).expect("json");
+    let mut planned: Vec<i64> = file["edges_foldAngle"]
+        .as_array()
+        .expect("angles")
+        .iter()
+        .zip(file["edges_assignment"].as_array().expect("assignments"))
+        .filter(|(_, a)| matches!(a.as_str(), Some("M" | "V")))
+        .map(|(v, _)| v.as_f64().expect("number").round() as i64)
+        .collect();
+    for list in [&mut angles, &mut planned] {
+        list.iter_mut().for_each(|a| *a = flat_as_size(*a));
+        list.sort_unstable();
+    }
+    assert_eq!(angles, planned);
+}
+
+#[test]
+fn the_angles_measured_on_a_3d_form_are_the_ones_its_file_gives() {
+    // re-pleats-angle-3d.fold gives edges_foldAngle: taken away, the angles measured on the form must be them.
+    let Ok(text) = std::fs::read_to_string(corpus_path("fold/re-pleats-angle-3d.fold")) else { return };
+    let file: serde_json::Value = serde_json::from_str(&text).expect("json");
+    let mut bare = file.clone();
+    bare.as_object_mut().expect("object").remove("edges_foldAngle");
+    let measured = CreasePattern::from_fold_json(&bare).expect("draws");
+    assert!(measured.folded);
+    for (i, (line, given)) in measured.lines.iter().zip(file["edges_foldAngle"].as_array().expect("angles")).enumerate()
+    {
+        let given = given.as_f64().expect("number");
+        let creased = matches!(file["edges_assignment"][i].as_str(), Some("M" | "V"));
+        if given.abs() < 179.0 && creased {
+            let got = line.fold_angle_deg.expect("measured");
+            assert!((got - given).abs() < 1e-6, "edge {i}: measured {got}, the file says {given}");
+        }
+    }
+}

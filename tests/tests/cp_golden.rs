@@ -122,7 +122,7 @@ fn square_with(lines: &[CreaseLine]) -> CreasePattern {
     let corners = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)];
     let mut all: Vec<CreaseLine> = (0..4).map(|i| line(corners[i], corners[(i + 1) % 4], Assignment::Border)).collect();
     all.extend_from_slice(lines);
-    CreasePattern { lines: all }
+    CreasePattern { lines: all, folded: false }
 }
 
 /// One line of every assignment inside the square, J included (it is not drawn).

@@ -1,6 +1,7 @@
 //! Collapse (DESIGN.md section 3b): every crease the sheet came with a planned assignment for (M, V or U) folds
-//! together toward it; at 100 % the model lies flat with its layer order solved, below 100 % it is the 3D state
-//! on the way.
+//! together toward it (M −180°, V +180°, or its planned angle); at 100 % the model lies flat with its layer order
+//! solved, below 100 % it is the 3D state on the way. A pattern that plans some crease short of flat (a folded
+//! form's angles, an Origami Simulator line's opacity) ends at 100 % in that 3D state, with no layer order.
 //!
 //! - [`pattern`] reads the mesh as a crease pattern (and refuses hand-drawn creases that are folded now).
 //! - [`vertex`] checks every interior vertex (even degree, Maekawa, Kawasaki), to say where a pattern fails.
@@ -93,11 +94,17 @@ pub fn collapse(
     let root = root_face(&pattern);
     let root_frame = Frame::of_face(mesh, root).ok_or(CollapseError::DegenerateRoot)?;
     let mut notes: Vec<String> = Vec::new();
-    let failures = vertex_failures(&pattern);
+    // A pattern that plans creases short of flat (a 3D folded form, partial fold angles) ends in that 3D state:
+    // no flat state, so neither the flat-foldability checks nor the layer solver apply.
+    let short_of_flat = pattern.folds_short_of_flat();
+    let failures = if short_of_flat { Vec::new() } else { vertex_failures(&pattern) };
     notes.extend(failures.iter().map(ToString::to_string));
+    if short_of_flat && pattern.has_unassigned() {
+        notes.push("its unassigned (U) creases stay flat: some creases are planned short of flat".into());
+    }
     let mut flat = None;
     let mut failed = !failures.is_empty();
-    if failures.is_empty() && (percent >= 100.0 || pattern.has_unassigned()) {
+    if failures.is_empty() && !short_of_flat && (percent >= 100.0 || pattern.has_unassigned()) {
         match flat_state::solve_flat(&pattern, root) {
             Ok(f) => flat = Some(f),
             Err(e) => {
@@ -152,7 +159,8 @@ fn fold_on_the_way(
     let frames = tree.frames(pattern, root_frame, &angles);
     let (positions, spread) = place_vertices(pattern, &frames);
     mesh.set_world_positions(&positions);
-    if spread > 0.0 {
+    // Loops that close to rounding are left as they are (the solver would only disturb an exact state).
+    if spread > COLLAPSE_RIGID * mesh.size() {
         let mut held = vec![false; mesh.vertex_count()];
         for &v in &pattern.faces[tree.root] {
             held[v] = true;

@@ -6,6 +6,7 @@ use std::f64::consts::PI;
 use glam::DVec2;
 
 use super::CollapseError;
+use crate::geometry::tolerance::FLAT_ANGLE_EPS_DEG;
 use crate::mesh::{Assignment, EdgeKind, Mesh, edge_folds};
 
 /// A mesh read as a crease pattern in sheet space.
@@ -18,8 +19,9 @@ pub struct Pattern {
     /// Every edge: its ends and FOLD letter (B border; M, V, U planned creases; F facets, flat and unplanned
     /// creases), by edge index.
     pub edges: Vec<([usize; 2], char)>,
-    /// Per edge: the signed fold angle it goes to at 100 % (valley positive, radians); `None` for an edge that
-    /// stays flat, and for a U crease (its sign is the layer solver's to find).
+    /// Per edge: the signed fold angle it goes to at 100 % (valley positive, radians: ±π, or the planned angle of
+    /// a crease the pattern folds short of flat); `None` for an edge that stays flat, and for a U crease (its sign
+    /// is the layer solver's to find).
     pub target: Vec<Option<f64>>,
 }
 
@@ -46,9 +48,11 @@ impl Pattern {
                 return Err(CollapseError::FoldedWithoutPlan(e.index()));
             }
             planned += usize::from(matches!(letter, 'M' | 'V' | 'U'));
+            // A planned angle short of flat keeps its own size, with the sign of the letter.
+            let size = edge.planned_angle_deg.map_or(PI, |a| a.abs().to_radians().min(PI));
             target.push(match letter {
-                'M' => Some(-PI),
-                'V' => Some(PI),
+                'M' => Some(-size),
+                'V' => Some(size),
                 _ => None,
             });
             edges.push((ends, letter));
@@ -62,6 +66,11 @@ impl Pattern {
             edges,
             target,
         })
+    }
+
+    /// Whether some planned crease goes short of flat: then 100 % is a 3D state, not a flat one.
+    pub fn folds_short_of_flat(&self) -> bool {
+        self.target.iter().flatten().any(|a| a.abs() < PI - FLAT_ANGLE_EPS_DEG.to_radians())
     }
 
     /// Whether any planned crease is U (its direction comes from the flat state's layer order).

@@ -18,4 +18,4 @@ pub use crossing::segments_touch;
 pub use face_map::FaceMap;
 pub use lines::{cross2, line_distance3, segment_distance};
 pub use polygon::{bounds, bounds3, in_convex, newell, polygon_normal, signed_area, widest_triangle};
-pub use unfold::{UnfoldError, unfold};
+pub use unfold::{UnfoldError, fold_angles, unfold};

@@ -29,8 +29,16 @@ pub const MIN_STROKE: f64 = 1e-6;
 /// How far (times the sheet size) from a pin an `unpin` may touch and still take it.
 pub const PIN_PICK_RADIUS: f64 = 0.02;
 
+/// Two faces of a frame of a named fold's motion cross when each passes more than this (times the sheet size)
+/// through the other.
+pub const MOTION_CROSSING_EPS: f64 = 1e-6;
+
 /// A crease whose fold angle is within this many degrees of zero is flat (assignment `F`).
 pub const FLAT_ANGLE_EPS_DEG: f64 = 1e-4;
+
+/// A fold angle measured on a folded form within this many degrees of ±180 is folded flat: its two faces lie on
+/// each other, so whether it is a valley or a mountain is the layers' to say, not the geometry's.
+pub const FOLDED_FLAT_EPS_DEG: f64 = 1e-3;
 
 /// Faces whose unit upper-side normals differ by less than this (in length) are parallel: they may stack.
 pub const COPLANAR_NORMAL_EPS: f64 = 1e-7;

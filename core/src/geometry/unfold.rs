@@ -151,6 +151,40 @@ fn place(local: &LocalFace, a: usize, b: usize, placed: &mut [Option<DVec2>]) ->
     worst
 }
 
+/// The fold angle of every edge of a folded form (degrees, valley positive: the faces' fronts turn toward each
+/// other), from its world positions `coords`, its faces and their sheet points `sheet` (which say which side of a
+/// face is its front: the counter-clockwise one). `None` for an edge without two faces beside it.
+pub fn fold_angles(coords: &[DVec3], faces: &[Vec<usize>], sheet: &[DVec2], edges: &[[usize; 2]]) -> Vec<Option<f64>> {
+    let mut beside: HashMap<(usize, usize), Vec<usize>> = HashMap::new();
+    for (f, face) in faces.iter().enumerate() {
+        for k in 0..face.len() {
+            let (a, b) = (face[k], face[(k + 1) % face.len()]);
+            beside.entry((a.min(b), a.max(b))).or_default().push(f);
+        }
+    }
+    let at = |v: usize| coords.get(v).copied().unwrap_or(DVec3::ZERO);
+    let front = |f: usize| {
+        let corners: Vec<DVec2> = faces[f].iter().map(|&v| sheet.get(v).copied().unwrap_or(DVec2::ZERO)).collect();
+        let turn = super::polygon::signed_area(&corners).signum();
+        (newell(faces[f].iter().map(|&v| at(v))) * turn).normalize_or_zero()
+    };
+    let centre = |f: usize| faces[f].iter().map(|&v| at(v)).sum::<DVec3>() / faces[f].len().max(1) as f64;
+    edges
+        .iter()
+        .map(|&[a, b]| {
+            let [f1, f2] = beside.get(&(a.min(b), a.max(b)))?.as_slice().try_into().ok()?;
+            let (n1, n2) = (front(f1), front(f2));
+            if n1 == DVec3::ZERO || n2 == DVec3::ZERO {
+                return None;
+            }
+            let size = n1.cross(n2).length().atan2(n1.dot(n2)).to_degrees();
+            // Each face rises on the other one's front side: a valley.
+            let rises = n1.dot(centre(f2) - at(a)) + n2.dot(centre(f1) - at(a)) >= 0.0;
+            Some(if rises { size } else { -size })
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -42,6 +42,9 @@ impl SheetBounds {
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct CreasePattern {
     pub lines: Vec<CreaseLine>,
+    /// Unfolded from a 3D folded form: every crease's fold angle is the one it has there, so collapsing the
+    /// pattern to 100 % gives that form back (a FOLD `foldedForm` opens folded).
+    pub folded: bool,
 }
 
 /// Why a FOLD object could not be turned into a crease pattern. Messages name the FOLD key and index at fault.
@@ -93,7 +96,7 @@ impl CreasePattern {
                 }
             })
             .collect();
-        Self { lines }
+        Self { lines, folded: false }
     }
 
     /// The box around every line's ends; `None` without lines or with a non-finite point.

@@ -16,11 +16,11 @@ use glam::DVec2;
 use thiserror::Error;
 
 use super::crease_pattern::CreasePatternError;
-use crate::geometry::arrangement::{self, ArrangeError, Dropped, LineKind, Segment, SheetEdgeKind};
+use crate::geometry::arrangement::{self, ArrangeError, Dropped, Segment, SheetEdgeKind};
 use crate::geometry::tolerance::IMPORT_WELD_EPS;
 use crate::geometry::{bounds, cross2, segment_distance};
 use crate::limits::{self, MAX_CREASE_LINES, TooLarge};
-use crate::mesh::Assignment;
+use crate::mesh::{Assignment, PlannedLine};
 use crate::paper::{PaperError, PaperShape, PaperSpec, PlannedCrease};
 
 /// One line of a crease-pattern file, in the file's own coordinates.
@@ -63,6 +63,9 @@ pub(super) struct Parsed {
 pub struct Imported {
     pub paper: PaperSpec,
     pub notes: Vec<String>,
+    /// The sheet of a 3D folded form whose creases plan the angles they are folded to there: it opens folded
+    /// (a first step collapses it to 100 %).
+    pub folded: bool,
 }
 
 /// Which way the file's y axis points on its own tool's screen.
@@ -104,8 +107,9 @@ pub(super) fn finish_welding(parsed: Parsed, y: YAxis, weld: f64) -> Result<Impo
     if long.is_empty() {
         return Err(ImportError::AllZeroLength);
     }
-    let segment = |i: usize| Segment { a: lines[i].a, b: lines[i].b, assignment: LineOf::of(&lines[i]), source: i };
-    let borders: Vec<Segment<LineOf>> = long.iter().copied().filter(|&i| is_border(&lines[i])).map(segment).collect();
+    let segment = |i: usize| Segment { a: lines[i].a, b: lines[i].b, assignment: planned_line(&lines[i]), source: i };
+    let borders: Vec<Segment<PlannedLine>> =
+        long.iter().copied().filter(|&i| is_border(&lines[i])).map(segment).collect();
     let outline = if borders.is_empty() {
         notes.push("the file has no border lines: the sheet is the convex hull of its lines".into());
         convex_hull(long.iter().flat_map(|&i| [lines[i].a, lines[i].b]).collect())
@@ -128,8 +132,8 @@ pub(super) fn finish_welding(parsed: Parsed, y: YAxis, weld: f64) -> Result<Impo
     let refit = |p: DVec2| (p - lo) / size;
     let outline: Vec<DVec2> = outline.into_iter().map(refit).collect();
     let lines: Vec<RawLine> = lines.iter().map(|l| RawLine { a: refit(l.a), b: refit(l.b), ..*l }).collect();
-    let segment = |i: usize| Segment { a: lines[i].a, b: lines[i].b, assignment: LineOf::of(&lines[i]), source: i };
-    let borders: Vec<Segment<LineOf>> = borders.iter().map(|s| segment(s.source)).collect();
+    let segment = |i: usize| Segment { a: lines[i].a, b: lines[i].b, assignment: planned_line(&lines[i]), source: i };
+    let borders: Vec<Segment<PlannedLine>> = borders.iter().map(|s| segment(s.source)).collect();
     let spec = PaperSpec {
         shape: PaperShape::Polygon,
         points: Some(outline.iter().map(|p| p.to_array()).collect()),
@@ -145,7 +149,8 @@ pub(super) fn finish_welding(parsed: Parsed, y: YAxis, weld: f64) -> Result<Impo
     if cuts > 0 {
         notes.push(format!("{cuts} border or cut line(s) off the sheet's outline were left out (a sheet has no cuts)"));
     }
-    let creases: Vec<Segment<LineOf>> = long.iter().copied().filter(|&i| !is_border(&lines[i])).map(segment).collect();
+    let creases: Vec<Segment<PlannedLine>> =
+        long.iter().copied().filter(|&i| !is_border(&lines[i])).map(segment).collect();
     let sheet = arrangement::build_sheet(&ring, &creases, weld).map_err(|e| arrange_error(e, &lines))?;
     let dropped = Dropped { zero_length: lines.len() - long.len(), ..sheet.dropped };
     notes.extend(dropped_notes(&dropped));
@@ -165,7 +170,7 @@ pub(super) fn finish_welding(parsed: Parsed, y: YAxis, weld: f64) -> Result<Impo
     // creases end exactly on it when the paper is built again from this spec.
     let welded = border_ring(&sheet).map(|ring| PaperSpec { points: Some(ring), ..spec.clone() });
     let spec = welded.filter(|s| s.outline().is_ok()).unwrap_or(spec);
-    Ok(Imported { paper: fit_to_unit(PaperSpec { creases: Some(planned), ..spec }), notes })
+    Ok(Imported { paper: fit_to_unit(PaperSpec { creases: Some(planned), ..spec }), notes, folded: false })
 }
 
 /// Moves and scales a polygon sheet and its creases so the outline's box starts at (0, 0) with a longer side of 1
@@ -231,7 +236,7 @@ fn arrange_error(e: ArrangeError, lines: &[RawLine]) -> ImportError {
 }
 
 /// Whether a border segment lies along the outline (both ends and its middle within `eps` of it).
-fn on_outline(outline: &[DVec2], s: &Segment<LineOf>, eps: f64) -> bool {
+fn on_outline(outline: &[DVec2], s: &Segment<PlannedLine>, eps: f64) -> bool {
     let n = outline.len();
     let near = |p: DVec2| (0..n).any(|i| segment_distance(p, outline[i], outline[(i + 1) % n]) <= eps);
     near(s.a) && near(s.b) && near((s.a + s.b) / 2.0)
@@ -278,23 +283,8 @@ fn convex_hull(mut points: Vec<DVec2>) -> Vec<DVec2> {
 }
 
 /// What the arrangement carries for a line of the file: its assignment and fold angle.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct LineOf {
-    assignment: Assignment,
-    angle_deg: Option<f64>,
-}
-
-impl LineOf {
-    fn of(line: &RawLine) -> Self {
-        Self { assignment: line.assignment, angle_deg: line.angle_deg }
-    }
-}
-
-impl LineKind for LineOf {
-    const BORDER: Self = Self { assignment: Assignment::Border, angle_deg: None };
-    fn rank(self) -> u8 {
-        self.assignment.rank()
-    }
+fn planned_line(line: &RawLine) -> PlannedLine {
+    PlannedLine { assignment: line.assignment, angle_deg: line.angle_deg }
 }
 
 /// Where in a crease-pattern file a line came from: its text line (.cp, .opx), or its FOLD edge.

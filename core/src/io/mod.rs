@@ -34,8 +34,9 @@ pub use surface::Surface;
 pub use svg::import_svg;
 
 use crate::document::Document;
-use crate::geometry::tolerance::SVG_WELD_EPS;
+use crate::geometry::tolerance::{COLLAPSE_RIGID, SVG_WELD_EPS};
 use crate::limits::{self, MAX_FILE_BYTES, TooLarge};
+use crate::op::Op;
 use crate::paper::PaperError;
 use crate::script::{SCRIPT_FORMAT, Script, ScriptError};
 
@@ -136,7 +137,40 @@ pub fn read_document_at_frame(text: &str, frame: Option<usize>) -> Result<(Docum
             obj_import::import_obj(text)?.imported
         }
     };
-    Ok((Document::new(imported.paper).map_err(FoldFormatError::Sheet)?, imported.notes))
+    let mut doc = Document::new(imported.paper).map_err(FoldFormatError::Sheet)?;
+    let mut notes = imported.notes;
+    if imported.folded {
+        open_folded(&mut doc, &mut notes);
+    }
+    Ok((doc, notes))
+}
+
+/// The title of the step that folds a 3D folded form's sheet back into the form.
+pub const FOLDED_FORM_STEP: &str = "Folded as in the file";
+
+/// Folds the sheet of a 3D folded form into the form: a first step that collapses its creases to 100 % (each to
+/// the angle it had in the file). Where that cannot be made with rigid faces (a form whose faces bend) the sheet
+/// stays flat, its creases still planned to the file's angles, and a note says why.
+fn open_folded(doc: &mut Document, notes: &mut Vec<String>) {
+    let mut folded = doc.clone();
+    folded.begin_step(FOLDED_FORM_STEP);
+    match folded.apply(Op::Collapse { percent: 100.0, state: 0 }) {
+        Ok(report) => {
+            let mesh = &folded.model().mesh;
+            let strain = mesh.rigidity_error() / mesh.size().max(f64::MIN_POSITIVE);
+            if strain <= COLLAPSE_RIGID {
+                notes.extend(report.notes);
+                *doc = folded;
+            } else {
+                notes.push(format!(
+                    "it opens flat: its folded form bends its faces (folding every crease to the file's angle \
+                     strains them by up to {:.2} % of the sheet); a collapse folds toward those angles",
+                    100.0 * strain
+                ));
+            }
+        }
+        Err(e) => notes.push(format!("it opens flat: its folded form could not be made again ({e})")),
+    }
 }
 
 /// An XML crease pattern: ORIPA's `.opx` (java.beans XML), else an SVG.

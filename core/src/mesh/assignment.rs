@@ -46,6 +46,21 @@ impl Assignment {
     }
 }
 
+/// A crease line as a crease pattern plans it: its assignment and, where the pattern folds it short of flat, its
+/// fold angle (degrees, valley positive). What the arrangement carries for each line of a sheet's creases.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlannedLine {
+    pub assignment: Assignment,
+    pub angle_deg: Option<f64>,
+}
+
+impl LineKind for PlannedLine {
+    const BORDER: Self = Self { assignment: Assignment::Border, angle_deg: None };
+    fn rank(self) -> u8 {
+        self.assignment.rank()
+    }
+}
+
 impl LineKind for Assignment {
     const BORDER: Self = Self::Border;
     /// Where lines coincide the border wins, then a mountain or valley, then an unassigned crease, then a flat one.

@@ -59,15 +59,15 @@ pub fn edge_folds(mesh: &Mesh, positions: &[DVec3], stacks: &[i64], step: Option
 }
 
 /// The folds of the crease pattern of `mesh` as it is now: [`edge_folds`], except that a crease the sheet came
-/// with that is still flat shows its planned assignment (M or V at ±180°, or U; F stays F).
+/// with that is still flat shows its planned assignment (M or V at its planned angle, else ±180°; U; F stays F).
 pub fn pattern_folds(mesh: &Mesh) -> Vec<EdgeFold> {
     let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
     let mut folds = edge_folds(mesh, &mesh.world_positions(), &stacks, None);
     for ((_, edge), fold) in mesh.edges().zip(&mut folds) {
         if let (Some(planned), Assignment::Flat) = (edge.planned, fold.assignment) {
             let angle_deg = match planned {
-                Assignment::Mountain => -180.0,
-                Assignment::Valley => 180.0,
+                Assignment::Mountain => edge.planned_angle_deg.unwrap_or(-180.0),
+                Assignment::Valley => edge.planned_angle_deg.unwrap_or(180.0),
                 _ => 0.0,
             };
             *fold = EdgeFold { assignment: planned, angle_deg };

@@ -11,7 +11,7 @@ use std::collections::HashMap;
 
 use glam::{DVec2, DVec3};
 
-pub use assignment::Assignment;
+pub use assignment::{Assignment, PlannedLine};
 pub use edge_folds::{EdgeFold, edge_folds, pattern_folds, positions_in, stacks_in};
 pub use ids::{EdgeId, Edges, FaceId, Faces, Id, IdVec, VertexId, Vertices};
 pub use validate::MeshError;
@@ -50,6 +50,9 @@ pub struct Edge {
     /// For a crease the sheet came with: what the crease pattern means it to become (M, V, F or U). Crease
     /// patterns show it while the crease is still flat. `None` for every other edge.
     pub planned: Option<Assignment>,
+    /// For a planned crease the pattern folds short of flat: its fold angle (degrees, valley positive; an
+    /// imported `edges_foldAngle`, an SVG line's opacity). `None` for a flat fold and for every other edge.
+    pub planned_angle_deg: Option<f64>,
 }
 
 /// A convex face, its vertices counter-clockwise in sheet space (its normal is the front side).
@@ -111,7 +114,7 @@ impl Mesh {
 
     /// The flat sheet of a planarised crease pattern (see [`crate::PaperSpec::mesh`]): its border, its creases
     /// (kind `Crease`, no `born_step`, with their planned assignment), facet edges and convex faces as given.
-    pub(crate) fn from_planar(outline: &[DVec2], sheet: &PlanarSheet<Assignment>) -> Self {
+    pub(crate) fn from_planar(outline: &[DVec2], sheet: &PlanarSheet<PlannedLine>) -> Self {
         let (min, max) = bounds(outline.iter().copied());
         let mut mesh = Self {
             vertices: sheet.points.iter().map(|&p| Vertex { sheet: p, world: p.extend(0.0) }).collect(),
@@ -129,7 +132,8 @@ impl Mesh {
                 SheetEdgeKind::Crease(_) => mesh.add_edge(a, b, EdgeKind::Crease, None),
             };
             if let SheetEdgeKind::Crease(planned) = e.kind {
-                mesh.edges[id].planned = Some(planned);
+                mesh.edges[id].planned = Some(planned.assignment);
+                mesh.edges[id].planned_angle_deg = planned.angle_deg;
             }
         }
         for face in &sheet.faces {
@@ -249,7 +253,7 @@ impl Mesh {
 
     /// Adds an edge and returns its id.
     pub(crate) fn add_edge(&mut self, a: VertexId, b: VertexId, kind: EdgeKind, born_step: Option<usize>) -> EdgeId {
-        let id = self.edges.push(Edge { ends: [a, b], kind, born_step, planned: None });
+        let id = self.edges.push(Edge { ends: [a, b], kind, born_step, planned: None, planned_angle_deg: None });
         self.edge_by_ends.insert(ordered(a, b), id);
         id
     }
@@ -257,7 +261,7 @@ impl Mesh {
     /// Puts a new vertex on `edge` at parameter `t` from `ends[0]`, splitting the edge in two (both halves keep its
     /// kind, step and plan) and inserting the vertex into every face that uses the edge, so no T-junction appears.
     pub(crate) fn split_edge(&mut self, edge: EdgeId, t: f64) -> VertexId {
-        let Edge { ends: [a, b], kind, born_step, planned } = self.edges[edge];
+        let Edge { ends: [a, b], kind, born_step, planned, planned_angle_deg } = self.edges[edge];
         let (va, vb) = (self.vertices[a], self.vertices[b]);
         let m = self.vertices.push(Vertex { sheet: va.sheet.lerp(vb.sheet, t), world: va.world.lerp(vb.world, t) });
         self.edge_by_ends.remove(&ordered(a, b));
@@ -265,6 +269,7 @@ impl Mesh {
         self.edge_by_ends.insert(ordered(a, m), edge);
         let half = self.add_edge(m, b, kind, born_step);
         self.edges[half].planned = planned;
+        self.edges[half].planned_angle_deg = planned_angle_deg;
         for face in self.faces.values_mut() {
             let n = face.vertices.len();
             if let Some(k) = (0..n).find(|&k| {

@@ -69,7 +69,10 @@ mod tests {
     use kamiori_core::{Assignment, CreaseLine, CreasePattern};
 
     fn pattern(a: DVec2, b: DVec2) -> CreasePattern {
-        CreasePattern { lines: vec![CreaseLine { a, b, assignment: Assignment::Valley, fold_angle_deg: None }] }
+        CreasePattern {
+            lines: vec![CreaseLine { a, b, assignment: Assignment::Valley, fold_angle_deg: None }],
+            folded: false,
+        }
     }
 
     #[test]

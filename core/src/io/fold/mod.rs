@@ -47,5 +47,5 @@ pub fn import_fold_frame(value: &Value, frame: Option<usize>) -> Result<Imported
     if joins > 0 {
         parsed.notes.push(format!("{joins} join edge(s) (J) were left out"));
     }
-    finish(parsed, YAxis::Up)
+    Ok(Imported { folded: pattern.folded, ..finish(parsed, YAxis::Up)? })
 }

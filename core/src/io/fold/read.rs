@@ -3,8 +3,8 @@
 use glam::{DVec2, DVec3};
 use serde_json::{Map, Value};
 
-use crate::geometry::tolerance::FLAT_Z_EPS;
-use crate::geometry::{UnfoldError, bounds3, unfold};
+use crate::geometry::tolerance::{FLAT_ANGLE_EPS_DEG, FLAT_Z_EPS, FOLDED_FLAT_EPS_DEG};
+use crate::geometry::{UnfoldError, bounds3, fold_angles, unfold};
 use crate::io::crease_pattern::{CreaseLine, CreasePattern, CreasePatternError};
 use crate::limits::{self, MAX_CREASE_LINES, MAX_FACES, MAX_FOLD_FRAMES, MAX_FOLD_VERTICES};
 use crate::mesh::Assignment;
@@ -133,7 +133,61 @@ fn unfold_frame(frames: &Frames, frame: usize, key: &FrameData) -> Result<Crease
         }
     }
     align_to_axes(&mut positions, key);
-    build(key, &positions)
+    // A 3D form with creases folded (not a flat sheet lying in some plane, as Origami Simulator writes its
+    // patterns): each crease the file gives no angle for plans the angle (and so the direction) it is folded to.
+    let mut measured = fold_angles(&key.coords, &faces, &positions, &key.edges);
+    // Where the file's own M/V mostly say the opposite of the angles measured, its faces wind the other way round
+    // its front (FOLD's box example does): the sheet is turned over (mirrored) so that its M/V stand.
+    let (agree, disagree) = key.assignments.iter().zip(&measured).fold((0, 0), |(yes, no), (a, m)| {
+        let sign = match a {
+            Some(Assignment::Valley) => 1.0,
+            Some(Assignment::Mountain) => -1.0,
+            _ => return (yes, no),
+        };
+        match m {
+            Some(m) if m.abs() > FLAT_ANGLE_EPS_DEG && m.abs() < 180.0 - FOLDED_FLAT_EPS_DEG => {
+                if m * sign > 0.0 {
+                    (yes + 1, no)
+                } else {
+                    (yes, no + 1)
+                }
+            }
+            _ => (yes, no),
+        }
+    });
+    if disagree > agree {
+        positions.iter_mut().for_each(|p| p.x = -p.x);
+        measured.iter_mut().flatten().for_each(|m| *m = -*m);
+    }
+    let creased = |i: usize| {
+        matches!(key.assignments[i], None | Some(Assignment::Mountain | Assignment::Valley | Assignment::Unassigned))
+    };
+    let folded_somewhere =
+        measured.iter().enumerate().any(|(i, a)| creased(i) && a.is_some_and(|a| a.abs() > FLAT_ANGLE_EPS_DEG));
+    if is_flat(&key.coords) || !folded_somewhere {
+        return build(key, &positions);
+    }
+    let mut folded = FrameData {
+        coords: key.coords.clone(),
+        edges: key.edges.clone(),
+        assignments: key.assignments.clone(),
+        angles: key.angles.clone(),
+    };
+    for (i, angle) in measured.into_iter().enumerate() {
+        match angle {
+            // The file's own angle stands; folded flat, the file's assignment says which way.
+            _ if !creased(i) || key.angles[i].is_some() => {}
+            Some(angle) if angle.abs() >= 180.0 - FOLDED_FLAT_EPS_DEG => {}
+            Some(angle) => {
+                folded.angles[i] = Some(angle);
+                if angle.abs() > FLAT_ANGLE_EPS_DEG {
+                    folded.assignments[i] = Some(if angle > 0.0 { Assignment::Valley } else { Assignment::Mountain });
+                }
+            }
+            None => {}
+        }
+    }
+    Ok(CreasePattern { folded: true, ..build(&folded, &positions)? })
 }
 
 fn parse_frame(frames: &Frames, f: usize) -> Result<FrameData, CreasePatternError> {
@@ -340,7 +394,7 @@ fn build(data: &FrameData, positions: &[DVec2]) -> Result<CreasePattern, CreaseP
             fold_angle_deg: data.angles[i],
         })
         .collect();
-    let cp = CreasePattern { lines };
+    let cp = CreasePattern { lines, folded: false };
     match cp.bounds() {
         Some(b) if b.size() > 0.0 => Ok(cp),
         _ => Err(CreasePatternError::NoExtent),
@@ -480,6 +534,24 @@ mod tests {
         assert!(b.min.length() < 1e-12 && b.max.distance(DVec2::ONE) < 1e-12, "{b:?}");
         let valley = cp.lines[6];
         assert!((valley.a.x - 0.5).abs() < 1e-12 && (valley.b.x - 0.5).abs() < 1e-12);
+        // The right half stands on the left one's front: a valley of 90 degrees, as the form has it.
+        assert!(cp.folded);
+        assert_eq!(valley.assignment, Assignment::Valley);
+        assert!((valley.fold_angle_deg.expect("measured") - 90.0).abs() < 1e-9, "{valley:?}");
+        // Standing behind it, a crease the file does not assign is a mountain of 90 degrees.
+        let mut behind = v.clone();
+        behind["vertices_coords"] =
+            json!([[0, 0, 0], [0.5, 0, 0], [0.5, 1, 0], [0, 1, 0], [0.5, 0, -0.5], [0.5, 1, -0.5]]);
+        behind["edges_assignment"][6] = json!("U");
+        let mountain = read(&behind).expect("draws").lines[6];
+        assert_eq!(mountain.assignment, Assignment::Mountain);
+        assert!((mountain.fold_angle_deg.expect("measured") + 90.0).abs() < 1e-9, "{mountain:?}");
+        // Assigned V there, the file's faces wind round its back: the sheet is turned over so the valley stands.
+        behind["edges_assignment"][6] = json!("V");
+        let turned = read(&behind).expect("draws");
+        assert_eq!(turned.lines[6].assignment, Assignment::Valley);
+        assert!((turned.lines[6].fold_angle_deg.expect("measured") - 90.0).abs() < 1e-9);
+        assert!(turned.bounds().expect("bounds").min.x < -0.5, "mirrored in x");
     }
 
     #[test]
