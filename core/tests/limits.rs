@@ -197,3 +197,36 @@ fn an_op_on_a_document_checks_the_same_limits() {
     let e = doc.apply(kamiori_core::Op::Settle { steps: Some(usize::MAX) }).unwrap_err();
     assert!(e.to_string().contains("settle steps"), "{e}");
 }
+
+#[test]
+fn an_op_that_would_leave_more_faces_than_a_model_takes_is_refused_and_changes_nothing() {
+    // n vertical and n horizontal planned creases: (n + 1)² faces, as many as the crossing pieces' limit lets in
+    // (about half the pieces); each crease along a diagonal then cuts about 2n of them in two. The first one stays
+    // under the face limit, the second would pass it.
+    use kamiori_core::limits::MAX_FACES;
+    let n = 314;
+    assert!(2 * n * (n + 1) + 4 * (n + 1) <= MAX_ARRANGEMENT_PIECES);
+    assert!((n + 1) * (n + 1) + 2 * n + 1 <= MAX_FACES && (n + 1) * (n + 1) + 4 * n + 2 > MAX_FACES);
+    let at = |k: usize| (k + 1) as f64 / (n + 1) as f64;
+    let mut creases = Vec::with_capacity(2 * n);
+    for k in 0..n {
+        creases.push(json!({ "from": [at(k), 0.0], "to": [at(k), 1.0], "assignment": "V" }));
+        creases.push(json!({ "from": [0.0, at(k)], "to": [1.0, at(k)], "assignment": "M" }));
+    }
+    let text = json!({ "format": "kamiori-script", "version": 1, "paper": { "shape": "square", "creases": creases },
+                       "steps": [] })
+    .to_string();
+    let mut doc = read_document(&text).expect("a sheet under the face limit opens");
+    assert_eq!(doc.model().mesh.face_count(), (n + 1) * (n + 1));
+    let crease = |from: [f64; 2], to: [f64; 2]| -> kamiori_core::Op {
+        serde_json::from_value(json!({ "op": "crease", "from": from, "to": to })).expect("op")
+    };
+    doc.begin_step("Crease one diagonal");
+    doc.apply(crease([0.0, 0.0011], [1.0, 1.0011])).expect("still under the limit");
+    let faces = doc.model().mesh.face_count();
+    assert!(faces <= MAX_FACES, "{faces}");
+    let message = doc.apply(crease([0.0, 0.9989], [1.0, -0.0011])).expect_err("refused").to_string();
+    assert!(message.contains("faces") && message.contains(&format!("at most {MAX_FACES}")), "{message}");
+    assert_eq!(doc.model().mesh.face_count(), faces, "the document is unchanged");
+    doc.model().mesh.validate().expect("still valid");
+}
