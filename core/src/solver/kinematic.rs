@@ -18,6 +18,9 @@ use crate::mesh::{EdgeKind, Mesh};
 use crate::solver::hinge_turn::{best_hinge_turn, goal_point};
 use crate::solver::rigid::closest_orthonormal_pair;
 
+/// Steps that find no nearer whole state before a pull started from a hinge turn ends at the nearest one.
+const STALLED_STEPS: usize = 4;
+
 /// The most a face point may move in one step (times the sheet size).
 const KINEMATIC_TRUST: f64 = 0.2;
 /// A dragged point is pulled toward its goal as if the goal were at most this far (times the sheet size).
@@ -538,10 +541,12 @@ pub fn pull(
     let still = KINEMATIC_STILL * mesh.size();
     // First the best turn about one straight line of creases, where it brings the point nearer (a pull from a flat
     // crease grid cannot find it by itself: see `hinge_turn`).
+    let mut turned = false;
     if let (Some(turn), Some(now)) = (best_hinge_turn(mesh, fixed, &goal), goal_point(mesh, &goal))
         && turn.shortfall < (now - goal.goal).length() - still
     {
         turn.apply(mesh);
+        turned = true;
     }
     let mut linkage = Linkage::new(mesh, fixed);
     let free = vec![None; linkage.joints.len()];
@@ -567,12 +572,21 @@ pub fn pull(
             }
         }
     };
-    // Pull while the paper stays whole; half the budget in, a torn pull chooses a branch.
+    // Pull while the paper stays whole; half the budget in, a torn pull chooses a branch. Started from a hinge
+    // turn, a pull that finds no nearer whole state in a few steps has arrived: the turn was the nearest.
     let reserve = budget(0.15);
+    let mut stalled = 0;
     while steps + reserve < max_steps {
         steps += 1;
+        let nearest = best.0;
         let moved = linkage.step(&free, Some(&goal), params);
         keep(&linkage, &mut best);
+        stalled = if best.0 > nearest - still { stalled + 1 } else { 0 };
+        if turned && stalled >= STALLED_STEPS {
+            linkage.placements = best.1.clone();
+            linkage.angles = best.2.clone();
+            break;
+        }
         if moved <= still || (steps >= budget(0.5) && linkage.joint_gap() > KINEMATIC_TORN * linkage.size) {
             break;
         }
