@@ -88,7 +88,7 @@ pub use limits::TooLarge;
 pub use mesh::pick::{Hit, pick_top};
 pub use mesh::{
     Assignment, Edge, EdgeFold, EdgeId, EdgeKind, Edges, Face, FaceId, Faces, IdVec, Mesh, MeshError, Vertex, VertexId,
-    Vertices, edge_folds,
+    Vertices, edge_folds, positions_in,
 };
 pub use model::{Model, OpContext, OpError, OpReport, PULL_STEPS, Pin};
 pub use named::{FlapLayers, NamedFoldError, NamedLayers, ReverseKind, SinkKind};

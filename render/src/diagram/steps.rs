@@ -3,8 +3,7 @@
 //! its flap lands).
 
 use glam::{DVec2, DVec3};
-use kamiori_core::geom::in_convex;
-use kamiori_core::{Document, EdgeKind, Model, Op, Script, ScriptStep, StepView, TurnAxis};
+use kamiori_core::{Document, EdgeKind, Model, Op, Script, ScriptStep, StepView, TurnAxis, positions_in};
 
 use super::scene::{View, model_drawing, step_drawing};
 use super::view_choice::chosen_view;
@@ -308,7 +307,7 @@ pub fn symbols_for_ops(work: &mut Document, ops: &[Op]) -> Result<Vec<Symbol>, (
                 // A named fold makes its own creases: their vertices were where the faces they cut lay.
                 let mesh_before = work.model().mesh.clone();
                 work.apply(op.clone()).map_err(fail)?;
-                let before = positions_before(&mesh_before, &work.model().mesh);
+                let before = positions_in(&work.model().mesh, &mesh_before);
                 let after = work.model().mesh.world_positions();
                 if let Some((line, motion)) = fold_motion(work.model(), &before, &after, size) {
                     symbols.retain(|s| !matches!(s, Symbol::Crease { line: c } if line.collinear(c, SAME_LINE * size)));
@@ -318,19 +317,6 @@ pub fn symbols_for_ops(work: &mut Document, ops: &[Op]) -> Result<Vec<Symbol>, (
         }
     }
     Ok(symbols)
-}
-
-/// Where each vertex of `after` (a mesh that `before` became: vertices are only ever added) was in `before`: its
-/// own place, or for a vertex added since, the place of its sheet point on the face of `before` that held it.
-fn positions_before(before: &kamiori_core::Mesh, after: &kamiori_core::Mesh) -> Vec<DVec3> {
-    let mut positions = before.world_positions();
-    let eps = 1e-9 * before.size();
-    let faces: Vec<_> = before.face_ids().map(|f| (before.face_sheet(f), before.face_map(f))).collect();
-    for (id, v) in after.vertices().skip(positions.len()) {
-        let on = faces.iter().find_map(|(sheet, map)| map.filter(|_| in_convex(sheet, v.sheet, eps)));
-        positions.push(on.map_or(after.vertex(id).world, |map| map.world_of(v.sheet)));
-    }
-    positions
 }
 
 /// The symbol of a named fold (script version 2), given its hinge line and moving point.
