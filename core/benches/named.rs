@@ -60,7 +60,7 @@ fn named(c: &mut Criterion) {
     group.bench_function(BenchmarkId::new("15 frames of the reverse on the crane", faces), |b| {
         b.iter(|| black_box(kamiori_core::named::fold_frames(&from, &to, 15)).expect("frames"))
     });
-    for n in [4usize, 6] {
+    for n in [4usize, 6, 8, 9] {
         let doc = halved(n - 1);
         let (w, h) = if n % 2 == 1 {
             (0.5f64.powi((n / 2) as i32), 0.5f64.powi((n / 2) as i32))

@@ -3,7 +3,7 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
-use crate::flat::{FlatEdge, FlatInput, SolveOptions, check, overlapping_pairs, solve};
+use crate::flat::{FlatEdge, FlatInput, LayerOrder, SolveOptions, check, overlapping_pairs, solve};
 use crate::mesh::FaceId;
 use crate::mesh::Mesh;
 use crate::named::NamedFoldError;
@@ -34,14 +34,21 @@ pub struct OrderRequest<'a> {
     pub prefer: &'a dyn Fn(FaceId, FaceId) -> bool,
 }
 
-/// Finds the order for the mesh's new positions with the flat-state layer solver ([`crate::flat`]), checks it,
-/// and writes it as the faces' stack ranks.
+/// Finds the order for the mesh's new positions, checks it, and writes it as the faces' stack ranks.
+///
+/// Every overlapping pair is given the value its rule fixes, or else the one the fold prefers. When that order
+/// passes the checker it is taken as it is: it is the state the layer solver ([`crate::flat`]) would reach first,
+/// since the solver tries each free pair's preferred value first and, with a valid state along that path, never
+/// has to back up. So a fold through all layers of a tall stack (every pair fixed or preferred, n³ transitivity
+/// triples for the solver) costs the checker's O(n²) clipping and an O(n³/64) bit-row cycle test. Only when the
+/// checker refuses it (a flap tucked into a pocket, a reverse fold's nesting) does the solver search.
 pub fn relayer(mesh: &mut Mesh, request: &OrderRequest) -> Result<(), NamedFoldError> {
     let input = flat_input(mesh);
     let fixed_by_kind: BTreeMap<(FaceId, FaceId), bool> =
         request.fixed.iter().map(|&(f, g, up)| (key(f, g), if f < g { up } else { !up })).collect();
+    let pairs = overlapping_pairs(&input);
     let mut fixed: Vec<(usize, usize, bool)> = Vec::new();
-    for (a, b) in overlapping_pairs(&input) {
+    for &(a, b) in &pairs {
         let (f, g) = (FaceId::from_index(a), FaceId::from_index(b));
         let groups = (request.group[a], request.group[b]);
         let before = request.before.is_above(f, g);
@@ -61,10 +68,24 @@ pub fn relayer(mesh: &mut Mesh, request: &OrderRequest) -> Result<(), NamedFoldE
     }
     let prefer = |a: usize, b: usize| Some((request.prefer)(FaceId::from_index(a), FaceId::from_index(b)));
     let options = SolveOptions { fixed: &fixed, prefer: &prefer, max_states: 1 };
-    let solution = solve(&input, &options).map_err(|e| NamedFoldError::NoLayerOrder(e.to_string()))?;
-    check(&input, &solution.order).map_err(|e| NamedFoldError::NoLayerOrder(e.to_string()))?;
+    let order = match preferred_order(&input, &pairs, &fixed, &prefer) {
+        Some(order) => {
+            // Debug builds (every test) hold the shortcut to its claim: the solver finds the same state.
+            #[cfg(debug_assertions)]
+            {
+                let solved = solve(&input, &options).map(|s| s.order);
+                debug_assert!(solved.as_ref() == Ok(&order), "the preferred order is not the solver's: {solved:?}");
+            }
+            order
+        }
+        None => {
+            let solution = solve(&input, &options).map_err(|e| NamedFoldError::NoLayerOrder(e.to_string()))?;
+            check(&input, &solution.order).map_err(|e| NamedFoldError::NoLayerOrder(e.to_string()))?;
+            solution.order
+        }
+    };
     let above: BTreeMap<(FaceId, FaceId), bool> =
-        solution.order.pairs().map(|(f, g, up)| ((FaceId::from_index(f), FaceId::from_index(g)), up)).collect();
+        order.pairs().map(|(f, g, up)| ((FaceId::from_index(f), FaceId::from_index(g)), up)).collect();
     let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
     let ranks = ranks_from_pairs(mesh.face_count(), &above, &stacks).ok_or_else(|| {
         NamedFoldError::NoLayerOrder("the layers lie in a cycle, which this version cannot keep".into())
@@ -73,6 +94,27 @@ pub fn relayer(mesh: &mut Mesh, request: &OrderRequest) -> Result<(), NamedFoldE
         mesh.set_stack(f, ranks[f.index()]);
     }
     Ok(())
+}
+
+/// The order that gives every overlapping pair its fixed value, or else its preferred one, when the checker
+/// accepts it; `None` when it does not (the solver must search) or the input cannot be checked.
+fn preferred_order(
+    input: &FlatInput,
+    pairs: &[(usize, usize)],
+    fixed: &[(usize, usize, bool)],
+    prefer: &dyn Fn(usize, usize) -> Option<bool>,
+) -> Option<LayerOrder> {
+    // `fixed` lists pairs in the order of `pairs`, a subset of it.
+    let mut given = fixed.iter().peekable();
+    let entries = pairs.iter().map(|&(a, b)| match given.peek() {
+        Some(&&(f, g, v)) if (f, g) == (a, b) => {
+            given.next();
+            (a, b, v)
+        }
+        _ => (a, b, prefer(a, b).unwrap_or(true)),
+    });
+    let order = LayerOrder::from_pairs(entries.collect::<Vec<_>>());
+    check(input, &order).ok().map(|()| order)
 }
 
 /// The mesh as the layer solver reads it: top-view positions, faces, which faces are flipped, and every edge
