@@ -31,16 +31,31 @@ pub enum NamedKind {
 }
 
 impl NamedKind {
-    /// The palette's rows: pairs, and the reverse folds each on a row of its own (their names are long).
-    pub const PALETTE: [&'static [NamedKind]; 7] = [
-        &[NamedKind::Valley, NamedKind::Mountain],
-        &[NamedKind::ReverseInside],
-        &[NamedKind::ReverseOutside],
-        &[NamedKind::Squash, NamedKind::Petal],
-        &[NamedKind::SinkOpen, NamedKind::SinkClosed],
-        &[NamedKind::RabbitEar, NamedKind::Pleat],
-        &[NamedKind::Crimp],
+    /// The palette, in the order of its icons (three to a row).
+    pub const PALETTE: [NamedKind; 11] = [
+        NamedKind::Valley,
+        NamedKind::Mountain,
+        NamedKind::ReverseInside,
+        NamedKind::ReverseOutside,
+        NamedKind::Squash,
+        NamedKind::Petal,
+        NamedKind::SinkOpen,
+        NamedKind::SinkClosed,
+        NamedKind::RabbitEar,
+        NamedKind::Pleat,
+        NamedKind::Crimp,
     ];
+
+    /// The caption under the palette's icon (short: it shares a row with two others).
+    pub fn caption(self) -> &'static str {
+        match self {
+            NamedKind::ReverseInside => "Inside rev.",
+            NamedKind::ReverseOutside => "Outside rev.",
+            NamedKind::SinkOpen => "Open sink",
+            NamedKind::SinkClosed => "Closed sink",
+            other => other.label(),
+        }
+    }
 
     /// The palette's label.
     pub fn label(self) -> &'static str {

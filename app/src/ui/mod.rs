@@ -2,6 +2,7 @@
 //! applied to the app state once per frame ([`apply`]). Files are named in a path field (no file dialog crate;
 //! it works the same everywhere).
 
+mod fold_icons;
 pub mod instructions;
 pub mod panels;
 

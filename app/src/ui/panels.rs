@@ -45,17 +45,20 @@ fn axiom_hint(n: u8) -> &'static str {
     }
 }
 
-/// The named folds in the palette's rows (a pair shares the panel's width, its labels cut short rather than
-/// widening the row), with the hint for the one chosen (and the width of a pleat or crimp).
+/// Icons of the palette per row, each a finger's target at least.
+const ICONS_PER_ROW: usize = 3;
+
+/// The named folds as a grid of diagram icons, each captioned, with the chosen one's name and hint below (and the
+/// width of a pleat or crimp).
 fn named_palette(ui: &mut Ui, app: &AppState, out: &mut Vec<UiCommand>) {
     let gap = ui.spacing().item_spacing.x;
-    for row in NamedKind::PALETTE {
-        let w = (ui.available_width() - gap * (row.len() - 1) as f32) / row.len() as f32;
+    // Clear of the panel's scroll bar, which floats over its right edge.
+    let width = ui.available_width() - ui.spacing().scroll.bar_width;
+    let w = ((width - gap * (ICONS_PER_ROW - 1) as f32) / ICONS_PER_ROW as f32).max(TARGET_PT);
+    for row in NamedKind::PALETTE.chunks(ICONS_PER_ROW) {
         ui.horizontal(|ui| {
             for &kind in row {
-                let label = RichText::new(kind.label()).size(14.0);
-                let button = Button::selectable(app.settings.named == kind, label).truncate();
-                if ui.add_sized(Vec2::new(w, TARGET_PT), button).clicked() {
+                if icon_button(ui, kind, app.settings.named == kind, Vec2::new(w, TARGET_PT + 14.0)).clicked() {
                     out.push(UiCommand::SetNamed(kind));
                 }
             }
@@ -69,7 +72,31 @@ fn named_palette(ui: &mut Ui, app: &AppState, out: &mut Vec<UiCommand>) {
             out.push(UiCommand::PleatWidth(width));
         }
     }
-    ui.label(RichText::new(format!("{}, then touch the flap that moves.", kind.line_hint())).small());
+    ui.label(RichText::new(format!("{}: {}, then touch the flap that moves.", kind.label(), kind.line_hint())).small());
+}
+
+/// One icon of the palette: the fold's diagram symbol over its caption, highlighted while chosen.
+fn icon_button(ui: &mut Ui, kind: NamedKind, selected: bool, size: Vec2) -> egui::Response {
+    let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click());
+    let response = response.on_hover_text(kind.label());
+    if ui.is_rect_visible(rect) {
+        let visuals = ui.style().interact_selectable(&response, selected);
+        let painter = ui.painter();
+        painter.rect(rect, visuals.corner_radius, visuals.weak_bg_fill, visuals.bg_stroke, egui::StrokeKind::Inside);
+        let caption_h = 14.0;
+        let side = (rect.height() - caption_h - 6.0).min(rect.width() - 8.0);
+        let icon =
+            egui::Rect::from_center_size(egui::pos2(rect.center().x, rect.top() + 3.0 + side / 2.0), Vec2::splat(side));
+        super::fold_icons::paint(painter, icon, kind, visuals.fg_stroke.color);
+        painter.text(
+            egui::pos2(rect.center().x, rect.bottom() - 2.0),
+            egui::Align2::CENTER_BOTTOM,
+            kind.caption(),
+            egui::FontId::proportional(10.5),
+            visuals.fg_stroke.color,
+        );
+    }
+    response
 }
 
 /// The left panel: tools, layers, pins, undo, the view and the model's turns, the solver.

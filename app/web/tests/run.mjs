@@ -259,9 +259,9 @@ const tests = {
   },
 
   /**
-   * The named-fold palette: tap "Named fold" (the left panel's sixth row), then "Squash" (the palette's fourth row),
-   * draw the spine's ray with the pen and touch the flap with a finger: the preliminary base's first squash,
-   * recorded as the named op, every palette button a finger target.
+   * The named-fold palette: tap "Named fold" (the left panel's sixth row), then the squash's icon (the palette's
+   * second row, in the middle), draw the spine's ray with the pen and touch the flap with a finger: the
+   * preliminary base's first squash, recorded as the named op, every palette button a finger target.
    */
   async 'named fold: a squash from the palette, pen line and finger touch'(browser, backend) {
     const t = await openApp(browser, backend, '&open=/fixtures/preliminary-two-folds.json');
@@ -274,10 +274,14 @@ const tests = {
     // The tap is seen as the button lifts; the palette is laid out on a later frame.
     for (let i = 0; i < 20 && (await buttons()).length <= before; i++) await frame(t);
     const rows = await buttons();
-    const palette = rows.slice(6, 13);
-    assert.deepEqual(palette.map((r) => r.length), [2, 1, 1, 2, 2, 2, 1], `the palette's rows: ${JSON.stringify(rows)}`);
-    for (const w of palette.flat()) assert.ok(w.full[3] - w.full[1] >= TARGET_CSS - 0.5, `a finger target: ${JSON.stringify(w)}`);
-    await tapWidget(t, palette[3][0]);
+    // Eleven diagram icons, three to a row: valley, mountain, inside reverse / outside reverse, squash, petal / ...
+    const palette = rows.slice(6, 10);
+    assert.deepEqual(palette.map((r) => r.length), [3, 3, 3, 2], `the palette's rows: ${JSON.stringify(rows)}`);
+    for (const w of palette.flat()) {
+      assert.ok(w.full[3] - w.full[1] >= TARGET_CSS - 0.5, `a finger target: ${JSON.stringify(w)}`);
+      assert.ok(w.full[2] - w.full[0] >= TARGET_CSS - 0.5, `a finger target: ${JSON.stringify(w)}`);
+    }
+    await tapWidget(t, palette[1][1]);
     await penStroke(t, [0.5, 0.5], [1.0, 0.0], 10, [0.5, 0.5]);
     assert.match((await snapshot(t)).message ?? '', /Squash: now touch the flap/);
     await fingerDrag(t, new Map(), 1, [0.45, 0.2], [0.45, 0.2], 1);

@@ -41,7 +41,8 @@ pub struct OrderRequest<'a> {
 /// since the solver tries each free pair's preferred value first and, with a valid state along that path, never
 /// has to back up. So a fold through all layers of a tall stack (every pair fixed or preferred, n³ transitivity
 /// triples for the solver) costs the checker's O(n²) clipping and an O(n³/64) bit-row cycle test. Only when the
-/// checker refuses it (a flap tucked into a pocket, a reverse fold's nesting) does the solver search.
+/// checker refuses it (a flap tucked into a pocket), or a group's order within is free (a reverse fold's nesting),
+/// does the solver search.
 pub fn relayer(mesh: &mut Mesh, request: &OrderRequest) -> Result<(), NamedFoldError> {
     let input = flat_input(mesh);
     let fixed_by_kind: BTreeMap<(FaceId, FaceId), bool> =
@@ -68,7 +69,11 @@ pub fn relayer(mesh: &mut Mesh, request: &OrderRequest) -> Result<(), NamedFoldE
     }
     let prefer = |a: usize, b: usize| Some((request.prefer)(FaceId::from_index(a), FaceId::from_index(b)));
     let options = SolveOptions { fixed: &fixed, prefer: &prefer, max_states: 1 };
-    let order = match preferred_order(&input, &pairs, &fixed, &prefer) {
+    // A group free within (a reverse fold's tucked layers) leaves the nesting to the search: the preferred order
+    // is seldom valid there, and trying it would cost a check.
+    let determined = !request.within.contains(&Within::Free);
+    let shortcut = if determined { preferred_order(&input, &pairs, &fixed, &prefer) } else { None };
+    let order = match shortcut {
         Some(order) => {
             // Debug builds (every test) hold the shortcut to its claim: the solver finds the same state.
             #[cfg(debug_assertions)]
