@@ -102,8 +102,8 @@ pub struct AnimateArgs {
     /// Seconds each step's folds take.
     #[arg(long, default_value_t = 1.0)]
     pub step_seconds: f64,
-    /// `top`, `bottom` or `iso`, for every frame; without it each step is seen from its own `view` (as its diagram
-    /// is), and from `iso` where it sets none.
+    /// `top`, `bottom`, `iso` or `iso-below`, for every frame; without it each step is seen from its own `view` (as
+    /// its diagram is), and where it sets none in iso from the side its diagram is seen from (`iso-below` for below).
     #[arg(long)]
     pub view: Option<String>,
 }
@@ -154,7 +154,7 @@ pub struct RenderArgs {
     /// Image size, WIDTHxHEIGHT.
     #[arg(long, default_value = "1024x1024")]
     pub size: String,
-    /// `top`, `bottom` or `iso`.
+    /// `top`, `bottom`, `iso` or `iso-below` (iso of the paper turned over).
     #[arg(long, default_value = "top")]
     pub view: String,
 }

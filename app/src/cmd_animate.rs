@@ -13,6 +13,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use kamiori_core::Model;
+use kamiori_render::diagram::View;
 use kamiori_render::gpu::{Camera, Offscreen, Overlays, RenderError, RgbaImage, Scene};
 
 use crate::animation::{Animator, frame_times};
@@ -25,6 +26,8 @@ const MAX_FPS: u32 = 100;
 const MAX_STEP_SECONDS: f64 = 60.0;
 /// The view of a step that sets none, when --view is not given.
 const DEFAULT_VIEW: &str = "iso";
+/// The view of a step that sets none and whose diagram is seen from below.
+const DEFAULT_VIEW_BELOW: &str = "iso-below";
 /// GIF's NeuQuant: 1 learns from every pixel of the sample frames (best), 30 from one in 30 (fastest).
 const GIF_SAMPLE_FACTOR: i32 = 10;
 
@@ -119,6 +122,25 @@ pub fn check_options(output: &Path, options: &AnimationOptions) -> Result<(), Fa
     Ok(())
 }
 
+/// The view of each step's frames: the one asked for, else the step's own, else iso from the side its diagram is
+/// seen from (`iso`, or `iso-below` where the diagram turns the paper over to show what the step moves).
+fn step_views<'a>(doc: &kamiori_core::Document, asked: Option<&'a str>) -> Vec<&'a str> {
+    if let Some(view) = asked {
+        return vec![view; doc.steps().len()];
+    }
+    // The diagrams replay the script once more; should that fail, every step is seen from above.
+    let sides = kamiori_render::diagram::diagram_steps(doc).map(|d| d.sides).unwrap_or_default();
+    doc.steps()
+        .iter()
+        .enumerate()
+        .map(|(s, step)| match (step.view, sides.get(s)) {
+            (Some(view), _) => view.name(),
+            (None, Some(View::Bottom)) => DEFAULT_VIEW_BELOW,
+            (None, _) => DEFAULT_VIEW,
+        })
+        .collect()
+}
+
 /// Draws `doc`'s folding and writes it to `output` (.gif or .apng): into `OUT.part`, renamed at the end, removed
 /// on failure. `progress(frames done, frames in all)` is called before each frame; it returns `false` to stop
 /// (then nothing is written and the error is [`Failure::Cancelled`]).
@@ -137,12 +159,7 @@ pub fn write_animation(
     let mut animator = Animator::new(doc).map_err(Failure::Internal)?;
     let start = animator.model_at(0, 0.0).map_err(Failure::Internal)?;
     let first = Scene::from_model(&start, doc.paper(), doc.thickness());
-    // The view of each step's frames: the one asked for, else the step's own, else iso.
-    let step_views: Vec<&str> = doc
-        .steps()
-        .iter()
-        .map(|step| options.view.as_deref().unwrap_or_else(|| step.view.map_or(DEFAULT_VIEW, |v| v.name())))
-        .collect();
+    let step_views = step_views(doc, options.view.as_deref());
     let first_view = step_views.first().copied().unwrap_or(DEFAULT_VIEW);
     let camera = Camera::named(first_view, first.sheet_min, first.sheet_max)
         .ok_or_else(|| Failure::Internal(format!("view `{first_view}` has no camera")))?;
@@ -353,5 +370,20 @@ mod tests {
         assert_eq!(output_format(Path::new("a.apng")).ok(), Some(Format::Apng));
         assert!(output_format(Path::new("a.mp4")).is_err());
         assert_eq!(part_path(Path::new("/tmp/x/a.gif")), Path::new("/tmp/x/a.gif.part"));
+    }
+
+    #[test]
+    fn a_step_whose_diagram_is_seen_from_below_is_animated_from_below() {
+        // In half; then the back layer's corner folded (turned over, folded, turned back: its diagram shows it from
+        // below); then a step with a view of its own.
+        let text = r#"{"format": "kamiori-script", "version": 2, "paper": {"shape": "square"}, "steps": [
+            {"title": "half", "ops": [{"op": "valley", "from": [0, 0.5], "to": [1, 0.5], "at": [0.5, 0.9]}]},
+            {"title": "back corner", "ops": [{"op": "turn_over"},
+                {"op": "valley", "from": [0.6, 0], "to": [1, 0.4], "at": [0.9, 0.1], "layers": 1}, {"op": "turn_over"}]},
+            {"title": "seen", "view": "top", "ops": [{"op": "rotate_model", "degrees": 90}]}]}"#;
+        let doc =
+            kamiori_core::Document::from_script(&kamiori_core::Script::parse(text).expect("parses")).expect("folds");
+        assert_eq!(step_views(&doc, None), ["iso", "iso-below", "top"]);
+        assert_eq!(step_views(&doc, Some("bottom")), ["bottom"; 3]);
     }
 }

@@ -42,6 +42,8 @@ pub struct DiagramStep {
 pub struct Diagrams {
     pub steps: Vec<DiagramStep>,
     pub finished: Drawing,
+    /// The side each recorded step is seen from (its own view, else the one chosen: `view_choice`), one per step.
+    pub sides: Vec<View>,
 }
 
 impl Diagrams {
@@ -104,7 +106,7 @@ pub fn diagram_steps_with_progress(
         return Err(DiagramError::Cancelled);
     }
     let finished = model_drawing(work.model(), &paper, thickness, &[], View::Top);
-    Ok(Diagrams { steps, finished })
+    Ok(Diagrams { steps, finished, sides: views })
 }
 
 /// The diagram view of a step's view: an iso step is drawn from the top (diagrams are flat).

@@ -73,17 +73,27 @@ impl Camera {
         Self::framing(rotation, perspective(), sheet_min, sheet_max)
     }
 
-    /// `top`, `bottom` or `iso`; `None` for any other name.
+    /// The iso view of the model turned over about the vertical axis: from the back left, below the table, in
+    /// perspective (what a diagram step seen from below shows, in 3D).
+    pub fn iso_below(sheet_min: DVec2, sheet_max: DVec2) -> Self {
+        let rotation = DQuat::from_rotation_y(std::f64::consts::PI)
+            * DQuat::from_rotation_z(ISO_TURN_DEG.to_radians())
+            * DQuat::from_rotation_x(ISO_TILT_DEG.to_radians());
+        Self::framing(rotation, perspective(), sheet_min, sheet_max)
+    }
+
+    /// `top`, `bottom`, `iso` or `iso-below`; `None` for any other name.
     pub fn named(view: &str, sheet_min: DVec2, sheet_max: DVec2) -> Option<Self> {
         match view {
             "top" => Some(Self::top(sheet_min, sheet_max)),
             "bottom" => Some(Self::bottom(sheet_min, sheet_max)),
             "iso" => Some(Self::iso(sheet_min, sheet_max)),
+            "iso-below" => Some(Self::iso_below(sheet_min, sheet_max)),
             _ => None,
         }
     }
 
-    /// The named view (`top`, `bottom`, `iso`) that fits a box of the folded model in world space, so a folded
+    /// The named view (`top`, `bottom`, `iso`, `iso-below`) that fits a box of the folded model in world space, so a folded
     /// model fills the picture however small it has become; `None` for any other name.
     pub fn named_box(view: &str, min: DVec3, max: DVec3) -> Option<Self> {
         let mut camera = Self::named(view, min.truncate(), max.truncate())?;
@@ -112,7 +122,7 @@ impl Camera {
     }
 
     /// The names [`Camera::named`] knows.
-    pub const VIEW_NAMES: [&'static str; 3] = ["top", "bottom", "iso"];
+    pub const VIEW_NAMES: [&'static str; 4] = ["top", "bottom", "iso", "iso-below"];
 
     /// A view along `rotation` that fits the sheet's box (in z = 0) at zoom 1.
     fn framing(rotation: DQuat, projection: Projection, sheet_min: DVec2, sheet_max: DVec2) -> Self {
@@ -337,6 +347,19 @@ mod tests {
             let t = (world - origin).dot(dir);
             assert!(t > 0.0);
             assert!((origin + dir * t - world).length() < 1e-4, "{:?}", cam.projection);
+        }
+    }
+
+    #[test]
+    fn iso_below_sees_the_back_as_iso_sees_the_front_turned_over() {
+        let (iso, below) = (Camera::iso(DVec2::ZERO, DVec2::ONE), Camera::iso_below(DVec2::ZERO, DVec2::ONE));
+        assert!(below.forward().z > 0.0 && iso.forward().z < 0.0, "from below, looking up");
+        // The paper turned over about the vertical axis (x mirrored, z negated) looks as it did from above.
+        let turn = |p: DVec3| DVec3::new(1.0 - p.x, p.y, -p.z);
+        for p in [DVec3::ZERO, DVec3::new(1.0, 0.0, 0.0), DVec3::new(0.3, 0.8, 0.1)] {
+            let (a, b) =
+                (iso.project(p, VIEWPORT).expect("visible"), below.project(turn(p), VIEWPORT).expect("visible"));
+            assert!(close(a, b), "{p}: {a:?} and {b:?}");
         }
     }
 
