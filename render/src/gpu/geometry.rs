@@ -87,7 +87,8 @@ pub(crate) fn model_lines(scene: &Scene) -> Vec<LineInstance> {
         .collect()
 }
 
-/// The stroke, cut preview, axis and rotation circle.
+/// The stroke, cut preview, axis and rotation circle, each over its light halo (drawn first: overlay lines are
+/// drawn in order, without depth).
 pub(crate) fn overlay_lines(overlays: &Overlays) -> Vec<LineInstance> {
     let world = |p: DVec3| p.as_vec3();
     let mut lines: Vec<LineInstance> = overlays
@@ -107,7 +108,12 @@ pub(crate) fn overlay_lines(overlays: &Overlays) -> Vec<LineInstance> {
     if let Some([a, b]) = overlays.stroke {
         lines.push(line(world(a), world(b), style::STROKE_COLOR, style::STROKE_WIDTH_PX, 0.0));
     }
-    lines
+    let halos = lines.iter().map(|l| LineInstance {
+        width_px: l.width_px + style::HALO_EXTRA_PX,
+        color: style::linear(style::HALO_COLOR),
+        ..*l
+    });
+    halos.collect::<Vec<_>>().into_iter().chain(lines).collect()
 }
 
 /// Snap markers, then pins over them.

@@ -36,6 +36,10 @@ pub const CIRCLE_COLOR: Rgba8 = [0x1a, 0xb2, 0x5a, 0xe0];
 pub const SNAP_FILL: Rgba8 = [0xff, 0xd6, 0x1f, 0xff];
 pub const PIN_FILL: Rgba8 = [0x2f, 0x5b, 0xe6, 0xff];
 pub const MARKER_RIM: Rgba8 = [0x14, 0x14, 0x14, 0xff];
+/// Every overlay line is drawn over a light halo this much wider than itself, so it shows on paper of any
+/// colour (the stroke's blue on a blue sheet was all but invisible).
+pub const HALO_EXTRA_PX: f32 = 3.0;
+pub const HALO_COLOR: Rgba8 = [0xff, 0xff, 0xff, 0xc0];
 /// The touched face is tinted with this (alpha = strength).
 pub const HIGHLIGHT_COLOR: Rgba8 = [0xff, 0xd2, 0x3c, 0x66];
 
