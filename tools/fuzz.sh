@@ -22,7 +22,7 @@ seed() { # TARGET: copies the seed files into fuzz/corpus/TARGET
     local dir=fuzz/corpus/$1
     mkdir -p "$dir"
     case $1 in
-        script) cp assets/scripts/*.json "$dir"/ ;;
+        script) cp assets/scripts/*.json fuzz/regressions/script/*.json "$dir"/ ;;
         fold) cp ../shared/corpus/fold/*.fold fuzz/regressions/fold/*.fold "$dir"/ 2>/dev/null || true ;;
         cp) cp ../shared/corpus/cp/*.cp fuzz/regressions/cp/*.cp "$dir"/ 2>/dev/null || true ;;
         opx) cp ../shared/corpus/cp/*.opx "$dir"/ 2>/dev/null || true ;;

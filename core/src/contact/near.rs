@@ -12,9 +12,68 @@
 //! box lies inside its grown box and a face's box inside its grown box, so every pair whose boxes meet now (the pairs
 //! a pass must test) is listed. [`NearPairs::covers`] checks that bound each step; past it the list is rebuilt.
 
+use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
+
 use glam::DVec3;
 
 use super::bvh::{Aabb, Bvh};
+use crate::geometry::tolerance::{CONTACT_QUERY_GRID, CONTACT_QUERY_HAIR};
+
+/// Queries are rounded out to a grid of [`CONTACT_QUERY_GRID`] of the skin, so items whose boxes round alike (the
+/// corners of stacked layers, which lie on one another) share one BVH query. A rounded box holds the exact one, so
+/// the list only grows: every pair the exact query finds is listed.
+const QUERY_GRID: f64 = CONTACT_QUERY_GRID;
+/// Grid coordinates past this are not rounded (an i64 holds them, an f64 still tells them apart).
+const LARGEST_GRID_COORDINATE: f64 = 1e15;
+
+/// `query` rounded out to the grid, and its key; `None` when it is too far out to round (it is then asked as it is).
+fn rounded_out(query: Aabb, grid: f64) -> Option<([i64; 6], Aabb)> {
+    let (lo, hi) = (query.min / grid, query.max / grid);
+    let fits = |v: DVec3| v.is_finite() && v.abs().max_element() < LARGEST_GRID_COORDINATE;
+    if !(grid > 0.0 && fits(lo) && fits(hi)) {
+        return None;
+    }
+    // Floor and ceiling by truncation (std's round through a libm call where SSE4.1 is not enabled).
+    let floor = |t: f64| {
+        let i = t as i64;
+        if (i as f64) > t { i - 1 } else { i }
+    };
+    let ceil = |t: f64| {
+        let i = t as i64;
+        if (i as f64) < t { i + 1 } else { i }
+    };
+    let key = [floor(lo.x), floor(lo.y), floor(lo.z), ceil(hi.x), ceil(hi.y), ceil(hi.z)];
+    let (lo, hi) = (
+        DVec3::new(key[0] as f64, key[1] as f64, key[2] as f64),
+        DVec3::new(key[3] as f64, key[4] as f64, key[5] as f64),
+    );
+    // A hair wider than the grid lines, so rounding in `lo * grid` cannot leave the exact box's edge outside.
+    let hair = DVec3::splat(grid * CONTACT_QUERY_HAIR);
+    Some((key, Aabb { min: lo * grid - hair, max: hi * grid + hair }))
+}
+
+/// A multiply-rotate hash (FxHash's) for grid keys: std's SipHash cost more than the queries it saved.
+#[derive(Default)]
+struct GridHasher(u64);
+
+impl Hasher for GridHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for chunk in bytes.chunks(8) {
+            let mut word = [0u8; 8];
+            word[..chunk.len()].copy_from_slice(chunk);
+            self.write_u64(u64::from_le_bytes(word));
+        }
+    }
+
+    fn write_u64(&mut self, x: u64) {
+        self.0 = (self.0.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
 
 /// The group of a cluster whose faces lie in more than one plane group.
 pub(super) const MIXED: u32 = u32::MAX;
@@ -87,15 +146,24 @@ impl NearPairs {
         cluster_group: &[u32],
     ) {
         let grow = DVec3::splat(self.skin);
+        let grid = QUERY_GRID * self.skin;
         self.built_at.clear();
         self.built_at.extend_from_slice(positions);
         self.item_start.clear();
         self.segments.clear();
         self.clusters.clear();
         let mut found = std::mem::take(&mut self.found);
+        // Per rounded query box, the run of segments found for it (stacked layers' corners share one).
+        let mut asked: HashMap<[i64; 6], (u32, u32), BuildHasherDefault<GridHasher>> = HashMap::default();
         for path in paths {
-            self.item_start.push(self.segments.len() as u32);
-            let query = Aabb { min: path.min - grow, max: path.max + grow };
+            let first = self.segments.len() as u32;
+            self.item_start.push(first);
+            let key = rounded_out(Aabb { min: path.min - grow, max: path.max + grow }, grid);
+            if let Some(&(start, end)) = key.as_ref().and_then(|(k, _)| asked.get(k)) {
+                self.segments.extend_from_within(start as usize..end as usize);
+                continue;
+            }
+            let query = key.as_ref().map_or(Aabb { min: path.min - grow, max: path.max + grow }, |&(_, q)| q);
             found.clear();
             bvh.query_clusters(&query, |c| found.push(c as u32));
             // One segment per group, by group (most items meet one); in the BVH's order within one.
@@ -107,6 +175,9 @@ impl NearPairs {
                 let start = self.clusters.len() as u32;
                 self.clusters.extend_from_slice(run);
                 self.segments.push(Segment { group: group(run[0]), start, end: self.clusters.len() as u32 });
+            }
+            if let Some((k, _)) = key {
+                asked.insert(k, (first, self.segments.len() as u32));
             }
         }
         self.item_start.push(self.segments.len() as u32);
@@ -123,13 +194,65 @@ impl NearPairs {
         self.clusters[entry] as usize
     }
 
-    /// Entries in all (for tests and benches: how many (item, cluster) pairs a step may test).
+    /// Entries in all (for tests and benches: how many (item, cluster) pairs a step may test; items that share a
+    /// query share its entries, counted for each).
     pub(super) fn len(&self) -> usize {
-        self.clusters.len()
+        self.segments.iter().map(|s| s.entries().len()).sum()
     }
 
     /// Segments in all (for benches: how many group tests a step makes at most).
     pub(super) fn segment_count(&self) -> usize {
         self.segments.len()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A small deterministic generator (no dependency for one test).
+    fn numbers(seed: u64) -> impl FnMut() -> f64 {
+        let mut x = seed;
+        move || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    #[test]
+    fn shared_rounded_queries_list_every_cluster_an_exact_query_finds() {
+        let mut next = numbers(0x9e37_79b9_7f4a_7c15);
+        let boxes: Vec<Aabb> = (0..200)
+            .map(|_| {
+                let min = DVec3::new(next(), next(), 0.02 * next());
+                Aabb { min, max: min + DVec3::new(0.05 * next(), 0.05 * next(), 0.001) }
+            })
+            .collect();
+        let bvh = Bvh::build(&boxes, 0.0);
+        let groups = vec![0u32; bvh.cluster_count()];
+        // Items in stacks (the same place up to a hair) and alone.
+        let mut positions: Vec<DVec3> = Vec::new();
+        for _ in 0..60 {
+            let p = DVec3::new(next(), next(), 0.02 * next());
+            for k in 0..(1 + (next() * 4.0) as usize) {
+                positions.push(p + DVec3::splat(1e-12 * k as f64));
+            }
+        }
+        let skin = 0.01;
+        let mut near = NearPairs::new(skin);
+        let paths = positions.iter().map(|&p| Aabb { min: p, max: p });
+        near.rebuild(&positions, paths, &bvh, &groups);
+        for (v, &p) in positions.iter().enumerate() {
+            let query = Aabb { min: p - DVec3::splat(skin), max: p + DVec3::splat(skin) };
+            let mut exact = Vec::new();
+            bvh.query_clusters(&query, |c| exact.push(c));
+            let listed: Vec<usize> =
+                near.segments(v).iter().flat_map(|s| s.entries()).map(|e| near.cluster(e)).collect();
+            for c in exact {
+                assert!(listed.contains(&c), "item {v} misses cluster {c}");
+            }
+        }
     }
 }

@@ -89,6 +89,11 @@ pub const FACE_AREA_EPS: f64 = 1e-14;
 /// Larger lists more pairs per step; smaller rebuilds more often (a rebuild costs about seven unlisted steps).
 pub const CONTACT_SKIN: f64 = 0.01;
 
+/// The near pairs' queries are rounded out to a grid of this fraction of the skin (stacked layers' corners then
+/// share one query), and the rounded box is widened by this fraction of a grid step against rounding.
+pub const CONTACT_QUERY_GRID: f64 = 0.25;
+pub const CONTACT_QUERY_HAIR: f64 = 1e-6;
+
 /// Paper with nothing near anything else (contact found nothing near) needs no contact until some vertex has
 /// moved this far (times the sheet size, per axis) from where that was found: a quarter of the skin, so two vertices
 /// and faces that close in on each other from both sides still leave half the skin between them.

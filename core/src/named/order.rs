@@ -72,33 +72,41 @@ pub fn relayer(mesh: &mut Mesh, request: &OrderRequest) -> Result<(), NamedFoldE
     // A group free within (a reverse fold's tucked layers) leaves the nesting to the search: the preferred order
     // is seldom valid there, and trying it would cost a check.
     let determined = !request.within.contains(&Within::Free);
+    let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
+    // The preferred order must also stack without a cycle anywhere: the checker looks for cycles only over a
+    // region three faces share, and a sliver it lets pass can still close one (fuzzing found such a fold).
     let shortcut = if determined { preferred_order(&input, &pairs, &fixed, &prefer) } else { None };
-    let order = match shortcut {
-        Some(order) => {
-            // Debug builds (every test) hold the shortcut to its claim: the solver finds the same state.
+    let shortcut = shortcut.and_then(|order| ranks_of(&order, &stacks).map(|ranks| (order, ranks)));
+    let ranks = match shortcut {
+        Some((order, ranks)) => {
+            // Debug builds (every test, and fuzzing) hold the shortcut to its claim: the solver finds the same
+            // state.
             #[cfg(debug_assertions)]
             {
                 let solved = solve(&input, &options).map(|s| s.order);
                 debug_assert!(solved.as_ref() == Ok(&order), "the preferred order is not the solver's: {solved:?}");
             }
-            order
+            ranks
         }
         None => {
             let solution = solve(&input, &options).map_err(|e| NamedFoldError::NoLayerOrder(e.to_string()))?;
             check(&input, &solution.order).map_err(|e| NamedFoldError::NoLayerOrder(e.to_string()))?;
-            solution.order
+            ranks_of(&solution.order, &stacks).ok_or_else(|| {
+                NamedFoldError::NoLayerOrder("the layers lie in a cycle, which this version cannot keep".into())
+            })?
         }
     };
-    let above: BTreeMap<(FaceId, FaceId), bool> =
-        order.pairs().map(|(f, g, up)| ((FaceId::from_index(f), FaceId::from_index(g)), up)).collect();
-    let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
-    let ranks = ranks_from_pairs(mesh.face_count(), &above, &stacks).ok_or_else(|| {
-        NamedFoldError::NoLayerOrder("the layers lie in a cycle, which this version cannot keep".into())
-    })?;
     for f in mesh.face_ids() {
         mesh.set_stack(f, ranks[f.index()]);
     }
     Ok(())
+}
+
+/// A stack rank per face that agrees with `order` (see [`ranks_from_pairs`]); `None` when its pairs make a cycle.
+fn ranks_of(order: &LayerOrder, stacks: &[i64]) -> Option<Vec<i64>> {
+    let above: BTreeMap<(FaceId, FaceId), bool> =
+        order.pairs().map(|(f, g, up)| ((FaceId::from_index(f), FaceId::from_index(g)), up)).collect();
+    ranks_from_pairs(stacks.len(), &above, stacks)
 }
 
 /// The order that gives every overlapping pair its fixed value, or else its preferred one, when the checker
