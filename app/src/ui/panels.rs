@@ -79,6 +79,7 @@ fn named_palette(ui: &mut Ui, app: &AppState, out: &mut Vec<UiCommand>) {
 fn icon_button(ui: &mut Ui, kind: NamedKind, selected: bool, size: Vec2) -> egui::Response {
     let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click());
     let response = response.on_hover_text(kind.label());
+    response.widget_info(|| egui::WidgetInfo::selected(egui::Role::Button, ui.is_enabled(), selected, kind.label()));
     if ui.is_rect_visible(rect) {
         let visuals = ui.style().interact_selectable(&response, selected);
         let painter = ui.painter();

@@ -37,7 +37,7 @@ pub struct OrderRequest<'a> {
 /// Finds the order for the mesh's new positions, checks it, and writes it as the faces' stack ranks.
 ///
 /// Every overlapping pair is given the value its rule fixes, or else the one the fold prefers. When that order
-/// passes the checker it is taken as it is: it is the state the layer solver ([`crate::flat`]) would reach first,
+/// passes the checker and stacks without a cycle it is taken as it is: it is the state the layer solver ([`crate::flat`]) would reach first,
 /// since the solver tries each free pair's preferred value first and, with a valid state along that path, never
 /// has to back up. So a fold through all layers of a tall stack (every pair fixed or preferred, n³ transitivity
 /// triples for the solver) costs the checker's O(n²) clipping and an O(n³/64) bit-row cycle test. Only when the
