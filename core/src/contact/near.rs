@@ -20,14 +20,13 @@ use glam::DVec3;
 use super::bvh::{Aabb, Bvh};
 use crate::geometry::tolerance::{CONTACT_QUERY_GRID, CONTACT_QUERY_HAIR};
 
-/// Queries are rounded out to a grid of [`CONTACT_QUERY_GRID`] of the skin, so items whose boxes round alike (the
-/// corners of stacked layers, which lie on one another) share one BVH query. A rounded box holds the exact one, so
-/// the list only grows: every pair the exact query finds is listed.
-const QUERY_GRID: f64 = CONTACT_QUERY_GRID;
 /// Grid coordinates past this are not rounded (an i64 holds them, an f64 still tells them apart).
 const LARGEST_GRID_COORDINATE: f64 = 1e15;
 
-/// `query` rounded out to the grid, and its key; `None` when it is too far out to round (it is then asked as it is).
+/// `query` rounded out to the grid, and its key. Queries are rounded out to a grid of [`CONTACT_QUERY_GRID`] of the
+/// skin, so items whose boxes round alike (the corners of stacked layers, which lie on one another) share one BVH
+/// query; a rounded box holds the exact one, so the list only grows: every pair the exact query finds is listed.
+/// `None` when it is too far out to round (it is then asked as it is).
 fn rounded_out(query: Aabb, grid: f64) -> Option<([i64; 6], Aabb)> {
     let (lo, hi) = (query.min / grid, query.max / grid);
     let fits = |v: DVec3| v.is_finite() && v.abs().max_element() < LARGEST_GRID_COORDINATE;
@@ -146,7 +145,7 @@ impl NearPairs {
         cluster_group: &[u32],
     ) {
         let grow = DVec3::splat(self.skin);
-        let grid = QUERY_GRID * self.skin;
+        let grid = CONTACT_QUERY_GRID * self.skin;
         self.built_at.clear();
         self.built_at.extend_from_slice(positions);
         self.item_start.clear();
@@ -158,12 +157,13 @@ impl NearPairs {
         for path in paths {
             let first = self.segments.len() as u32;
             self.item_start.push(first);
-            let key = rounded_out(Aabb { min: path.min - grow, max: path.max + grow }, grid);
+            let exact = Aabb { min: path.min - grow, max: path.max + grow };
+            let key = rounded_out(exact, grid);
             if let Some(&(start, end)) = key.as_ref().and_then(|(k, _)| asked.get(k)) {
                 self.segments.extend_from_within(start as usize..end as usize);
                 continue;
             }
-            let query = key.as_ref().map_or(Aabb { min: path.min - grow, max: path.max + grow }, |&(_, q)| q);
+            let query = key.as_ref().map_or(exact, |&(_, q)| q);
             found.clear();
             bvh.query_clusters(&query, |c| found.push(c as u32));
             // One segment per group, by group (most items meet one); in the BVH's order within one.

@@ -37,9 +37,9 @@ pub struct OrderRequest<'a> {
 /// Finds the order for the mesh's new positions, checks it, and writes it as the faces' stack ranks.
 ///
 /// Every overlapping pair is given the value its rule fixes, or else the one the fold prefers. When that order
-/// passes the checker and stacks without a cycle it is taken as it is: it is the state the layer solver ([`crate::flat`]) would reach first,
-/// since the solver tries each free pair's preferred value first and, with a valid state along that path, never
-/// has to back up. So a fold through all layers of a tall stack (every pair fixed or preferred, n³ transitivity
+/// passes the checker and stacks without a cycle it is taken as it is: it is the state the layer solver
+/// ([`crate::flat`]) would reach first, since the solver tries each free pair's preferred value first and, with a
+/// valid state along that path, never has to back up. So a fold through all layers of a tall stack (every pair fixed or preferred, n³ transitivity
 /// triples for the solver) costs the checker's O(n²) clipping and an O(n³/64) bit-row cycle test. Only when the
 /// checker refuses it (a flap tucked into a pocket), or a group's order within is free (a reverse fold's nesting),
 /// does the solver search.
@@ -49,6 +49,8 @@ pub fn relayer(mesh: &mut Mesh, request: &OrderRequest) -> Result<(), NamedFoldE
         request.fixed.iter().map(|&(f, g, up)| (key(f, g), if f < g { up } else { !up })).collect();
     let pairs = overlapping_pairs(&input);
     let mut fixed: Vec<(usize, usize, bool)> = Vec::new();
+    // Every pair's value: the fixed one, else the preferred one (the order the shortcut tries).
+    let mut guess: Vec<(usize, usize, bool)> = Vec::with_capacity(pairs.len());
     for &(a, b) in &pairs {
         let (f, g) = (FaceId::from_index(a), FaceId::from_index(b));
         let groups = (request.group[a], request.group[b]);
@@ -66,6 +68,7 @@ pub fn relayer(mesh: &mut Mesh, request: &OrderRequest) -> Result<(), NamedFoldE
         if let Some(v) = value {
             fixed.push((a, b, v));
         }
+        guess.push((a, b, value.unwrap_or_else(|| (request.prefer)(f, g))));
     }
     let prefer = |a: usize, b: usize| Some((request.prefer)(FaceId::from_index(a), FaceId::from_index(b)));
     let options = SolveOptions { fixed: &fixed, prefer: &prefer, max_states: 1 };
@@ -75,7 +78,7 @@ pub fn relayer(mesh: &mut Mesh, request: &OrderRequest) -> Result<(), NamedFoldE
     let stacks: Vec<i64> = mesh.faces().map(|(_, f)| f.stack).collect();
     // The preferred order must also stack without a cycle anywhere: the checker looks for cycles only over a
     // region three faces share, and a sliver it lets pass can still close one (fuzzing found such a fold).
-    let shortcut = if determined { preferred_order(&input, &pairs, &fixed, &prefer) } else { None };
+    let shortcut = if determined { checked(&input, LayerOrder::from_pairs(guess)) } else { None };
     let shortcut = shortcut.and_then(|order| ranks_of(&order, &stacks).map(|ranks| (order, ranks)));
     let ranks = match shortcut {
         Some((order, ranks)) => {
@@ -109,24 +112,9 @@ fn ranks_of(order: &LayerOrder, stacks: &[i64]) -> Option<Vec<i64>> {
     ranks_from_pairs(stacks.len(), &above, stacks)
 }
 
-/// The order that gives every overlapping pair its fixed value, or else its preferred one, when the checker
-/// accepts it; `None` when it does not (the solver must search) or the input cannot be checked.
-fn preferred_order(
-    input: &FlatInput,
-    pairs: &[(usize, usize)],
-    fixed: &[(usize, usize, bool)],
-    prefer: &dyn Fn(usize, usize) -> Option<bool>,
-) -> Option<LayerOrder> {
-    // `fixed` lists pairs in the order of `pairs`, a subset of it.
-    let mut given = fixed.iter().peekable();
-    let entries = pairs.iter().map(|&(a, b)| match given.peek() {
-        Some(&&(f, g, v)) if (f, g) == (a, b) => {
-            given.next();
-            (a, b, v)
-        }
-        _ => (a, b, prefer(a, b).unwrap_or(true)),
-    });
-    let order = LayerOrder::from_pairs(entries.collect::<Vec<_>>());
+/// `order` when the checker accepts it; `None` when it does not (the solver must search) or the input cannot be
+/// checked.
+fn checked(input: &FlatInput, order: LayerOrder) -> Option<LayerOrder> {
     check(input, &order).ok().map(|()| order)
 }
 

@@ -108,12 +108,14 @@ pub(crate) fn overlay_lines(overlays: &Overlays) -> Vec<LineInstance> {
     if let Some([a, b]) = overlays.stroke {
         lines.push(line(world(a), world(b), style::STROKE_COLOR, style::STROKE_WIDTH_PX, 0.0));
     }
-    let halos = lines.iter().map(|l| LineInstance {
+    let halo = |l: &LineInstance| LineInstance {
         width_px: l.width_px + style::HALO_EXTRA_PX,
         color: style::linear(style::HALO_COLOR),
         ..*l
-    });
-    halos.collect::<Vec<_>>().into_iter().chain(lines).collect()
+    };
+    let mut drawn: Vec<LineInstance> = lines.iter().map(halo).collect();
+    drawn.extend(lines);
+    drawn
 }
 
 /// Snap markers, then pins over them.
