@@ -42,6 +42,8 @@ fi
 # the package is installed here).
 (cd tests/rabbit-ear && npm ci --no-audit --no-fund)
 cargo test --locked -p kamiori-core --test flat_rabbit_ear -- --nocapture
+# The same package checks what `kamiori fold` writes from the FOLD files alone (tests/tests/fold_output.rs).
+cargo test --locked -p kamiori-tests --test fold_output -- --nocapture
 sh app/web/build.sh
 (cd app/web/tests && npm ci --no-audit --no-fund)
 KAMIORI_WEB_BACKENDS="${KAMIORI_WEB_BACKENDS:-webgpu,webgl}" node app/web/tests/run.mjs

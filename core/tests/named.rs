@@ -142,7 +142,8 @@ fn an_outside_reverse_fold_that_would_pass_through_the_spine_is_refused() {
     let op =
         Op::Reverse { from: [0.3, 0.0], to: [0.3, 0.3], at: [0.1, 0.05], kind: kamiori_core::ReverseKind::Outside };
     let err = doc.apply(op).expect_err("refused");
-    assert!(err.to_string().contains("layer order"), "{err}");
+    assert!(err.to_string().contains("outside reverse fold cannot lie flat"), "{err}");
+    assert!(err.to_string().contains("lean the line away from the tip"), "{err}");
     assert_eq!(fold_file::to_fold(&doc).to_string(), before);
 }
 

@@ -304,6 +304,14 @@ fn reverse_nested(
         Err(NamedFoldError::NoLayerOrder(_)) if kind == ReverseKind::Inside && !request.fixed.is_empty() => {
             relayer(mesh, &OrderRequest { fixed: Vec::new(), ..request })?
         }
+        // An outside reverse wraps the turned point round the flap: where the flap reaches past the point's turned
+        // folded edge (a line leaning back toward the tip) no order exists, and the reason says what to change.
+        Err(NamedFoldError::NoLayerOrder(why)) if kind == ReverseKind::Outside => {
+            return Err(NamedFoldError::NotThisFold(format!(
+                "the outside reverse fold cannot lie flat: the turned point must wrap round the flap, and the flap \
+                 reaches past the point's turned folded edge (lean the line away from the tip) ({why})"
+            )));
+        }
         other => other?,
     }
     Ok(p.cut.moving)

@@ -89,6 +89,8 @@ pub fn relayer(mesh: &mut Mesh, request: &OrderRequest) -> Result<(), NamedFoldE
                 let solved = solve(&input, &options).map(|s| s.order);
                 debug_assert!(solved.as_ref() == Ok(&order), "the preferred order is not the solver's: {solved:?}");
             }
+            #[cfg(not(debug_assertions))]
+            let _ = order;
             ranks
         }
         None => {
