@@ -96,7 +96,9 @@ fn rabbit_ear_counts_our_states_and_accepts_our_orders() {
     }
     // The flat states our named folds leave (the sample scripts), with the order the fold wrote as the faces'
     // stack ranks: Rabbit Ear must find that order among the states of the same folded sheet. (The crane's neck and
-    // tail sample is left out: Rabbit Ear 0.9.32 runs past a minute on it, reporting invalid partial states.)
+    // tail sample is left out: Rabbit Ear 0.9.32 runs past a minute on it, reporting invalid partial states; so is
+    // the frog base, past fifteen minutes on this sheet. Both are checked from their FOLD output, frame by frame, in
+    // tests/tests/fold_output.rs.)
     for name in ["preliminary-base", "waterbomb-base", "bird-base", "kite-reverse-folds", "squashed-preliminary-base"] {
         let script = std::fs::read_to_string(format!("{}/../assets/scripts/{name}.json", env!("CARGO_MANIFEST_DIR")))
             .expect("sample");

@@ -312,6 +312,53 @@ fn the_squashed_preliminary_base_squashes_all_four_flaps_with_eight_layers_each_
     }
 }
 
+/// The frog base: the squashed preliminary base, then the kite in front and the kite behind petal folded; each
+/// kite's halves are two sheet corners' flaps folded in half (two kites' halves stacked, joined along the centre
+/// line), each folded as one petal.
+#[test]
+fn the_frog_base_petal_folds_each_corner_of_the_squashed_preliminary_base() {
+    let doc = sample("frog-base.json");
+    assert_flat_state(&doc);
+    assert_every_step_valid(&doc);
+    // Every corner swung up to the closed point; every edge midpoint stays half a side down the centre line.
+    let centre = common::world_at(&doc, [0.5, 0.5]);
+    for corner in [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]] {
+        assert!(common::world_at(&doc, corner).distance(centre) < 1e-9, "corner {corner:?}");
+    }
+    for mid in [[0.5, 0.0], [1.0, 0.5], [0.5, 1.0], [0.0, 0.5]] {
+        assert!((common::world_at(&doc, mid).distance(centre) - 0.5).abs() < 1e-9, "midpoint {mid:?}");
+    }
+    // Oriedita's frog-base molecule (corpus, MIT): from each corner and each edge midpoint to the points 0.383 of a
+    // side from the centre on the squash creases, and from the centre to those points; each of its lines lies on
+    // our folded creases, some way round the square.
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/corpus/fold/oe-frog_base.fold");
+    let Ok(text) = std::fs::read_to_string(&path) else {
+        eprintln!("skipped the molecule comparison: {} is not here", path.display());
+        return;
+    };
+    let fold: serde_json::Value = serde_json::from_str(&text).expect("json");
+    let point = |v: &serde_json::Value| {
+        glam::DVec2::new((v[0].as_f64().expect("x") + 200.0) / 400.0, (v[1].as_f64().expect("y") + 200.0) / 400.0)
+    };
+    let coords: Vec<glam::DVec2> = fold["vertices_coords"].as_array().expect("coords").iter().map(point).collect();
+    let molecule: Vec<(glam::DVec2, glam::DVec2)> = fold["edges_vertices"]
+        .as_array()
+        .expect("edges")
+        .iter()
+        .map(|e| (coords[e[0].as_u64().expect("v") as usize], coords[e[1].as_u64().expect("v") as usize]))
+        .collect();
+    assert_eq!(molecule.len(), 24);
+    let ours = folded_lines(&doc);
+    let covered = |g: fn(glam::DVec2) -> glam::DVec2| {
+        molecule.iter().all(|&(a, b)| {
+            (1..10)
+                .map(|i| g(a + (b - a) * (i as f64 / 10.0)))
+                .all(|p| ours.iter().any(|&(c, d, _)| common_distance(p, c, d) < 1e-6))
+        })
+    };
+    assert!(square_symmetries().into_iter().any(covered), "the molecule's lines are not all folded creases of ours");
+}
+
 #[test]
 fn a_kite_folded_in_half_takes_an_inside_and_an_outside_reverse_fold() {
     let doc = sample("kite-reverse-folds.json");

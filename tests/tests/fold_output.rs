@@ -50,7 +50,11 @@ fn folded_scripts_pass_an_outside_check_of_their_fold_output() {
     assert!(files.len() >= 40, "only {} scripts", files.len());
     for path in scripts_in(&fixtures.join("refused")) {
         let err = replay(&path).expect_err(&format!("{} must be refused", path.display()));
-        assert!(err.contains("step ") && err.contains(" op "), "{}: the reason names no step and op: {err}", path.display());
+        assert!(
+            err.contains("step ") && err.contains(" op "),
+            "{}: the reason names no step and op: {err}",
+            path.display()
+        );
     }
     let checker = root.join("rabbit-ear");
     let installed = checker.join("node_modules/rabbit-ear/package.json").exists();
@@ -74,7 +78,8 @@ fn folded_scripts_pass_an_outside_check_of_their_fold_output() {
     assert_eq!(results.len(), files.len(), "one result per file; stderr: {}", String::from_utf8_lossy(&output.stderr));
     let mut flat_frames = 0;
     for r in &results {
-        let problems: Vec<&str> = r["problems"].as_array().expect("problems").iter().filter_map(|p| p.as_str()).collect();
+        let problems: Vec<&str> =
+            r["problems"].as_array().expect("problems").iter().filter_map(|p| p.as_str()).collect();
         // The one known exception: a collapse to 50 % of the bird base, which is not rigidly foldable (kamiori says
         // so in a `note:`), so its half-way frame is strained; its flat frame is checked like every other.
         let strained_on_the_way = r["file"].as_str().is_some_and(|f| f.ends_with("sample-collapse-bird-base.fold"))

@@ -155,6 +155,10 @@ pub const FLAT_PARALLEL_EPS: f64 = 1e-9;
 /// radians) are one direction.
 pub const SAME_DIRECTION_EPS: f64 = 1e-6;
 
+/// Named folds: a crossing this far (as a fraction of a segment's length) past either end of a segment still lies
+/// on it (a line through an outline's vertex).
+pub const SEGMENT_PARAMETER_SLACK: f64 = 1e-9;
+
 /// Collapse: a vertex whose alternate sector angles differ by more than this (radians) breaks Kawasaki's theorem.
 /// About the error of a pattern drawn to four or five digits.
 pub const KAWASAKI_EPS_RAD: f64 = 1e-4;

@@ -6,10 +6,21 @@
 //! flaps of a preliminary base) fold over the k line with it. The lines are flat-foldable only where each side,
 //! turned over its k line, lands its edge on P (the bird base's `from` lies at (2 − √2) of the way from the flap's
 //! side corner to its top); otherwise a vertex would have to be in two places and the fold is refused.
+//!
+//! A flap folded in half along a k line (the frog base: each squashed kite's half is joined along the centre line
+//! to the half of another kite under it, the two making one sheet corner's petal) has no side beyond that line: the
+//! layer joined across it is the petal's other half, creased on the same lines, its petal part turning with the top
+//! one's (the two stay joined along the middle) and its side beyond the other k line turning as the top one's does.
+//! A layer joined to a side along its edge e (the squashed kite's upper layer, along the squash crease) stays joined
+//! to it, flat, when it turns by R_P R_k R_e: a mirror across the line through `from` at the angle P − k + e. Where
+//! that line is k (the bird base's flat-foldable case above) it is the fold over k; elsewhere the layer is cut along
+//! it and its part joined to the side turns, the rest staying (the frog base: the kite's upper layer is creased from
+//! `from` to the edge midpoint, and the squash crease between turns flat). The petal's halves are joined along the
+//! line their upper parts are, so its layers nest between those parts: the layer solver finds how.
 
 use glam::DVec2;
 
-use crate::geometry::tolerance::WELD_EPS;
+use crate::geometry::tolerance::{SAME_DIRECTION_EPS, SEGMENT_PARAMETER_SLACK, WELD_EPS};
 use crate::mesh::FaceId;
 use crate::mesh::Mesh;
 use crate::mesh::pick::faces_under;
@@ -34,6 +45,19 @@ pub fn petal(
     to: DVec2,
     step: usize,
 ) -> Result<(), NamedFoldError> {
+    petal_of(mesh, pins, at, from, to, true, step)
+}
+
+/// [`petal`]; `halves`: whether a line that leaves the top layer may fold a flap of two halves.
+fn petal_of(
+    mesh: &mut Mesh,
+    pins: &[DVec2],
+    at: DVec2,
+    from: DVec2,
+    to: DVec2,
+    halves: bool,
+    step: usize,
+) -> Result<(), NamedFoldError> {
     let eps = WELD_EPS * mesh.size();
     let size = mesh.size();
     let view = FlatView::read(mesh)?;
@@ -41,21 +65,40 @@ pub fn petal(
     let layer = flat_region(mesh, &view.flipped, top);
     let outline = boundary_edges(mesh, &layer);
     let on_outline = |p: DVec2| outline.iter().any(|&(a, b)| crate::geometry::segment_distance(p, a, b) <= eps);
+    let corner = nearest_corner(&outline, at, eps).ok_or_else(|| not_a_petal("the flap has no corner"))?;
+    if halves && on_outline(from) != on_outline(to) {
+        return petal_in_halves(mesh, pins, at, from, to, corner, &outline, step);
+    }
     if !on_outline(from) || !on_outline(to) {
         return Err(not_a_petal("`from` and `to` must lie on the edges of the flap under `at`"));
     }
-    let corner = nearest_corner(&outline, at, eps).ok_or_else(|| not_a_petal("the flap has no corner"))?;
     let p_line =
         FoldLine::new(from, to, size)?.facing(corner).map_err(|_| not_a_petal("its corner lies on the line"))?;
     let k1 =
         FoldLine::new(corner, from, size)?.facing(to).map_err(|_| not_a_petal("the line runs through the corner"))?;
     let k2 =
         FoldLine::new(corner, to, size)?.facing(from).map_err(|_| not_a_petal("the line runs through the corner"))?;
-    // Crease the top layer on the three lines.
-    let mut faces = layer.clone();
-    for line in [&p_line, &k1, &k2] {
-        faces = cut_region(mesh, &faces, line, step);
+    // A k line that runs along a folded edge of the layer (a flap folded in half along its middle: the frog base's
+    // squashed kites) has no side beyond it; the layer joined across that edge is the petal's other half and folds
+    // with it, its own side beyond the other k line.
+    let mut mirror: Vec<FaceId> = Vec::new();
+    let mut mirrored = [false; 2];
+    for (i, k) in [&k1, &k2].into_iter().enumerate() {
+        let across = mirror_across(mesh, &view.flipped, &layer, k, &p_line);
+        if !across.is_empty() {
+            mirrored[i] = true;
+            mirror.extend(across.into_iter().filter(|f| !layer.contains(f)));
+        }
     }
+    mirror.sort_unstable();
+    mirror.dedup();
+    // Crease the layer (and its other half) on the three lines.
+    let (mut top, mut under) = (layer.clone(), mirror);
+    for line in [&p_line, &k1, &k2] {
+        top = cut_region(mesh, &top, line, step);
+        under = cut_region(mesh, &under, line, step);
+    }
+    let faces: Vec<FaceId> = top.iter().chain(&under).copied().collect();
     let inside = |mesh: &Mesh, f: FaceId, line: &FoldLine| face_side(mesh, line, f) > 0;
     let side1: Vec<FaceId> = faces.iter().copied().filter(|&f| face_side(mesh, &k1, f) < 0).collect();
     let side2: Vec<FaceId> = faces.iter().copied().filter(|&f| face_side(mesh, &k2, f) < 0).collect();
@@ -64,21 +107,32 @@ pub fn petal(
         .copied()
         .filter(|&f| inside(mesh, f, &p_line) && inside(mesh, f, &k1) && inside(mesh, f, &k2))
         .collect();
-    if petal.is_empty() || side1.is_empty() || side2.is_empty() {
+    if petal.is_empty() || side1.is_empty() && !mirrored[0] || side2.is_empty() && !mirrored[1] {
         return Err(not_a_petal("the lines do not cut a petal and two sides out of the flap"));
     }
-    // The layers each side is joined to beyond its k line fold over it too.
-    let behind1 = behind(mesh, &k1, &side1, step);
-    let behind2 = behind(mesh, &k2, &side2, step);
-    let before = FlatView::read(mesh)?;
+    // The layers joined to each side across its outline fold with it: over its k line where the side, turned, lands
+    // its edge on the petal line (the bird base), else over the line that keeps them joined to it as it lies flat.
     let (rp, r1, r2) = (Iso2::reflect(&p_line), Iso2::reflect(&k1), Iso2::reflect(&k2));
-    let groups: [(&[FaceId], Iso2, Within); 5] = [
-        (&petal, rp, Within::Reversed),
-        (&side1, rp.after(r1), Within::Kept),
-        (&side2, rp.after(r2), Within::Kept),
-        (&behind1, r1, Within::Reversed),
-        (&behind2, r2, Within::Reversed),
+    let mut behind_groups: Vec<(Vec<FaceId>, Iso2)> = Vec::new();
+    let mut claimed: Vec<FaceId> = faces.clone();
+    for (side, k, rk, end) in [(&side1, &k1, r1, from), (&side2, &k2, r2, to)] {
+        for (members, motion) in behind(mesh, &p_line, k, rk, side, &claimed, end, step)? {
+            claimed.extend(members.iter().copied());
+            behind_groups.push((members, motion));
+        }
+    }
+    let before = FlatView::read(mesh)?;
+    // One layer's sides and the layers behind them each move as one piece. A flap folded in half moves its petal as
+    // one (its halves joined along the middle), but each half's side and what is behind it fold on their own half's
+    // hinges: their order among themselves is left to the solver.
+    let (kept, reversed) =
+        if under.is_empty() { (Within::Kept, Within::Reversed) } else { (Within::Free, Within::Free) };
+    let mut groups: Vec<(Vec<FaceId>, Iso2, Within)> = vec![
+        (petal.clone(), rp, Within::Reversed),
+        (side1.clone(), rp.after(r1), kept),
+        (side2.clone(), rp.after(r2), kept),
     ];
+    groups.extend(behind_groups.into_iter().map(|(members, m)| (members, m, reversed)));
     let mut motion = vec![None; mesh.face_count()];
     let mut group = vec![None; mesh.face_count()];
     for (g, (members, m, _)) in groups.iter().enumerate() {
@@ -95,12 +149,16 @@ pub fn petal(
         )
     })?;
     let rest: Vec<FaceId> = mesh.face_ids().filter(|f| group[f.index()].is_none()).collect();
-    let mut fixed: Vec<(FaceId, FaceId, bool)> =
-        adjacent_pairs(mesh, &petal, &rest).into_iter().map(|(a, b)| (a, b, true)).collect();
-    // The sides lie over the petal, their raw edges meeting on its middle line; the layers joined to them lie over
-    // the rest of their own layers.
-    for side in [&side1, &side2] {
-        fixed.extend(adjacent_pairs(mesh, side, &petal).into_iter().map(|(a, b)| (a, b, true)));
+    // One layer: the petal swings up onto the rest and the sides lie over it, their raw edges meeting on its middle
+    // line; the layers joined to them lie over the rest of their own layers. A flap folded in half has its petal's
+    // halves joined along the line its upper parts are joined along, so the petal's layers nest between those
+    // parts: then the hinges are only preferred and the solver finds the nesting.
+    let mut fixed: Vec<(FaceId, FaceId, bool)> = Vec::new();
+    if under.is_empty() {
+        fixed.extend(adjacent_pairs(mesh, &petal, &rest).into_iter().map(|(a, b)| (a, b, true)));
+        for side in [&side1, &side2] {
+            fixed.extend(adjacent_pairs(mesh, side, &petal).into_iter().map(|(a, b)| (a, b, true)));
+        }
     }
     let rank = |f: FaceId| match group[f.index()] {
         Some(1) | Some(2) => 4,
@@ -113,8 +171,214 @@ pub fn petal(
     relayer(mesh, &OrderRequest { before: &before, group: &group, within: &within, fixed, prefer: &prefer })
 }
 
+/// A petal across a flap whose two halves are separate layers meeting on a line from the corner (a squashed kite of
+/// the frog base: each half is joined along the centre line to a layer under it, not to the other half): the line
+/// from `from` to `to` leaves the top layer under `at` where it crosses that middle line, at M; each half is petal
+/// folded on its own, from its end of the line to M (the half under `at` first, then the other, picked just inside
+/// its corner), in one op.
+#[allow(clippy::too_many_arguments)]
+fn petal_in_halves(
+    mesh: &mut Mesh,
+    pins: &[DVec2],
+    at: DVec2,
+    from: DVec2,
+    to: DVec2,
+    corner: DVec2,
+    outline: &[(DVec2, DVec2)],
+    step: usize,
+) -> Result<(), NamedFoldError> {
+    let eps = WELD_EPS * mesh.size();
+    let on = |p: DVec2| outline.iter().any(|&(a, b)| crate::geometry::segment_distance(p, a, b) <= eps);
+    let (near, far) = if on(from) { (from, to) } else { (to, from) };
+    // Where the line leaves the layer: the outline crossing nearest `near` (other than at it), on an edge whose
+    // line runs through the corner.
+    let middle = outline
+        .iter()
+        .filter(|&&(a, b)| {
+            let (d, e) = ((b - a).normalize_or_zero(), corner - a);
+            d != DVec2::ZERO && d.perp_dot(e).abs() <= eps
+        })
+        .filter_map(|&(a, b)| crossing(near, far, a, b))
+        .filter(|&m| (m - near).length() > eps)
+        .min_by(|m, n| (*m - near).length().total_cmp(&(*n - near).length()))
+        .ok_or_else(|| not_a_petal("`from` and `to` must lie on the edges of the flap under `at`"))?;
+    petal_of(mesh, pins, at, near, middle, false, step)?;
+    // The other half, picked near its corner inside the petal it will fold.
+    let inside = corner + (far - corner) * 0.1 + (middle - corner) * 0.1;
+    petal_of(mesh, pins, inside, far, middle, false, step)
+}
+
+/// Where segment p–q crosses segment a–b (ends included), if it does.
+fn crossing(p: DVec2, q: DVec2, a: DVec2, b: DVec2) -> Option<DVec2> {
+    let (r, s) = (q - p, b - a);
+    let denom = r.perp_dot(s);
+    if denom.abs() <= f64::EPSILON * r.length() * s.length() {
+        return None;
+    }
+    let t = (a - p).perp_dot(s) / denom;
+    let u = (a - p).perp_dot(r) / denom;
+    let slack = SEGMENT_PARAMETER_SLACK;
+    ((-slack..=1.0 + slack).contains(&t) && (-slack..=1.0 + slack).contains(&u)).then(|| p + r * t)
+}
+
+/// The layers joined to `layer` across its folded edges that lie on `k`, on the corner's side of the petal line
+/// `p` (the other half of a flap folded in half along `k`), as whole flat regions; empty when the layer reaches
+/// past `k` (then `k` cuts a side off it) or nothing is joined there.
+fn mirror_across(mesh: &Mesh, flipped: &[bool], layer: &[FaceId], k: &FoldLine, p: &FoldLine) -> Vec<FaceId> {
+    let beyond =
+        layer.iter().any(|&f| mesh.face(f).vertices.iter().any(|&v| k.side(mesh.vertex(v).world.truncate()) < -k.eps));
+    if beyond {
+        return Vec::new();
+    }
+    let mut in_layer = vec![false; mesh.face_count()];
+    layer.iter().for_each(|f| in_layer[f.index()] = true);
+    let sides = mesh.edge_faces();
+    let mut seeds = Vec::new();
+    for (e, edge) in mesh.edges() {
+        let [a, b] = edge.ends.map(|v| mesh.vertex(v).world.truncate());
+        let on_k = k.side(a).abs() <= k.eps && k.side(b).abs() <= k.eps;
+        let corner_side = p.side(a) > p.eps || p.side(b) > p.eps;
+        if let (Some(l), Some(r), true, true) = (sides[e.index()].left, sides[e.index()].right, on_k, corner_side) {
+            match (in_layer[l.index()], in_layer[r.index()]) {
+                (true, false) => seeds.push(r),
+                (false, true) => seeds.push(l),
+                _ => {}
+            }
+        }
+    }
+    let mut out: Vec<FaceId> = Vec::new();
+    for seed in seeds {
+        if !out.contains(&seed) {
+            out.extend(flat_region(mesh, flipped, seed).into_iter().filter(|f| !in_layer[f.index()]));
+            out.sort_unstable();
+            out.dedup();
+        }
+    }
+    out
+}
+
+/// The layers joined to a side across its outline, each with its motion. A side turns by `R_p R_k`; a layer joined
+/// to it along an edge on line `e` (through the point `from` where `p` and `k` meet) stays joined to it, flat, when
+/// it turns by `R_p R_k R_e`, a mirror across the line through `from` at the angle p − k + e. Where that line is
+/// `k` itself (the bird base: the side lands its edge on `p`) the layers joined beyond `k` fold over `k`
+/// ([`behind_k`]); otherwise the faces joined to the side beyond that line, cut along it, turn with it.
+#[allow(clippy::too_many_arguments)]
+fn behind(
+    mesh: &mut Mesh,
+    p: &FoldLine,
+    k: &FoldLine,
+    rk: Iso2,
+    side: &[FaceId],
+    claimed: &[FaceId],
+    from: DVec2,
+    step: usize,
+) -> Result<Vec<(Vec<FaceId>, Iso2)>, NamedFoldError> {
+    if side.is_empty() {
+        return Ok(Vec::new());
+    }
+    let mut is_claimed = vec![false; mesh.face_count()];
+    claimed.iter().for_each(|f| is_claimed[f.index()] = true);
+    let mut in_side = vec![false; mesh.face_count()];
+    side.iter().for_each(|f| in_side[f.index()] = true);
+    // The edges joining the side to other layers, with the face across each.
+    let sides = mesh.edge_faces();
+    let mut joints: Vec<(DVec2, DVec2, FaceId)> = Vec::new();
+    for (e, edge) in mesh.edges() {
+        if let (Some(l), Some(r)) = (sides[e.index()].left, sides[e.index()].right) {
+            let across = match (in_side[l.index()], in_side[r.index()]) {
+                (true, false) => r,
+                (false, true) => l,
+                _ => continue,
+            };
+            if !is_claimed[across.index()] {
+                let [a, b] = edge.ends.map(|v| mesh.vertex(v).world.truncate());
+                joints.push((a, b, across));
+            }
+        }
+    }
+    let rp = Iso2::reflect(p);
+    let mut out: Vec<(Vec<FaceId>, Iso2)> = Vec::new();
+    let mut by_k = false;
+    let mut lines: Vec<(FoldLine, Iso2, Vec<FaceId>)> = Vec::new();
+    for (a, b, across) in joints {
+        let e = FoldLine::new(a, b, mesh.size())?;
+        let motion = rp.after(rk).after(Iso2::reflect(&e));
+        let Some(axis) = mirror_axis(&motion, from, k.eps) else {
+            return Err(not_a_petal("a layer joined to its side cannot stay joined to it as it folds"));
+        };
+        if axis.dir.perp_dot(k.dir).abs() <= SAME_DIRECTION_EPS {
+            by_k = true;
+            continue;
+        }
+        let far = if (a - from).length() > (b - from).length() { a } else { b };
+        let axis =
+            axis.facing(far).map_err(|_| not_a_petal("a layer joined to its side meets it at the petal line"))?;
+        match lines.iter_mut().find(|(l, _, _)| {
+            l.dir.perp_dot(axis.dir).abs() <= SAME_DIRECTION_EPS && l.side(axis.origin).abs() <= l.eps
+        }) {
+            Some((_, _, seeds)) => seeds.push(across),
+            None => lines.push((axis, motion, vec![across])),
+        }
+    }
+    if by_k {
+        let members = behind_k(mesh, k, side, step);
+        if !members.is_empty() {
+            out.push((members, rk));
+        }
+    }
+    for (axis, motion, seeds) in lines {
+        let flooded = flood_within(mesh, &axis, &seeds, claimed);
+        let pieces = cut_region(mesh, &flooded, &axis, step);
+        let members: Vec<FaceId> = pieces.into_iter().filter(|&f| face_side(mesh, &axis, f) > 0).collect();
+        if !members.is_empty() {
+            out.push((members, motion));
+        }
+    }
+    Ok(out)
+}
+
+/// The line a motion mirrors across, through `through` (a fixed point of it); `None` when it is no mirror there.
+fn mirror_axis(motion: &Iso2, through: DVec2, eps: f64) -> Option<FoldLine> {
+    if (motion.apply(through) - through).length() > eps {
+        return None;
+    }
+    // A mirror fixes its axis: any point plus its image lies on it (unless the point is on the axis already).
+    let probe = through + DVec2::new(0.6, 0.8);
+    let mid = (probe + motion.apply(probe)) * 0.5;
+    let dir = if (mid - through).length() > SAME_DIRECTION_EPS { mid - through } else { probe - through };
+    let image = motion.apply(through + dir.normalize());
+    if (image - (through + dir.normalize())).length() > SAME_DIRECTION_EPS {
+        return None; // a rotation, not a mirror
+    }
+    Some(FoldLine { origin: through, dir: dir.normalize(), eps })
+}
+
+/// Faces reached from `seeds` through edges with a part on the positive side of `line`, never entering `claimed`.
+fn flood_within(mesh: &Mesh, line: &FoldLine, seeds: &[FaceId], claimed: &[FaceId]) -> Vec<FaceId> {
+    let mut blocked = vec![false; mesh.face_count()];
+    claimed.iter().for_each(|f| blocked[f.index()] = true);
+    let sides = mesh.edge_faces();
+    let mut neighbours: Vec<Vec<FaceId>> = vec![Vec::new(); mesh.face_count()];
+    for (e, edge) in mesh.edges() {
+        let reaches = edge.ends.iter().any(|&v| line.side(mesh.vertex(v).world.truncate()) > line.eps);
+        if let (Some(l), Some(r), true) = (sides[e.index()].left, sides[e.index()].right, reaches) {
+            neighbours[l.index()].push(r);
+            neighbours[r.index()].push(l);
+        }
+    }
+    let mut seen = vec![false; mesh.face_count()];
+    let mut stack: Vec<FaceId> = seeds.iter().copied().filter(|f| !blocked[f.index()]).collect();
+    while let Some(f) = stack.pop() {
+        if std::mem::replace(&mut seen[f.index()], true) {
+            continue;
+        }
+        stack.extend(neighbours[f.index()].iter().copied().filter(|g| !seen[g.index()] && !blocked[g.index()]));
+    }
+    mesh.face_ids().filter(|f| seen[f.index()]).collect()
+}
+
 /// The faces joined to `side` beyond the k line (its negative side), cut along it, without `side` itself.
-fn behind(mesh: &mut Mesh, k: &FoldLine, side: &[FaceId], step: usize) -> Vec<FaceId> {
+fn behind_k(mesh: &mut Mesh, k: &FoldLine, side: &[FaceId], step: usize) -> Vec<FaceId> {
     let outward = FoldLine { dir: -k.dir, ..*k };
     let flooded = flood(mesh, &outward, side);
     let extra: Vec<FaceId> = flooded.iter().copied().filter(|f| !side.contains(f)).collect();
