@@ -2,7 +2,7 @@
 # Runs Kamiori's cargo-fuzz targets (fuzz/): `tools/fuzz.sh TARGET SECONDS`, or `tools/fuzz.sh all SECONDS` for
 # each in turn (default: all, 60 s each). Installs cargo-fuzz when it is missing; needs the nightly toolchain.
 # Each target's corpus (fuzz/corpus/TARGET, kept between runs, ignored by git) is seeded from the corpus of real
-# crease patterns (../shared/corpus) and the sample scripts (assets/scripts). Crashes land in
+# crease patterns (../shared/corpus), the sample scripts (assets/scripts) and the contract scripts (tests/fixtures/v2-scripts). Crashes land in
 # fuzz/artifacts/TARGET; the run stops at the first. An input that runs past 30 s under ASan (about 1 s in a
 # release build) counts as a hang. Extra arguments after SECONDS go to libFuzzer.
 set -euo pipefail
@@ -22,7 +22,7 @@ seed() { # TARGET: copies the seed files into fuzz/corpus/TARGET
     local dir=fuzz/corpus/$1
     mkdir -p "$dir"
     case $1 in
-        script) cp assets/scripts/*.json fuzz/regressions/script/*.json "$dir"/ ;;
+        script) cp assets/scripts/*.json tests/fixtures/v2-scripts/*.json fuzz/regressions/script/*.json "$dir"/ ;;
         fold) cp ../shared/corpus/fold/*.fold fuzz/regressions/fold/*.fold "$dir"/ 2>/dev/null || true ;;
         cp) cp ../shared/corpus/cp/*.cp fuzz/regressions/cp/*.cp "$dir"/ 2>/dev/null || true ;;
         opx) cp ../shared/corpus/cp/*.opx "$dir"/ 2>/dev/null || true ;;

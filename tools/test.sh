@@ -44,6 +44,9 @@ fi
 cargo test --locked -p kamiori-core --test flat_rabbit_ear -- --nocapture
 # The same package checks what `kamiori fold` writes from the FOLD files alone (tests/tests/fold_output.rs).
 cargo test --locked -p kamiori-tests --test fold_output -- --nocapture
+# Khronos's glTF validator (npm gltf-validator) over the .glb files we write (tests/tests/glb_validator.rs).
+(cd tests/gltf-validator && npm ci --no-audit --no-fund)
+cargo test --locked -p kamiori-tests --test glb_validator -- --nocapture
 sh app/web/build.sh
 (cd app/web/tests && npm ci --no-audit --no-fund)
 KAMIORI_WEB_BACKENDS="${KAMIORI_WEB_BACKENDS:-webgpu,webgl}" node app/web/tests/run.mjs
