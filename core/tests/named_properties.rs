@@ -116,3 +116,60 @@ proptest! {
         }
     }
 }
+
+/// The squashed preliminary base (the frog base's first half) and the preliminary base, replayed once.
+fn petal_bases() -> &'static [Document] {
+    static BASES: OnceLock<Vec<Document>> = OnceLock::new();
+    BASES.get_or_init(|| {
+        ["squashed-preliminary-base", "preliminary-base"]
+            .map(|name| {
+                let path = format!("{}/../assets/scripts/{name}.json", env!("CARGO_MANIFEST_DIR"));
+                replay(&std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}")))
+            })
+            .to_vec()
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig {
+        cases: 32,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(0x7065_7461),
+        ..ProptestConfig::default()
+    })]
+
+    /// Petal folds on the kites of the squashed preliminary base (flaps folded in half, lines across the whole kite
+    /// or one half) and on the preliminary base's flaps, their lines' ends anywhere along the flap's upper edges (now
+    /// and then just where the petal is flat-foldable), `at` anywhere near the lower point: each is made with a valid
+    /// flat state or refused, one line, the document unchanged.
+    #[test]
+    fn random_petal_folds_keep_the_flat_state_valid_or_refuse_cleanly(
+        base in 0usize..2,
+        ends in (0.1..1.0f64, 0.1..1.0f64),
+        exact in (any::<bool>(), any::<bool>()),
+        half in any::<bool>(),
+        at in (0.02..0.3f64, -0.15..0.15f64),
+    ) {
+        let mut doc = petal_bases()[base].clone();
+        let world = |p: [f64; 2]| common::world_at(&doc, p).truncate();
+        // The closed point, the lower point, and the two upper edges' far ends (the squash creases' ends, or the
+        // preliminary base's side corners).
+        let (centre, point) = (world([0.5, 0.5]), world([0.0, 0.0]));
+        let (left, right) = if base == 0 { (world([0.7071067811865476, 0.0]), world([0.2928932188134524, 1.0])) }
+            else { (world([0.5, 0.0]), world([0.0, 0.5])) };
+        let flat = if base == 0 { std::f64::consts::FRAC_1_SQRT_2 } else { 2.0 - std::f64::consts::SQRT_2 };
+        let along = |t: f64, exact: bool, end: glam::DVec2| centre + (end - centre) * if exact { flat } else { t };
+        let from = along(ends.0, exact.0, left);
+        let to = if half { (centre + point) * 0.5 } else { along(ends.1, exact.1, right) };
+        let axis = (point - centre).normalize();
+        let at = point - axis * (at.0 * (point - centre).length()) + axis.perp() * at.1 * 0.2;
+        let op = Op::Petal { at: at.to_array(), from: from.to_array(), to: to.to_array() };
+        let before = fold_file::to_fold(&doc).to_string();
+        match doc.apply(op.clone()) {
+            Ok(_) => assert_valid_flat_state(&doc, &op),
+            Err(e) => {
+                prop_assert!(!e.to_string().contains('\n'), "one line: {e}");
+                prop_assert_eq!(fold_file::to_fold(&doc).to_string(), before, "{:?} refused but changed the document", op);
+            }
+        }
+    }
+}

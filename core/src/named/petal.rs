@@ -11,11 +11,12 @@
 //! to the half of another kite under it, the two making one sheet corner's petal) has no side beyond that line: the
 //! layer joined across it is the petal's other half, creased on the same lines, its petal part turning with the top
 //! one's (the two stay joined along the middle) and its side beyond the other k line turning as the top one's does.
-//! A layer joined to a side along its edge e (the squashed kite's upper layer, along the squash crease) stays joined
-//! to it, flat, when it turns by R_P R_k R_e: a mirror across the line through `from` at the angle P − k + e. Where
-//! that line is k (the bird base's flat-foldable case above) it is the fold over k; elsewhere the layer is cut along
-//! it and its part joined to the side turns, the rest staying (the frog base: the kite's upper layer is creased from
-//! `from` to the edge midpoint, and the squash crease between turns flat). The petal's halves are joined along the
+//! There a layer joined to a side along its edge e (the squashed kite's upper layer, along the squash crease) stays
+//! joined to it, flat, when it turns by R_P R_k R_e: a mirror across the line through `from` at the angle P − k + e.
+//! Where that line is k (as on one layer's flat-foldable lines above) it is the fold over k; elsewhere the layer is
+//! cut along it and its part joined to the side turns, the rest staying (the frog base: the kite's upper layer is
+//! creased from `from` to the edge midpoint, and the squash crease between turns flat). On one layer the rule above
+//! stands: lines that are not flat-foldable are refused. The petal's halves are joined along the
 //! line their upper parts are, so its layers nest between those parts: the layer solver finds how.
 
 use glam::DVec2;
@@ -116,7 +117,15 @@ fn petal_of(
     let mut behind_groups: Vec<(Vec<FaceId>, Iso2)> = Vec::new();
     let mut claimed: Vec<FaceId> = faces.clone();
     for (side, k, rk, end) in [(&side1, &k1, r1, from), (&side2, &k2, r2, to)] {
-        for (members, motion) in behind(mesh, &p_line, k, rk, side, &claimed, end, step)? {
+        // One layer: what is joined to a side folds over its k line (and lines that are not flat-foldable are
+        // refused below); a flap folded in half: over the line that keeps it joined.
+        let found = if under.is_empty() {
+            let members = behind_k(mesh, k, side, step);
+            if members.is_empty() { Vec::new() } else { vec![(members, rk)] }
+        } else {
+            behind(mesh, &p_line, k, rk, side, &claimed, end, step)?
+        };
+        for (members, motion) in found {
             claimed.extend(members.iter().copied());
             behind_groups.push((members, motion));
         }
