@@ -2,8 +2,8 @@
 # Runs Kamiori's cargo-fuzz targets (fuzz/): `tools/fuzz.sh TARGET SECONDS`, or `tools/fuzz.sh all SECONDS` for
 # each in turn (default: all, 60 s each). Installs cargo-fuzz when it is missing; needs the nightly toolchain.
 # Each target's corpus (fuzz/corpus/TARGET, kept between runs, ignored by git) is seeded from the corpus of real
-# crease patterns (../shared/corpus), the sample scripts (assets/scripts) and the contract scripts (tests/fixtures/v2-scripts). Crashes land in
-# fuzz/artifacts/TARGET; the run stops at the first. An input that runs past 30 s under ASan (about 1 s in a
+# crease patterns (../shared/corpus), the sample scripts (assets/scripts) and the contract scripts
+# (tests/fixtures/v2-scripts). Crashes land in fuzz/artifacts/TARGET; the run stops at the first. An input that runs past 30 s under ASan (about 1 s in a
 # release build) counts as a hang. Extra arguments after SECONDS go to libFuzzer.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -11,7 +11,15 @@ use kamiori_core::{
 /// Every target: its name (as `cargo fuzz run NAME` and tools/fuzz.sh take it), its body, and the seed folders
 /// (relative to the repository root) whose files seed it, with the file endings it takes from them.
 pub const TARGETS: &[Target] = &[
-    Target { name: "script", body: script, seeds: &[("assets/scripts", "json"), ("fuzz/regressions/script", "json")] },
+    Target {
+        name: "script",
+        body: script,
+        seeds: &[
+            ("assets/scripts", "json"),
+            ("tests/fixtures/v2-scripts", "json"),
+            ("fuzz/regressions/script", "json"),
+        ],
+    },
     Target { name: "fold", body: fold, seeds: &[("../shared/corpus/fold", "fold"), ("fuzz/regressions/fold", "fold")] },
     // fuzz/regressions/TARGET holds inputs a fuzz run once found failing (kept as seeds, so CI replays them).
     Target { name: "cp", body: cp, seeds: &[("../shared/corpus/cp", "cp"), ("fuzz/regressions/cp", "cp")] },

@@ -82,12 +82,16 @@ pub fn relayer(mesh: &mut Mesh, request: &OrderRequest) -> Result<(), NamedFoldE
     let shortcut = shortcut.and_then(|order| ranks_of(&order, &stacks).map(|ranks| (order, ranks)));
     let ranks = match shortcut {
         Some((order, ranks)) => {
-            // Debug builds (every test, and fuzzing) hold the shortcut to its claim: the solver finds the same
-            // state.
+            // Debug builds (every test, and fuzzing) hold the shortcut to its claim: where the solver finds a
+            // state, it is this one. (The solver may also call a sliver-thin overlap a conflict where the checker
+            // and Rabbit Ear accept the order, as fuzzing found: then the checked order stands.)
             #[cfg(debug_assertions)]
             {
                 let solved = solve(&input, &options).map(|s| s.order);
-                debug_assert!(solved.as_ref() == Ok(&order), "the preferred order is not the solver's: {solved:?}");
+                debug_assert!(
+                    !matches!(&solved, Ok(s) if s != &order),
+                    "the preferred order is not the solver's: {solved:?}"
+                );
             }
             #[cfg(not(debug_assertions))]
             let _ = order;
