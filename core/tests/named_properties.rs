@@ -90,6 +90,19 @@ fn assert_valid_flat_state(doc: &Document, op: &Op) {
     kamiori_core::flat::check(&input, &order).unwrap_or_else(|e| panic!("{op:?}: the layer order: {e}"));
 }
 
+/// Applies `op`: made, the flat state is valid; refused, the reason is one line and the document as it was.
+fn made_or_refused_cleanly(doc: &mut Document, op: Op) -> Result<(), TestCaseError> {
+    let before = fold_file::to_fold(doc).to_string();
+    match doc.apply(op.clone()) {
+        Ok(_) => assert_valid_flat_state(doc, &op),
+        Err(e) => {
+            prop_assert!(!e.to_string().contains('\n'), "one line: {e}");
+            prop_assert_eq!(fold_file::to_fold(doc).to_string(), before, "{:?} refused but changed the document", op);
+        }
+    }
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(ProptestConfig {
         cases: 48,
@@ -105,14 +118,7 @@ proptest! {
         let mut doc = bases()[base].clone();
         for fold in &folds {
             let op = op_of(fold, &doc);
-            let before = fold_file::to_fold(&doc).to_string();
-            match doc.apply(op.clone()) {
-                Ok(_) => assert_valid_flat_state(&doc, &op),
-                Err(e) => {
-                    prop_assert!(!e.to_string().contains('\n'), "one line: {e}");
-                    prop_assert_eq!(fold_file::to_fold(&doc).to_string(), before, "{:?} refused but changed the document", op);
-                }
-            }
+            made_or_refused_cleanly(&mut doc, op)?;
         }
     }
 }
@@ -163,13 +169,6 @@ proptest! {
         let axis = (point - centre).normalize();
         let at = point - axis * (at.0 * (point - centre).length()) + axis.perp() * at.1 * 0.2;
         let op = Op::Petal { at: at.to_array(), from: from.to_array(), to: to.to_array() };
-        let before = fold_file::to_fold(&doc).to_string();
-        match doc.apply(op.clone()) {
-            Ok(_) => assert_valid_flat_state(&doc, &op),
-            Err(e) => {
-                prop_assert!(!e.to_string().contains('\n'), "one line: {e}");
-                prop_assert_eq!(fold_file::to_fold(&doc).to_string(), before, "{:?} refused but changed the document", op);
-            }
-        }
+        made_or_refused_cleanly(&mut doc, op)?;
     }
 }

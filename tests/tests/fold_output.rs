@@ -11,7 +11,6 @@
 //! after installing the package.
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 use kamiori_core::{Document, Script, to_fold};
 
@@ -56,26 +55,14 @@ fn folded_scripts_pass_an_outside_check_of_their_fold_output() {
             path.display()
         );
     }
-    let checker = root.join("rabbit-ear");
-    let installed = checker.join("node_modules/rabbit-ear/package.json").exists();
-    let node = Command::new("node").arg("--version").output().is_ok_and(|o| o.status.success());
-    if !installed || !node {
-        eprintln!(
-            "skipped the outside check: {} (run `npm ci` in tests/rabbit-ear); wrote {} files to {}",
-            if node { "rabbit-ear is not installed" } else { "node is not on PATH" },
-            files.len(),
-            out.display()
-        );
-        return;
-    }
-    let output = Command::new("node").arg(checker.join("check-output.mjs")).args(&files).output().expect("node runs");
-    let stdout = String::from_utf8_lossy(&output.stdout);
-    let results: Vec<serde_json::Value> = stdout
-        .lines()
-        .filter_map(|l| l.strip_prefix("RESULT "))
-        .map(|l| serde_json::from_str(l).expect("result json"))
-        .collect();
-    assert_eq!(results.len(), files.len(), "one result per file; stderr: {}", String::from_utf8_lossy(&output.stderr));
+    let checker = match kamiori_tests::node_checker("rabbit-ear", "rabbit-ear", "check-output.mjs") {
+        Ok(checker) => checker,
+        Err(why) => {
+            eprintln!("skipped the outside check: {why}; wrote {} files to {}", files.len(), out.display());
+            return;
+        }
+    };
+    let (results, _) = kamiori_tests::run_checker(&checker, &files);
     let mut flat_frames = 0;
     for r in &results {
         let problems: Vec<&str> =
@@ -95,12 +82,10 @@ fn folded_scripts_pass_an_outside_check_of_their_fold_output() {
 #[test]
 fn the_outside_check_catches_a_wrong_order_a_stretched_edge_and_a_wrong_crease() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let checker = root.join("rabbit-ear");
-    let node = Command::new("node").arg("--version").output().is_ok_and(|o| o.status.success());
-    if !checker.join("node_modules/rabbit-ear/package.json").exists() || !node {
-        eprintln!("skipped: rabbit-ear is not installed (run `npm ci` in tests/rabbit-ear) or node is missing");
-        return;
-    }
+    let checker = match kamiori_tests::node_checker("rabbit-ear", "rabbit-ear", "check-output.mjs") {
+        Ok(checker) => checker,
+        Err(why) => return eprintln!("skipped: {why}"),
+    };
     let doc = replay(&root.join("../assets/scripts/bird-base.json")).expect("replays");
     let good = to_fold(&doc);
     let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join("fold-output-controls");
@@ -125,11 +110,11 @@ fn the_outside_check_catches_a_wrong_order_a_stretched_edge_and_a_wrong_crease()
     ] {
         let file = out.join(format!("{name}.fold"));
         std::fs::write(&file, serde_json::to_string(fold).expect("json")).expect("written");
-        let output = Command::new("node").arg(checker.join("check-output.mjs")).arg(&file).output().expect("runs");
-        let stdout = String::from_utf8_lossy(&output.stdout);
+        let (results, passed) = kamiori_tests::run_checker(&checker, std::slice::from_ref(&file));
+        let result = results[0].to_string();
         match expect {
-            None => assert!(output.status.success() && stdout.contains("\"problems\":[]"), "{name}: {stdout}"),
-            Some(problem) => assert!(!output.status.success() && stdout.contains(problem), "{name}: {stdout}"),
+            None => assert!(passed && result.contains("\"problems\":[]"), "{name}: {result}"),
+            Some(problem) => assert!(!passed && result.contains(problem), "{name}: {result}"),
         }
     }
 }

@@ -5,21 +5,14 @@
 //! tests/gltf-validator; tools/test.sh runs it after installing the package.
 
 use std::path::Path;
-use std::process::Command;
 
 use kamiori_core::{Document, Frames, Script, to_glb};
 
-fn validator() -> Option<std::path::PathBuf> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("gltf-validator");
-    let node = Command::new("node").arg("--version").output().is_ok_and(|o| o.status.success());
-    (node && dir.join("node_modules/gltf-validator/package.json").exists()).then(|| dir.join("check.mjs"))
-}
-
 #[test]
 fn the_glb_files_we_write_pass_the_khronos_validator() {
-    let Some(check) = validator() else {
-        eprintln!("skipped: gltf-validator is not installed (run `npm ci` in tests/gltf-validator) or node is missing");
-        return;
+    let check = match kamiori_tests::node_checker("gltf-validator", "gltf-validator", "check.mjs") {
+        Ok(check) => check,
+        Err(why) => return eprintln!("skipped: {why}"),
     };
     let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join("glb-validator");
     std::fs::create_dir_all(&out).expect("tmp dir");
@@ -37,14 +30,9 @@ fn the_glb_files_we_write_pass_the_khronos_validator() {
     let whole = std::fs::read(&files[3]).expect("crane");
     let short = out.join("crane-cut-short.glb");
     std::fs::write(&short, &whole[..whole.len() / 2]).expect("written");
-    let output = Command::new("node").arg(&check).args(&files).arg(&short).output().expect("node runs");
-    let stdout = String::from_utf8_lossy(&output.stdout);
-    let results: Vec<serde_json::Value> = stdout
-        .lines()
-        .filter_map(|l| l.strip_prefix("RESULT "))
-        .map(|l| serde_json::from_str(l).expect("result json"))
-        .collect();
-    assert_eq!(results.len(), files.len() + 1, "stderr: {}", String::from_utf8_lossy(&output.stderr));
+    files.push(short);
+    let (results, passed) = kamiori_tests::run_checker(&check, &files);
+    let files = &files[..files.len() - 1];
     for r in &results[..files.len()] {
         eprintln!("{r}");
         assert_eq!((r["errors"].as_u64(), r["warnings"].as_u64()), (Some(0), Some(0)), "{r}");
@@ -57,5 +45,5 @@ fn the_glb_files_we_write_pass_the_khronos_validator() {
         "the cut-short file passed: {}",
         results[files.len()]
     );
-    assert!(!output.status.success(), "the checker's exit status says nothing failed");
+    assert!(!passed, "the checker's exit status says nothing failed");
 }
