@@ -60,6 +60,18 @@ fn named(c: &mut Criterion) {
     group.bench_function(BenchmarkId::new("15 frames of the reverse on the crane", faces), |b| {
         b.iter(|| black_box(kamiori_core::named::fold_frames(&from, &to, 15)).expect("frames"))
     });
+    // The frog base's first petal: the kite in front of the squashed preliminary base, a flap of two halves each
+    // folded in half (its line crosses the kite; 16 layers there).
+    let frog = sample("frog-base.json");
+    let mut script = frog.script().clone();
+    let petal_step = script.steps.iter().position(|s| s.title.starts_with("Petal fold the kite")).expect("step");
+    let petal = script.steps[petal_step].ops[0].clone();
+    script.steps.truncate(petal_step);
+    let squashed = Document::from_script(&script).expect("replays");
+    let faces = squashed.model().mesh.face_count();
+    group.bench_with_input(BenchmarkId::new("petal of the frog base's kite", faces), &petal, |b, op| {
+        b.iter(|| black_box(squashed.clone()).apply(op.clone()).expect("folds"))
+    });
     for n in [4usize, 6, 8, 9] {
         let doc = halved(n - 1);
         let (w, h) = if n % 2 == 1 {

@@ -111,8 +111,7 @@ fn petal_of(
     if petal.is_empty() || side1.is_empty() && !mirrored[0] || side2.is_empty() && !mirrored[1] {
         return Err(not_a_petal("the lines do not cut a petal and two sides out of the flap"));
     }
-    // The layers joined to each side across its outline fold with it: over its k line where the side, turned, lands
-    // its edge on the petal line (the bird base), else over the line that keeps them joined to it as it lies flat.
+    // The layers joined to each side across its outline fold with it.
     let (rp, r1, r2) = (Iso2::reflect(&p_line), Iso2::reflect(&k1), Iso2::reflect(&k2));
     let mut behind_groups: Vec<(Vec<FaceId>, Iso2)> = Vec::new();
     let mut claimed: Vec<FaceId> = faces.clone();
@@ -269,8 +268,9 @@ fn mirror_across(mesh: &Mesh, flipped: &[bool], layer: &[FaceId], k: &FoldLine, 
 /// The layers joined to a side across its outline, each with its motion. A side turns by `R_p R_k`; a layer joined
 /// to it along an edge on line `e` (through the point `from` where `p` and `k` meet) stays joined to it, flat, when
 /// it turns by `R_p R_k R_e`, a mirror across the line through `from` at the angle p − k + e. Where that line is
-/// `k` itself (the bird base: the side lands its edge on `p`) the layers joined beyond `k` fold over `k`
-/// ([`behind_k`]); otherwise the faces joined to the side beyond that line, cut along it, turn with it.
+/// `k` itself (the side, turned, lands its edge on `p`, as on the bird base) the layers joined beyond `k` fold over
+/// `k` ([`behind_k`]); otherwise the faces joined to the side beyond that line, cut along it, turn with it (the
+/// frog base's kite: its upper layer, creased from `from` to the edge midpoint). For flaps folded in half only.
 #[allow(clippy::too_many_arguments)]
 fn behind(
     mesh: &mut Mesh,
