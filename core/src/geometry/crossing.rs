@@ -39,6 +39,20 @@ pub fn proper_crossing(a: DVec2, b: DVec2, c: DVec2, d: DVec2, eps: f64) -> Opti
     Some((t, a + u * t))
 }
 
+/// Where the segments `a`-`b` and `c`-`d` meet, ends included: a crossing whose parameter along each lies within
+/// `slack` (a fraction of its length) of `0..=1`, so a line through an end still meets (unlike
+/// [`proper_crossing`]); `None` for parallel segments.
+pub fn closed_crossing(a: DVec2, b: DVec2, c: DVec2, d: DVec2, slack: f64) -> Option<DVec2> {
+    let (r, s) = (b - a, d - c);
+    let denom = cross2(r, s);
+    if denom.abs() <= f64::EPSILON * r.length() * s.length() {
+        return None;
+    }
+    let (t, u) = (cross2(c - a, s) / denom, cross2(c - a, r) / denom);
+    let within = |x: f64| (-slack..=1.0 + slack).contains(&x);
+    (within(t) && within(u)).then(|| a + r * t)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -52,5 +66,9 @@ mod tests {
         assert_eq!(proper_crossing(a, b, c, d, 1e-9), None);
         assert!(segments_touch(a, b, c, d));
         assert!(!segments_touch(a, b, DVec2::new(3.0, -1.0), DVec2::new(3.0, 1.0)));
+        // Ends included: the T-junction meets, a segment short of the line does not, parallels never.
+        assert_eq!(closed_crossing(a, b, c, d, 1e-9), Some(DVec2::new(1.0, 0.0)));
+        assert_eq!(closed_crossing(a, b, DVec2::new(1.0, 0.5), d, 1e-9), None);
+        assert_eq!(closed_crossing(a, b, DVec2::new(0.0, 1.0), DVec2::new(2.0, 1.0), 1e-9), None);
     }
 }

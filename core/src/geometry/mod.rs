@@ -14,7 +14,7 @@ pub mod tolerance;
 mod unfold;
 
 pub use convex::convex_pieces;
-pub use crossing::segments_touch;
+pub use crossing::{closed_crossing, segments_touch};
 pub use face_map::FaceMap;
 pub use lines::{cross2, line_distance3, segment_distance};
 pub use polygon::{bounds, bounds3, in_convex, newell, polygon_normal, signed_area, widest_triangle};

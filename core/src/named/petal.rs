@@ -21,6 +21,7 @@
 
 use glam::DVec2;
 
+use crate::geometry::closed_crossing;
 use crate::geometry::tolerance::{SAME_DIRECTION_EPS, SEGMENT_PARAMETER_SLACK, WELD_EPS};
 use crate::mesh::FaceId;
 use crate::mesh::Mesh;
@@ -68,7 +69,8 @@ fn petal_of(
     let on_outline = |p: DVec2| outline.iter().any(|&(a, b)| crate::geometry::segment_distance(p, a, b) <= eps);
     let corner = nearest_corner(&outline, at, eps).ok_or_else(|| not_a_petal("the flap has no corner"))?;
     if halves && on_outline(from) != on_outline(to) {
-        return petal_in_halves(mesh, pins, at, from, to, corner, &outline, step);
+        let (near, far) = if on_outline(from) { (from, to) } else { (to, from) };
+        return petal_in_halves(mesh, pins, at, near, far, corner, &outline, step);
     }
     if !on_outline(from) || !on_outline(to) {
         return Err(not_a_petal("`from` and `to` must lie on the edges of the flap under `at`"));
@@ -181,23 +183,21 @@ fn petal_of(
 
 /// A petal across a flap whose two halves are separate layers meeting on a line from the corner (a squashed kite of
 /// the frog base: each half is joined along the centre line to a layer under it, not to the other half): the line
-/// from `from` to `to` leaves the top layer under `at` where it crosses that middle line, at M; each half is petal
-/// folded on its own, from its end of the line to M (the half under `at` first, then the other, picked just inside
-/// its corner), in one op.
+/// from `near` (on the outline of the top layer under `at`) to `far` leaves that layer where it crosses the middle
+/// line, at M; each half is petal folded on its own, from its end of the line to M (the half under `at` first, then
+/// the other, picked just inside its corner), in one op.
 #[allow(clippy::too_many_arguments)]
 fn petal_in_halves(
     mesh: &mut Mesh,
     pins: &[DVec2],
     at: DVec2,
-    from: DVec2,
-    to: DVec2,
+    near: DVec2,
+    far: DVec2,
     corner: DVec2,
     outline: &[(DVec2, DVec2)],
     step: usize,
 ) -> Result<(), NamedFoldError> {
     let eps = WELD_EPS * mesh.size();
-    let on = |p: DVec2| outline.iter().any(|&(a, b)| crate::geometry::segment_distance(p, a, b) <= eps);
-    let (near, far) = if on(from) { (from, to) } else { (to, from) };
     // Where the line leaves the layer: the outline crossing nearest `near` (other than at it), on an edge whose
     // line runs through the corner.
     let middle = outline
@@ -206,7 +206,7 @@ fn petal_in_halves(
             let (d, e) = ((b - a).normalize_or_zero(), corner - a);
             d != DVec2::ZERO && d.perp_dot(e).abs() <= eps
         })
-        .filter_map(|&(a, b)| crossing(near, far, a, b))
+        .filter_map(|&(a, b)| closed_crossing(near, far, a, b, SEGMENT_PARAMETER_SLACK))
         .filter(|&m| (m - near).length() > eps)
         .min_by(|m, n| (*m - near).length().total_cmp(&(*n - near).length()))
         .ok_or_else(|| not_a_petal("`from` and `to` must lie on the edges of the flap under `at`"))?;
@@ -214,19 +214,6 @@ fn petal_in_halves(
     // The other half, picked near its corner inside the petal it will fold.
     let inside = corner + (far - corner) * 0.1 + (middle - corner) * 0.1;
     petal_of(mesh, pins, inside, far, middle, false, step)
-}
-
-/// Where segment p–q crosses segment a–b (ends included), if it does.
-fn crossing(p: DVec2, q: DVec2, a: DVec2, b: DVec2) -> Option<DVec2> {
-    let (r, s) = (q - p, b - a);
-    let denom = r.perp_dot(s);
-    if denom.abs() <= f64::EPSILON * r.length() * s.length() {
-        return None;
-    }
-    let t = (a - p).perp_dot(s) / denom;
-    let u = (a - p).perp_dot(r) / denom;
-    let slack = SEGMENT_PARAMETER_SLACK;
-    ((-slack..=1.0 + slack).contains(&t) && (-slack..=1.0 + slack).contains(&u)).then(|| p + r * t)
 }
 
 /// The layers joined to `layer` across its folded edges that lie on `k`, on the corner's side of the petal line
