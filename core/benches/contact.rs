@@ -4,11 +4,15 @@
 //!
 //! Each is measured four ways: `moving`, every vertex moved in the step (a small in-plane shift, back and forth, so
 //! nothing is pushed and the near pairs are not rebuilt: the cost of a step in the middle of a settle or a drag);
-//! `vertices`, the same with the vertex pass alone ([`Contact::project_vertices`]); `rebuilding`, every vertex moved
-//! by a skin ([`kamiori_core::contact::CONTACT_SKIN`]) so that every step finds the near pairs again (the worst case,
-//! as in a settle that moves far each step); and `settled`, nothing moved (the cost once a stack has come to rest).
-//! Two more cases move only part of the stack: `top_sliding`, the vertices of the top layer alone slide in the plane
-//! (the still vertices under its faces are tested against them), and `half_sliding`, every other vertex slides.
+//! `vertices`, the same with the vertex pass alone ([`Contact::project_vertices`]); `rebuilding`, every vertex jumped
+//! past the skin ([`kamiori_core::contact::CONTACT_SKIN`]) so that every step finds all near pairs again (the worst
+//! case, as in a settle that moves far each step); and `settled`, nothing moved (the cost once a stack has come to
+//! rest).
+//! Three more cases move only part of the stack: `top_jumping`, the vertices of the top layer alone jump past the
+//! skin each step (their near pairs, and those of the still vertices their faces come near, are found again: the cost of
+//! a step in a drag of the top flap), `top_dragging`, the top layer dragged back and forth over 8 skins (a drag
+//! that sweeps new ground: its near pairs found again every other step, boxes grown), `top_sliding`, the same by a small shift (the still vertices under its faces
+//! are tested against them), and `half_sliding`, every other vertex slides.
 
 use std::hint::black_box;
 
@@ -55,8 +59,26 @@ const THICKNESS: f64 = 1e-3;
 /// The in-plane shift (sheet units) of the `moving` case: far below the near pairs' skin, far above rounding.
 const SHIFT: f64 = 1e-6;
 
-/// A case: from the start positions and a sign (alternating each step), where every vertex goes.
-type Motion<'a> = Box<dyn Fn(&[DVec3], f64, &mut [DVec3]) + 'a>;
+/// A case: from the start positions and the step's number, where every vertex goes.
+type Motion<'a> = Box<dyn Fn(&[DVec3], u64, &mut [DVec3]) + 'a>;
+
+/// Alternately forth and back: +1 on even steps, -1 on odd ones.
+fn sign(step: u64) -> f64 {
+    if step % 2 == 0 { 1.0 } else { -1.0 }
+}
+
+/// Where a jumping vertex is at a step: the corners of a triangle in the stack's plane with sides of 1.5 skins, in
+/// turn, so each step lands more than half a skin past the box of the step before (the vertex's anchor box).
+fn jumped(skin: f64, step: u64) -> DVec3 {
+    let side = 1.5 * skin;
+    [DVec3::ZERO, DVec3::new(side, 0.0, 0.0), DVec3::new(0.5 * side, 0.87 * side, 0.0)][(step % 3) as usize]
+}
+
+/// Where a dragged vertex is at a step (along x): back and forth over 8 skins, three quarters of a skin a step.
+fn dragged(skin: f64, step: u64) -> f64 {
+    let k = step % 22;
+    0.75 * skin * (if k <= 11 { k } else { 22 - k }) as f64
+}
 
 fn bench_mesh(c: &mut Criterion, group: &str, name: String, mesh: &Mesh) {
     let Some(mut contact) = Contact::new(mesh, THICKNESS) else { return };
@@ -68,28 +90,41 @@ fn bench_mesh(c: &mut Criterion, group: &str, name: String, mesh: &Mesh) {
     contact.project(&mut positions, &start, &fixed);
     let (pairs, edge_pairs, segments) =
         (contact.near_pair_count(), contact.near_edge_pair_count(), contact.near_segment_count());
-    eprintln!(
-        "{group}/{name}: {} vertices, near: {pairs} vertex-cluster, {edge_pairs} edge-cluster, {segments} segments",
-        start.len()
-    );
     let top = top_layer(mesh);
-    let jump = kamiori_core::contact::CONTACT_SKIN * mesh.size();
+    eprintln!(
+        "{group}/{name}: {} vertices ({} of the top layer alone), near: {pairs} vertex-cluster, {edge_pairs} \
+         edge-cluster, {segments} segments",
+        start.len(),
+        top.len()
+    );
+    let (top_jump, top_drag) = (top.clone(), top.clone());
+    let skin = kamiori_core::contact::CONTACT_SKIN * mesh.size();
     let cases: Vec<(&str, bool, Motion)> = vec![
         // Every vertex moves by SHIFT in the stack's plane (z = 0), alternately forth and back.
-        ("moving", true, Box::new(|s, sign, to| to.iter_mut().zip(s).for_each(|(p, s)| p.x = s.x + sign * SHIFT))),
-        ("vertices", false, Box::new(|s, sign, to| to.iter_mut().zip(s).for_each(|(p, s)| p.x = s.x + sign * SHIFT))),
-        // Every vertex moves by a skin each step: every step finds the near pairs again (the worst case).
+        ("moving", true, Box::new(|s, k, to| to.iter_mut().zip(s).for_each(|(p, s)| p.x = s.x + sign(k) * SHIFT))),
+        ("vertices", false, Box::new(|s, k, to| to.iter_mut().zip(s).for_each(|(p, s)| p.x = s.x + sign(k) * SHIFT))),
+        // Every vertex jumps past the skin each step: every step finds all near pairs again (the worst case).
         (
             "rebuilding",
             true,
-            Box::new(move |s, sign, to| to.iter_mut().zip(s).for_each(|(p, s)| p.x = s.x + sign * jump)),
+            Box::new(move |s, k, to| to.iter_mut().zip(s).for_each(|(p, s)| *p = *s + jumped(skin, k))),
+        ),
+        // The top layer jumps past the skin each step, the rest stays still: the near pairs of what moved (and of
+        // what it came near) are found again, the rest kept.
+        ("top_jumping", true, Box::new(move |s, k, to| top_jump.iter().for_each(|&v| to[v] = s[v] + jumped(skin, k)))),
+        // The top layer is dragged back and forth over 8 skins, three quarters of one a step: its near pairs are
+        // found again every other step or so, and the boxes it sweeps grow until the pairs are all found again.
+        (
+            "top_dragging",
+            true,
+            Box::new(move |s, k, to| top_drag.iter().for_each(|&v| to[v].x = s[v].x + dragged(skin, k))),
         ),
         // The top layer slides over the rest, which stays still.
-        ("top_sliding", true, Box::new(|s, sign, to| top.iter().for_each(|&v| to[v].x = s[v].x + sign * SHIFT))),
+        ("top_sliding", true, Box::new(|s, k, to| top.iter().for_each(|&v| to[v].x = s[v].x + sign(k) * SHIFT))),
         (
             "half_sliding",
             true,
-            Box::new(|s, sign, to| to.iter_mut().zip(s).step_by(2).for_each(|(p, s)| p.x = s.x + sign * SHIFT)),
+            Box::new(|s, k, to| to.iter_mut().zip(s).step_by(2).for_each(|(p, s)| p.x = s.x + sign(k) * SHIFT)),
         ),
     ];
     let mut group = c.benchmark_group(group);
@@ -97,13 +132,13 @@ fn bench_mesh(c: &mut Criterion, group: &str, name: String, mesh: &Mesh) {
     for (case, edges, motion) in &cases {
         group.bench_function(BenchmarkId::new(*case, &name), |b| {
             let (mut from, mut to) = (start.clone(), start.clone());
-            motion(&start, -1.0, &mut to);
-            let mut sign = -1.0;
+            let mut step = 0;
+            motion(&start, step, &mut to);
             b.iter(|| {
                 std::mem::swap(&mut from, &mut to);
-                sign = -sign;
+                step += 1;
                 to.copy_from_slice(&from);
-                motion(&start, sign, &mut to);
+                motion(&start, step, &mut to);
                 let pushed = if *edges {
                     contact.project(&mut to, &from, &fixed)
                 } else {
@@ -148,7 +183,7 @@ fn contact_steps(c: &mut Criterion) {
         bench_mesh(c, "contact_step_by_layers", label(&mesh), &mesh);
     }
     // 16 layers: growing meshes (grid lines at every fold line, so every fold is made).
-    for n in [8, 16, 20, 32] {
+    for n in [8, 16, 20, 32, 100] {
         let mesh = stacked(n, &[], 4);
         bench_mesh(c, "contact_step_by_faces", label(&mesh), &mesh);
     }

@@ -60,6 +60,8 @@ pub struct Bvh {
     cluster_boxes: Vec<Aabb>,
     cluster_start: Vec<u32>,
     faces: Vec<u32>,
+    /// Per face: its cluster.
+    face_cluster: Vec<u32>,
 }
 
 impl Bvh {
@@ -81,12 +83,17 @@ impl Bvh {
         }
         cluster_start.push(faces.len() as u32);
         let clusters = cluster_start.len() - 1;
+        let mut face_cluster = vec![0u32; boxes.len()];
+        for (c, run) in cluster_start.windows(2).enumerate() {
+            faces[run[0] as usize..run[1] as usize].iter().for_each(|&f| face_cluster[f as usize] = c as u32);
+        }
         let mut bvh = Bvh {
             nodes: Vec::with_capacity(2 * clusters / LEAF_FACES + 1),
             order: (0..clusters as u32).collect(),
             cluster_boxes: Vec::with_capacity(clusters),
             cluster_start,
             faces,
+            face_cluster,
         };
         bvh.fit_clusters(boxes);
         if clusters > 0 {
@@ -150,6 +157,16 @@ impl Bvh {
     /// Calls `visit` with every face of every cluster whose box meets `query`.
     pub fn query(&self, query: &Aabb, mut visit: impl FnMut(usize)) {
         self.query_clusters(query, |c| self.faces[self.cluster_faces(c)].iter().for_each(|&f| visit(f as usize)));
+    }
+
+    /// The cluster of face `f`.
+    pub fn cluster_of(&self, f: usize) -> usize {
+        self.face_cluster[f] as usize
+    }
+
+    /// The box of cluster `c` (the union of its faces' boxes as last built or refitted).
+    pub fn cluster_box(&self, c: usize) -> Aabb {
+        self.cluster_boxes[c]
     }
 
     /// How many clusters there are.

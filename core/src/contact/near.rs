@@ -4,13 +4,18 @@
 //! cluster but the item's own. Each item's clusters come in segments, one per plane group ([`super::groups`]), so a
 //! pass can clear a whole stack at once.
 //!
-//! ## Why a list built at some positions stays valid
-//! The list is built at positions `B` with every item's path box of that step (it holds `B`) and every face's box
-//! (already grown by the thickness, holding the face at the start of the step and now) grown by `skin / 2`: a pair is
-//! listed when those grown boxes meet, so the step that builds it finds every pair whose boxes meet. Later, while
-//! every vertex (at the start of the step and now) lies within `skin / 2` of its `B` on every axis, an item's path
-//! box lies inside its grown box and a face's box inside its grown box, so every pair whose boxes meet now (the pairs
-//! a pass must test) is listed. [`NearPairs::covers`] checks that bound each step; past it the list is rebuilt.
+//! ## Why a list stays valid
+//! Every vertex has an *anchor box*: its path over the step in which its pairs were last found (where it was at
+//! the start of that step and at its end). An item's anchor box holds its vertices' (an edge's, both ends'); a
+//! face's holds its corners', grown by the thickness, and the BVH's clusters are fitted to those (a face's may hold
+//! more: between rebuilds it only grows). The list holds,
+//! for every item, every cluster whose box meets the item's anchor box grown by the skin. While every vertex (at the
+//! start of the step and now) lies within half the skin of its anchor box on every axis, an item's path box lies
+//! inside its anchor box grown by half the skin and a face's box inside its anchor box grown alike, so every pair
+//! whose boxes meet now (the pairs a pass must test) is listed. The contact ([`super::project`]) checks that bound
+//! each step; a vertex past it gets a new anchor box, and the items whose pairs that can change are asked again
+//! ([`NearPairs::requery`]): those of the vertex, and those near a face of it that now come within reach of a
+//! cluster they do not list. When many moved, everything is found again ([`NearPairs::rebuild`]).
 
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
@@ -95,22 +100,26 @@ impl Segment {
 /// Per item (vertex or edge), the clusters within reach, grouped by plane, in the BVH's visiting order within a group.
 #[derive(Clone, Debug, Default)]
 pub(super) struct NearPairs {
-    /// Where each vertex was when the list was built (world space).
-    built_at: Vec<DVec3>,
     /// Per item, the start of its run in `segments`; one entry more than there are items.
     item_start: Vec<u32>,
     segments: Vec<Segment>,
-    /// The clusters of every segment.
+    /// The clusters of every segment. [`NearPairs::requery`] appends the runs of the items it asks again, and the
+    /// runs they had before stay unused until the next [`NearPairs::rebuild`].
     clusters: Vec<u32>,
-    /// How far (sheet units, per axis) vertices may move in all from `built_at` before the list is rebuilt: twice
-    /// the growth of the boxes it was built with.
+    /// How far (sheet units, per axis) an item's query reaches past its anchor box: the skin.
     skin: f64,
     /// The clusters found for one item, before they are grouped.
     found: Vec<u32>,
+    /// The runs of the items, as [`NearPairs::requery`] builds them anew.
+    spare_start: Vec<u32>,
+    spare_segments: Vec<Segment>,
 }
 
+/// Per rounded query box, the run of segments found for it (stacked layers' corners share one).
+type Asked = HashMap<[i64; 6], (u32, u32), BuildHasherDefault<GridHasher>>;
+
 impl NearPairs {
-    /// An empty list that the first [`NearPairs::covers`] asks to build; `skin` in sheet units.
+    /// An empty list; `skin` in sheet units.
     pub(super) fn new(skin: f64) -> Self {
         Self { skin, ..Self::default() }
     }
@@ -120,68 +129,122 @@ impl NearPairs {
         self.skin
     }
 
-    /// Whether every vertex, now and at the start of the step, lies within half the skin of where the list was
-    /// built (so the list holds every pair a pass must test).
-    pub(super) fn covers(&self, positions: &[DVec3], start: &[DVec3]) -> bool {
-        let reach = 0.5 * self.skin;
-        self.built_at.len() == positions.len()
-            && positions
-                .iter()
-                .zip(start)
-                .zip(&self.built_at)
-                .all(|((&p, &p0), &b)| (p - b).abs().max_element() <= reach && (p0 - b).abs().max_element() <= reach)
-    }
-
-    /// Rebuilds at `positions`: for every item, the clusters of `bvh` whose boxes (grown by half the skin) meet its
-    /// path over the step (`paths`, one per item, grown alike), grouped by `cluster_group`. The path, not only where
-    /// it is: the step that rebuilds must find the faces a long move went through. An edge's path holds its ends'
-    /// paths, so while its ends stay within half the skin of `positions` its path stays within its grown box:
-    /// [`NearPairs::covers`] holds for edges too.
-    pub(super) fn rebuild(
-        &mut self,
-        positions: &[DVec3],
-        paths: impl Iterator<Item = Aabb>,
-        bvh: &Bvh,
-        cluster_group: &[u32],
-    ) {
-        let grow = DVec3::splat(self.skin);
-        let grid = CONTACT_QUERY_GRID * self.skin;
-        self.built_at.clear();
-        self.built_at.extend_from_slice(positions);
+    /// Finds the pairs again for every item: the clusters of `bvh` whose boxes meet its anchor box (one per item,
+    /// see [`super::project`]) grown by the skin, grouped by `cluster_group`.
+    pub(super) fn rebuild(&mut self, anchors: impl Iterator<Item = Aabb>, bvh: &Bvh, cluster_group: &[u32]) {
         self.item_start.clear();
         self.segments.clear();
         self.clusters.clear();
-        let mut found = std::mem::take(&mut self.found);
-        // Per rounded query box, the run of segments found for it (stacked layers' corners share one).
-        let mut asked: HashMap<[i64; 6], (u32, u32), BuildHasherDefault<GridHasher>> = HashMap::default();
-        for path in paths {
-            let first = self.segments.len() as u32;
-            self.item_start.push(first);
-            let exact = Aabb { min: path.min - grow, max: path.max + grow };
-            let key = rounded_out(exact, grid);
-            if let Some(&(start, end)) = key.as_ref().and_then(|(k, _)| asked.get(k)) {
-                self.segments.extend_from_within(start as usize..end as usize);
-                continue;
-            }
-            let query = key.as_ref().map_or(exact, |&(_, q)| q);
-            found.clear();
-            bvh.query_clusters(&query, |c| found.push(c as u32));
-            // One segment per group, by group (most items meet one); in the BVH's order within one.
-            let group = |c: u32| cluster_group[c as usize];
-            if found.iter().any(|&c| group(c) != group(found[0])) {
-                found.sort_by_key(|&c| group(c));
-            }
-            for run in found.chunk_by(|&c, &d| group(c) == group(d)) {
-                let start = self.clusters.len() as u32;
-                self.clusters.extend_from_slice(run);
-                self.segments.push(Segment { group: group(run[0]), start, end: self.clusters.len() as u32 });
-            }
-            if let Some((k, _)) = key {
-                asked.insert(k, (first, self.segments.len() as u32));
+        let mut asked = Asked::default();
+        for anchor in anchors {
+            self.item_start.push(self.segments.len() as u32);
+            self.ask(anchor, bvh, cluster_group, &mut asked);
+        }
+        self.item_start.push(self.segments.len() as u32);
+    }
+
+    /// Finds the pairs again for the items `again` marks, at their `anchor` boxes (the others keep theirs); `bvh`
+    /// has the same clusters as when the list was built.
+    pub(super) fn requery(&mut self, again: &[bool], anchor: impl Fn(usize) -> Aabb, bvh: &Bvh, cluster_group: &[u32]) {
+        let (mut item_start, mut segments) =
+            (std::mem::take(&mut self.spare_start), std::mem::take(&mut self.spare_segments));
+        std::mem::swap(&mut item_start, &mut self.item_start);
+        std::mem::swap(&mut segments, &mut self.segments);
+        self.item_start.clear();
+        self.segments.clear();
+        let mut asked = Asked::default();
+        for (i, run) in item_start.windows(2).enumerate() {
+            self.item_start.push(self.segments.len() as u32);
+            if again[i] {
+                self.ask(anchor(i), bvh, cluster_group, &mut asked);
+            } else {
+                self.segments.extend_from_slice(&segments[run[0] as usize..run[1] as usize]);
             }
         }
         self.item_start.push(self.segments.len() as u32);
+        (self.spare_start, self.spare_segments) = (item_start, segments);
+    }
+
+    /// Appends the segments of one item whose anchor box is `anchor`, asking `bvh` unless an item before it asked
+    /// the same rounded box.
+    fn ask(&mut self, anchor: Aabb, bvh: &Bvh, cluster_group: &[u32], asked: &mut Asked) {
+        let grow = DVec3::splat(self.skin);
+        let first = self.segments.len() as u32;
+        let exact = Aabb { min: anchor.min - grow, max: anchor.max + grow };
+        let key = rounded_out(exact, CONTACT_QUERY_GRID * self.skin);
+        if let Some(&(start, end)) = key.as_ref().and_then(|(k, _)| asked.get(k)) {
+            self.segments.extend_from_within(start as usize..end as usize);
+            return;
+        }
+        let query = key.as_ref().map_or(exact, |&(_, q)| q);
+        let mut found = std::mem::take(&mut self.found);
+        found.clear();
+        bvh.query_clusters(&query, |c| found.push(c as u32));
+        // One segment per group, by group (most items meet one); in the BVH's order within one.
+        let group = |c: u32| cluster_group[c as usize];
+        if found.iter().any(|&c| group(c) != group(found[0])) {
+            found.sort_by_key(|&c| group(c));
+        }
+        for run in found.chunk_by(|&c, &d| group(c) == group(d)) {
+            let start = self.clusters.len() as u32;
+            self.clusters.extend_from_slice(run);
+            self.segments.push(Segment { group: group(run[0]), start, end: self.clusters.len() as u32 });
+        }
         self.found = found;
+        if let Some((k, _)) = key {
+            asked.insert(k, (first, self.segments.len() as u32));
+        }
+    }
+
+    /// Marks in `again` every item whose anchor box (`anchor`, grown by the skin) meets a cluster that `grown`
+    /// marks and the item does not list. Only items whose anchor box meets `reach` (the marked clusters' box grown
+    /// by the skin) are looked at, and items whose grown boxes round alike share one BVH query.
+    pub(super) fn mark_missing(
+        &self,
+        again: &mut [bool],
+        anchor: impl Fn(usize) -> Aabb,
+        reach: &Aabb,
+        bvh: &Bvh,
+        grown: &[bool],
+    ) {
+        let grow = DVec3::splat(self.skin);
+        let mut asked: Asked = HashMap::default();
+        let mut found: Vec<u32> = Vec::new();
+        for (v, again) in again.iter_mut().enumerate() {
+            let a = anchor(v);
+            if *again || !a.meets(reach) {
+                continue;
+            }
+            let exact = Aabb { min: a.min - grow, max: a.max + grow };
+            let key = rounded_out(exact, CONTACT_QUERY_GRID * self.skin);
+            let run = match key.as_ref().and_then(|(k, _)| asked.get(k)) {
+                Some(&(start, end)) => start as usize..end as usize,
+                None => {
+                    let start = found.len();
+                    let query = key.as_ref().map_or(exact, |&(_, q)| q);
+                    bvh.query_clusters(&query, |c| {
+                        if grown[c] {
+                            found.push(c as u32);
+                        }
+                    });
+                    if let Some((k, _)) = key {
+                        asked.insert(k, (start as u32, found.len() as u32));
+                    }
+                    start..found.len()
+                }
+            };
+            *again = found[run].iter().any(|&c| !self.lists(v, c as usize));
+        }
+    }
+
+    /// Whether item `v` lists cluster `c`.
+    pub(super) fn lists(&self, v: usize, c: usize) -> bool {
+        self.segments(v).iter().any(|s| self.clusters[s.entries()].contains(&(c as u32)))
+    }
+
+    /// How many cluster entries the list stores, the unused ones [`NearPairs::requery`] left included.
+    pub(super) fn stored(&self) -> usize {
+        self.clusters.len()
     }
 
     /// The segments of item `v` (a vertex, or an edge).
@@ -242,8 +305,8 @@ mod tests {
         }
         let skin = 0.01;
         let mut near = NearPairs::new(skin);
-        let paths = positions.iter().map(|&p| Aabb { min: p, max: p });
-        near.rebuild(&positions, paths, &bvh, &groups);
+        let anchors = positions.iter().map(|&p| Aabb { min: p, max: p });
+        near.rebuild(anchors, &bvh, &groups);
         for (v, &p) in positions.iter().enumerate() {
             let query = Aabb { min: p - DVec3::splat(skin), max: p + DVec3::splat(skin) };
             let mut exact = Vec::new();

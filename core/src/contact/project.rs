@@ -70,7 +70,26 @@ pub struct Contact {
     pub(super) near: NearPairs,
     /// The near pairs of the edges (entries by index into `edges`), found with the vertices'.
     pub(super) edge_near: NearPairs,
+    /// Per vertex: its anchor box, the path (start and end) of the step its pairs were last found in
+    /// ([`super::near`]); per face: a box holding its corners' anchor boxes, grown by the thickness (the BVH is
+    /// fitted to them; between rebuilds they only grow).
+    anchors: Vec<Aabb>,
+    face_anchors: Vec<Aabb>,
+    /// Scratch of [`Contact::requery_near`]: per vertex, whether it left its anchor box's reach; per face, whether
+    /// a corner did; per cluster, whether its box grew; per vertex and per edge, whether it is asked again.
+    escaped: Vec<bool>,
+    face_escaped: Vec<bool>,
+    cluster_grown: Vec<bool>,
+    vertices_again: Vec<bool>,
+    edges_again: Vec<bool>,
+    /// Requeries since the pairs were last all found again, and the entries the lists held then.
+    requeries: u32,
+    fresh_entries: usize,
 }
+
+/// After this many requeries in a row the pairs are all found again: the clusters and plane groups follow the
+/// layers as they lie then (a requery keeps both, which stays correct but tests more as layers drift apart).
+const REQUERIES_BEFORE_REBUILD: u32 = 32;
 
 impl Contact {
     /// The contact of `mesh` as it lies now, keeping faces `thickness` (sheet units) apart. `None` when no two faces
@@ -107,6 +126,15 @@ impl Contact {
             cluster_group: Vec::new(),
             near: NearPairs::new(skin),
             edge_near: NearPairs::new(skin),
+            anchors: Vec::new(),
+            face_anchors: Vec::new(),
+            escaped: Vec::new(),
+            face_escaped: Vec::new(),
+            cluster_grown: Vec::new(),
+            vertices_again: Vec::new(),
+            edges_again: Vec::new(),
+            requeries: 0,
+            fresh_entries: 0,
         };
         contact.refit(&positions, &positions);
         contact.bvh = Bvh::build(&contact.boxes, contact.coplanar);
@@ -217,19 +245,48 @@ impl Contact {
         pushed
     }
 
-    /// Refits and, when something moved past the skin, finds the near pairs again; false when nothing moved.
+    /// Refits and, when something moved past the skin, finds the near pairs again (all of them, or those that can
+    /// have changed); false when nothing moved.
     fn prepare(&mut self, positions: &[DVec3], start: &[DVec3]) -> bool {
         if positions == start {
             return false; // nothing moved: every distance is as it was
         }
         self.refit(positions, start);
-        if !self.near.covers(positions, start) {
+        let escaped = self.mark_escaped(positions, start);
+        if escaped == 0 {
+            return true;
+        }
+        // Built again too: lists that requeries left holding more unused entries than used ones, or a quarter more
+        // entries than when they were last built (clusters whose faces drifted apart: every pass tests more).
+        let entries = self.near.len() + self.edge_near.len();
+        let stale = self.requeries >= REQUERIES_BEFORE_REBUILD
+            || self.near.stored() + self.edge_near.stored() > 2 * entries
+            || 4 * entries > 5 * self.fresh_entries;
+        if self.anchors.len() != positions.len() || 2 * escaped > positions.len() || stale {
             self.rebuild_near(positions, start);
+        } else {
+            self.requery_near(positions, start);
         }
         true
     }
 
-    /// Finds the plane groups and the near pairs of vertices and edges again (one grouping serves both lists).
+    /// Marks the vertices that (now or at the start of the step) lie more than half the skin past their anchor box,
+    /// and counts them; every vertex when there are no anchors yet.
+    fn mark_escaped(&mut self, positions: &[DVec3], start: &[DVec3]) -> usize {
+        if self.anchors.len() != positions.len() {
+            return positions.len();
+        }
+        let reach = DVec3::splat(0.5 * self.near.skin());
+        let within = |p: DVec3, a: &Aabb| p.cmpge(a.min - reach).all() && p.cmple(a.max + reach).all();
+        self.escaped.clear();
+        self.escaped.extend(
+            positions.iter().zip(start).zip(&self.anchors).map(|((&p, &p0), a)| !(within(p, a) && within(p0, a))),
+        );
+        self.escaped.iter().filter(|&&e| e).count()
+    }
+
+    /// Finds the plane groups, the clusters and the near pairs of vertices and edges again, every vertex anchored
+    /// at its path over this step (one grouping serves both lists).
     fn rebuild_near(&mut self, positions: &[DVec3], start: &[DVec3]) {
         // Built again rather than refitted: the clusters follow the layers as they are now.
         self.bvh = Bvh::build(&self.boxes, self.coplanar);
@@ -242,15 +299,86 @@ impl Contact {
                 if groups.all(|g| g == first) { first } else { MIXED }
             })
             .collect();
+        self.anchors.clear();
+        self.anchors.extend(positions.iter().zip(start).map(|(&p, &p0)| Aabb { min: p.min(p0), max: p.max(p0) }));
+        // A face's box over the step is its corners' paths' box, grown by the thickness: its anchor box.
+        self.face_anchors.clone_from(&self.boxes);
+        let anchors = &self.anchors;
+        self.near.rebuild(anchors.iter().copied(), &self.bvh, &self.cluster_group);
+        let edge_anchors = self.edges.iter().map(|&[a, b]| anchors[a as usize].union(anchors[b as usize]));
+        self.edge_near.rebuild(edge_anchors, &self.bvh, &self.cluster_group);
+        self.requeries = 0;
+        self.fresh_entries = self.near.len() + self.edge_near.len();
+    }
+
+    /// Finds the near pairs again where they can have changed, after [`Contact::mark_escaped`] found some vertices
+    /// past their reach: those vertices get their path over this step as anchor box, their faces' anchor boxes grow
+    /// to hold their corners' (between rebuilds they only grow) and the BVH's boxes follow (same tree, same
+    /// clusters, same plane groups). Asked again are the items of those vertices and every item whose reach meets
+    /// a cluster whose box grew and that it does not list: while the boxes only grow, an item whose reach met a
+    /// cluster's box before lists it already.
+    fn requery_near(&mut self, positions: &[DVec3], start: &[DVec3]) {
+        for (v, _) in self.escaped.iter().enumerate().filter(|(_, e)| **e) {
+            let (p, p0) = (positions[v], start[v]);
+            self.anchors[v] = Aabb { min: p.min(p0), max: p.max(p0) };
+        }
+        let faces = self.face_anchors.len();
+        self.face_escaped.clear();
+        self.face_escaped.resize(faces, false);
+        for v in (0..self.escaped.len()).filter(|&v| self.escaped[v]) {
+            let run = self.vertex_faces_start[v] as usize..self.vertex_faces_start[v + 1] as usize;
+            self.vertex_faces[run].iter().for_each(|&f| self.face_escaped[f as usize] = true);
+        }
+        let margin = DVec3::splat(self.thickness);
+        self.cluster_grown.clear();
+        self.cluster_grown.resize(self.bvh.cluster_count(), false);
+        let mut grown = false;
+        for f in (0..faces).filter(|&f| self.face_escaped[f]) {
+            let corners = self.face(f).iter().fold(Aabb::EMPTY, |b, &v| b.union(self.anchors[v as usize]));
+            let anchor = self.face_anchors[f].union(Aabb { min: corners.min - margin, max: corners.max + margin });
+            if anchor != self.face_anchors[f] {
+                self.face_anchors[f] = anchor;
+                // Marked for now where the face grew; kept below where the cluster's box grew with it.
+                self.cluster_grown[self.bvh.cluster_of(f)] = true;
+                grown = true;
+            }
+        }
+        let mut reach = Aabb::EMPTY;
+        if grown {
+            let before: Vec<(usize, Aabb)> = (0..self.cluster_grown.len())
+                .filter(|&c| self.cluster_grown[c])
+                .map(|c| (c, self.bvh.cluster_box(c)))
+                .collect();
+            self.bvh.refit(&self.face_anchors);
+            for (c, was) in before {
+                let now = self.bvh.cluster_box(c);
+                self.cluster_grown[c] = now != was;
+                if now != was {
+                    reach = reach.union(now);
+                }
+            }
+        }
+        // Only an item whose reach meets a grown cluster's box can have missed one.
+        let skin = DVec3::splat(self.near.skin());
+        let reach = Aabb { min: reach.min - skin, max: reach.max + skin };
+        let anchors = &self.anchors;
+        let mut vertices_again = std::mem::take(&mut self.vertices_again);
+        vertices_again.clone_from(&self.escaped);
+        self.near.mark_missing(&mut vertices_again, |v| anchors[v], &reach, &self.bvh, &self.cluster_grown);
+        let edge_anchor = |k: usize| {
+            let [a, b] = self.edges[k];
+            anchors[a as usize].union(anchors[b as usize])
+        };
+        let mut edges_again = std::mem::take(&mut self.edges_again);
+        edges_again.clear();
+        edges_again.extend(self.edges.iter().map(|&[a, b]| self.escaped[a as usize] || self.escaped[b as usize]));
+        self.edge_near.mark_missing(&mut edges_again, edge_anchor, &reach, &self.bvh, &self.cluster_grown);
         let (mut near, mut edge_near) = (std::mem::take(&mut self.near), std::mem::take(&mut self.edge_near));
-        let paths = positions.iter().zip(start).map(|(&p, &p0)| Aabb { min: p.min(p0), max: p.max(p0) });
-        near.rebuild(positions, paths, &self.bvh, &self.cluster_group);
-        let edge_paths = self
-            .edges
-            .iter()
-            .map(|e| Aabb::around(e.iter().flat_map(|&v| [positions[v as usize], start[v as usize]]), 0.0));
-        edge_near.rebuild(positions, edge_paths, &self.bvh, &self.cluster_group);
+        near.requery(&vertices_again, |v| self.anchors[v], &self.bvh, &self.cluster_group);
+        edge_near.requery(&edges_again, edge_anchor, &self.bvh, &self.cluster_group);
         (self.near, self.edge_near) = (near, edge_near);
+        (self.vertices_again, self.edges_again) = (vertices_again, edges_again);
+        self.requeries += 1;
     }
 
     fn vertex_pass(&mut self, positions: &mut [DVec3], start: &[DVec3], fixed: &[bool]) -> usize {
@@ -509,7 +637,7 @@ mod tests {
             seed ^= seed << 17;
             (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
         };
-        let (mut total, mut skipped) = (0, 0);
+        let (mut total, mut skipped, mut requeried, mut requeries_before) = (0, 0, 0, 0);
         for step in 0..300 {
             // Small steps most of the time, now and then one past the skin (the pairs are found again); every
             // third step moves a few vertices only, out of the plane (some faces move onto still vertices), the
@@ -523,9 +651,24 @@ mod tests {
                     *p += DVec3::new(random(), random(), 0.0) * scale;
                 }
             }
+            if step % 50 == 10 {
+                // One corner swung far: its faces come over vertices that listed none of their clusters.
+                let v = (step / 50 * 11 + 3) % moved.len();
+                moved[v] += DVec3::new(0.15, 0.1, 0.002);
+            }
             let mut reference = moved.clone();
             let pushed = near.project_vertices(&mut moved, &start, &fixed);
             let (listed, bvh) = (near.near.clone(), near.bvh.clone());
+            requeried += usize::from(near.requeries > requeries_before);
+            requeries_before = near.requeries;
+            // Every edge lists every face whose box meets its path (the edge pass's reference is the same).
+            for (k, &[a, b]) in near.edges.iter().enumerate() {
+                let ends = [a as usize, b as usize];
+                let path = Aabb::around(ends.iter().flat_map(|&v| [moved[v], start[v]]), 0.0);
+                for f in (0..near.boxes.len()).filter(|&f| near.boxes[f].meets(&path)) {
+                    assert!(near.edge_near.lists(k, near.bvh.cluster_of(f)), "step {step}: edge {k}, face {f}");
+                }
+            }
             let reference_pushed = project_by_bvh(&mut every, &mut reference, &start, &fixed, &listed, &bvh);
             assert_eq!(pushed, reference_pushed, "step {step}");
             for (p, q) in moved.iter().zip(&reference) {
@@ -541,5 +684,77 @@ mod tests {
         }
         assert!(total > 100, "the random steps should push often: {total}");
         assert!(skipped > 0, "segments should hold more than one face");
+        assert!(requeried > 5, "steps past the skin that move a few vertices only should ask again: {requeried}");
+    }
+
+    /// Every vertex and edge lists every face whose box over the step (grown by the thickness) meets its path over
+    /// the step: the pairs a pass must test. Positions as the step handed them in (a pass's own pushes are the
+    /// next step's to check).
+    fn assert_lists_every_meeting_pair(c: &Contact, positions: &[DVec3], start: &[DVec3], step: usize) {
+        let path =
+            |ends: &[u32]| Aabb::around(ends.iter().flat_map(|&v| [positions[v as usize], start[v as usize]]), 0.0);
+        let faces = c.face_start.len() - 1;
+        let boxes: Vec<Aabb> = (0..faces)
+            .map(|f| {
+                let b = path(c.face(f));
+                Aabb { min: b.min - DVec3::splat(c.thickness), max: b.max + DVec3::splat(c.thickness) }
+            })
+            .collect();
+        for v in 0..positions.len() {
+            let path = path(&[v as u32]);
+            for f in (0..faces).filter(|&f| boxes[f].meets(&path)) {
+                assert!(c.near.lists(v, c.bvh.cluster_of(f)), "step {step}: vertex {v} misses face {f}");
+            }
+        }
+        for (k, ends) in c.edges.iter().enumerate() {
+            let path = path(ends);
+            for f in (0..faces).filter(|&f| boxes[f].meets(&path)) {
+                assert!(c.edge_near.lists(k, c.bvh.cluster_of(f)), "step {step}: edge {k} misses face {f}");
+            }
+        }
+    }
+
+    #[test]
+    fn pairs_asked_again_for_what_moved_hold_every_pair_that_meets() {
+        // An 8×8 grid folded in half: two layers of 32 faces, so a flap can slide over cells it listed nothing of.
+        let mut doc = Document::new(PaperSpec::default()).expect("square");
+        for t in (1..8).map(|i| i as f64 / 8.0) {
+            doc.apply(Op::crease([t, -0.1], [t, 1.1], crate::Layers::All)).expect("crease");
+            doc.apply(Op::crease([-0.1, t], [1.1, t], crate::Layers::All)).expect("crease");
+        }
+        let op = Op::Fold {
+            at: [0.5, 0.9],
+            angle: 180.0,
+            axis: Some([[0.0, 0.5], [1.0, 0.5]]),
+            layers: crate::Layers::All,
+            unfold: false,
+        };
+        doc.apply(op).expect("fold");
+        let mesh = doc.model().mesh.clone();
+        let mut c = Contact::new(&mesh, 0.001).expect("stacked");
+        let mut start = mesh.world_positions();
+        let fixed = vec![false; start.len()];
+        // The upper layer's own vertices: those of the sheet's half that turned over (the fold line's stay below).
+        let top: Vec<usize> = mesh.vertices().filter(|(_, p)| p.sheet.y > 0.5 + 1e-9).map(|(v, _)| v.index()).collect();
+        let (mut requeried, mut before) = (0, 0);
+        for step in 0..120 {
+            let mut moved = start.clone();
+            match step % 4 {
+                // One corner swung far over its neighbours' cells.
+                0 => moved[(step * 7 + 5) % start.len()] += DVec3::new(0.2, 0.15, 0.003),
+                // A row of the upper layer slides a skin and more.
+                1 => top.iter().filter(|&&v| v % 3 == step % 3).for_each(|&v| moved[v].x += 0.013),
+                // Everything creeps (no pairs found again).
+                2 => moved.iter_mut().for_each(|p| p.y += 1e-4),
+                _ => top.iter().step_by(5).for_each(|&v| moved[v] += DVec3::new(-0.03, 0.02, 0.0)),
+            }
+            let handed = moved.clone();
+            c.project(&mut moved, &start, &fixed);
+            assert_lists_every_meeting_pair(&c, &handed, &start, step);
+            requeried += usize::from(c.requeries > before);
+            before = c.requeries;
+            start = moved;
+        }
+        assert!(requeried > 40, "most steps past the skin should ask again, not build anew: {requeried}");
     }
 }
