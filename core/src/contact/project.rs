@@ -373,11 +373,17 @@ impl Contact {
         edges_again.clear();
         edges_again.extend(self.edges.iter().map(|&[a, b]| self.escaped[a as usize] || self.escaped[b as usize]));
         self.edge_near.mark_missing(&mut edges_again, edge_anchor, &reach, &self.bvh, &self.cluster_grown);
-        let (mut near, mut edge_near) = (std::mem::take(&mut self.near), std::mem::take(&mut self.edge_near));
-        near.requery(&vertices_again, |v| self.anchors[v], &self.bvh, &self.cluster_group);
-        edge_near.requery(&edges_again, edge_anchor, &self.bvh, &self.cluster_group);
-        (self.near, self.edge_near) = (near, edge_near);
+        let again = vertices_again.iter().chain(&edges_again).filter(|&&a| a).count();
         (self.vertices_again, self.edges_again) = (vertices_again, edges_again);
+        if 2 * again > self.vertices_again.len() + self.edges_again.len() {
+            // Most items asked again: as costly as finding everything again, which also clusters anew.
+            return self.rebuild_near(positions, start);
+        }
+        let (vertices_again, edges_again) = (&self.vertices_again, &self.edges_again);
+        let (mut near, mut edge_near) = (std::mem::take(&mut self.near), std::mem::take(&mut self.edge_near));
+        near.requery(vertices_again, |v| self.anchors[v], &self.bvh, &self.cluster_group);
+        edge_near.requery(edges_again, edge_anchor, &self.bvh, &self.cluster_group);
+        (self.near, self.edge_near) = (near, edge_near);
         self.requeries += 1;
     }
 
