@@ -58,6 +58,7 @@ impl Hinge {
     }
 
     /// One warm-started rotation-extraction step (one is enough: the projection itself iterates) toward the best rotation of the moment matrix `a`.
+    #[inline]
     fn turn_toward(&mut self, a: &DMat3) {
         if let Some(q) = extract_rotation_from(a, self.rotation, &self.matrix) {
             self.rotation = q;
@@ -328,6 +329,11 @@ fn extract_rotation_from(a: &DMat3, q: DQuat, r: &DMat3) -> Option<DQuat> {
         let omega = r.x_axis.cross(a.x_axis) + r.y_axis.cross(a.y_axis) + r.z_axis.cross(a.z_axis);
         let denom =
             (r.x_axis.dot(a.x_axis) + r.y_axis.dot(a.y_axis) + r.z_axis.dot(a.z_axis)).abs() + ROTATION_DENOM_EPS;
+        // Converged when |omega| / denom is below the threshold: asked without the division and the square root
+        // first (most hinges of a still sheet stop here).
+        if omega.length_squared() < (ROTATION_CONVERGED_RAD * denom) * (ROTATION_CONVERGED_RAD * denom) {
+            return None;
+        }
         let omega = omega / denom;
         let w = omega.length();
         if w < ROTATION_CONVERGED_RAD {
