@@ -37,6 +37,10 @@ pub enum PaperError {
     CreasesDegenerate,
     #[error("paper: {0}")]
     TooLarge(#[from] TooLarge),
+    #[error(
+        "paper creases: they do not make a sheet that holds together ({0}); a crease that ends a hair from the border, just outside it, can do this"
+    )]
+    SheetBroken(crate::mesh::MeshError),
 }
 
 /// The `paper` object of a fold script.
@@ -256,7 +260,13 @@ impl PaperSpec {
             ring.reverse();
         }
         match arrangement::build_sheet(&ring, &segments, weld) {
-            Ok(sheet) => Ok(Mesh::from_planar(&outline, &sheet)),
+            Ok(sheet) => {
+                // The arrangement's faces are checked once more as a mesh: a sliver the welding left outside the
+                // outline is refused here rather than handed on as a broken document.
+                let mesh = Mesh::from_planar(&outline, &sheet);
+                mesh.validate().map_err(PaperError::SheetBroken)?;
+                Ok(mesh)
+            }
             Err(ArrangeError::FaceWithHole { source }) => Err(PaperError::CreaseFaceWithHole(source)),
             Err(ArrangeError::OpenBorder { .. }) => Err(PaperError::NoFace),
             Err(ArrangeError::Degenerate { .. }) => Err(PaperError::CreasesDegenerate),

@@ -159,3 +159,13 @@ fn a_diverging_solver_is_rolled_back_and_reported() {
     assert!(err.to_string().contains("diverged"), "{err}");
     assert_eq!(doc.model().mesh.world_positions(), before);
 }
+
+#[test]
+fn a_crease_pattern_whose_creases_leave_a_sliver_outside_the_border_is_refused_with_a_reason() {
+    // Found by the `opx` fuzzer (kept as its regression seed): a crease ends 4e-8 outside the border near a
+    // corner, and the sheet it made had a border edge with faces on both sides.
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../fuzz/regressions/opx/border-edge-with-two-faces.opx");
+    let text = std::fs::read_to_string(path).expect("the regression seed");
+    let err = kamiori_core::io::read_document(&text).err().expect("refused");
+    assert!(err.to_string().contains("do not make a sheet that holds together"), "{err}");
+}

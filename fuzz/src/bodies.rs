@@ -23,7 +23,7 @@ pub const TARGETS: &[Target] = &[
     Target { name: "fold", body: fold, seeds: &[("../shared/corpus/fold", "fold"), ("fuzz/regressions/fold", "fold")] },
     // fuzz/regressions/TARGET holds inputs a fuzz run once found failing (kept as seeds, so CI replays them).
     Target { name: "cp", body: cp, seeds: &[("../shared/corpus/cp", "cp"), ("fuzz/regressions/cp", "cp")] },
-    Target { name: "opx", body: opx, seeds: &[("../shared/corpus/cp", "opx")] },
+    Target { name: "opx", body: opx, seeds: &[("../shared/corpus/cp", "opx"), ("fuzz/regressions/opx", "opx")] },
     Target {
         name: "svg",
         body: svg,
