@@ -25,7 +25,7 @@ seed() { # TARGET: copies the seed files into fuzz/corpus/TARGET
         script) cp assets/scripts/*.json tests/fixtures/v2-scripts/*.json fuzz/regressions/script/*.json "$dir"/ ;;
         fold) cp ../shared/corpus/fold/*.fold fuzz/regressions/fold/*.fold "$dir"/ 2>/dev/null || true ;;
         cp) cp ../shared/corpus/cp/*.cp fuzz/regressions/cp/*.cp "$dir"/ 2>/dev/null || true ;;
-        opx) cp ../shared/corpus/cp/*.opx "$dir"/ 2>/dev/null || true ;;
+        opx) cp ../shared/corpus/cp/*.opx fuzz/regressions/opx/*.opx "$dir"/ 2>/dev/null || true ;;
         svg) cp ../shared/corpus/svg/*.svg tests/fixtures/origami-simulator/*.svg "$dir"/ 2>/dev/null || true ;;
         ops) printf '\x00\x00\x64\xff\x64\x02\x80\xb4\x80\x80\x0a\x00\x00\x00\x00\x0b\x00\x00\x00\x00' > "$dir/half-fold" ;;
     esac
