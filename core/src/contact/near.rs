@@ -8,14 +8,14 @@
 //! Every vertex has an *anchor box*: its path over the step in which its pairs were last found (where it was at
 //! the start of that step and at its end). An item's anchor box holds its vertices' (an edge's, both ends'); a
 //! face's holds its corners', grown by the thickness, and the BVH's clusters are fitted to those (a face's may hold
-//! more: between rebuilds it only grows). The list holds,
-//! for every item, every cluster whose box meets the item's anchor box grown by the skin. While every vertex (at the
-//! start of the step and now) lies within half the skin of its anchor box on every axis, an item's path box lies
-//! inside its anchor box grown by half the skin and a face's box inside its anchor box grown alike, so every pair
-//! whose boxes meet now (the pairs a pass must test) is listed. The contact ([`super::project`]) checks that bound
-//! each step; a vertex past it gets a new anchor box, and the items whose pairs that can change are asked again
-//! ([`NearPairs::requery`]): those of the vertex, and those near a face of it that now come within reach of a
-//! cluster they do not list. When many moved, everything is found again ([`NearPairs::rebuild`]).
+//! more: between rebuilds it only grows). The list holds, for every item, every cluster whose box meets the item's
+//! anchor box grown by the skin. While every vertex (at the start of the step and now) lies within half the skin of
+//! its anchor box on every axis, an item's path box lies inside its anchor box grown by half the skin and a face's
+//! box inside its anchor box grown alike, so every pair whose boxes meet now (the pairs a pass must test) is listed.
+//! The contact ([`super::project`]) checks that bound each step; a vertex past it gets a new anchor box, and the
+//! items whose pairs can have changed are asked again ([`NearPairs::requery`]): those of the vertex, and those near
+//! a face of it that now come within reach of a cluster they do not list. When many moved, everything is found again
+//! ([`NearPairs::rebuild`]).
 
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
@@ -168,15 +168,12 @@ impl NearPairs {
     /// Appends the segments of one item whose anchor box is `anchor`, asking `bvh` unless an item before it asked
     /// the same rounded box.
     fn ask(&mut self, anchor: Aabb, bvh: &Bvh, cluster_group: &[u32], asked: &mut Asked) {
-        let grow = DVec3::splat(self.skin);
         let first = self.segments.len() as u32;
-        let exact = Aabb { min: anchor.min - grow, max: anchor.max + grow };
-        let key = rounded_out(exact, CONTACT_QUERY_GRID * self.skin);
-        if let Some(&(start, end)) = key.as_ref().and_then(|(k, _)| asked.get(k)) {
+        let (key, query) = self.query_for(anchor);
+        if let Some(&(start, end)) = key.as_ref().and_then(|k| asked.get(k)) {
             self.segments.extend_from_within(start as usize..end as usize);
             return;
         }
-        let query = key.as_ref().map_or(exact, |&(_, q)| q);
         let mut found = std::mem::take(&mut self.found);
         found.clear();
         bvh.query_clusters(&query, |c| found.push(c as u32));
@@ -191,8 +188,19 @@ impl NearPairs {
             self.segments.push(Segment { group: group(run[0]), start, end: self.clusters.len() as u32 });
         }
         self.found = found;
-        if let Some((k, _)) = key {
+        if let Some(k) = key {
             asked.insert(k, (first, self.segments.len() as u32));
+        }
+    }
+
+    /// The BVH query of an item whose anchor box is `anchor`: the box grown by the skin, rounded out to the grid
+    /// with its key (items whose keys agree may share one query), or as it is where it cannot be rounded.
+    fn query_for(&self, anchor: Aabb) -> (Option<[i64; 6]>, Aabb) {
+        let grow = DVec3::splat(self.skin);
+        let exact = Aabb { min: anchor.min - grow, max: anchor.max + grow };
+        match rounded_out(exact, CONTACT_QUERY_GRID * self.skin) {
+            Some((key, rounded)) => (Some(key), rounded),
+            None => (None, exact),
         }
     }
 
@@ -207,7 +215,6 @@ impl NearPairs {
         bvh: &Bvh,
         grown: &[bool],
     ) {
-        let grow = DVec3::splat(self.skin);
         let mut asked: Asked = HashMap::default();
         let mut found: Vec<u32> = Vec::new();
         for (v, again) in again.iter_mut().enumerate() {
@@ -215,19 +222,17 @@ impl NearPairs {
             if *again || !a.meets(reach) {
                 continue;
             }
-            let exact = Aabb { min: a.min - grow, max: a.max + grow };
-            let key = rounded_out(exact, CONTACT_QUERY_GRID * self.skin);
-            let run = match key.as_ref().and_then(|(k, _)| asked.get(k)) {
+            let (key, query) = self.query_for(a);
+            let run = match key.as_ref().and_then(|k| asked.get(k)) {
                 Some(&(start, end)) => start as usize..end as usize,
                 None => {
                     let start = found.len();
-                    let query = key.as_ref().map_or(exact, |&(_, q)| q);
                     bvh.query_clusters(&query, |c| {
                         if grown[c] {
                             found.push(c as u32);
                         }
                     });
-                    if let Some((k, _)) = key {
+                    if let Some(k) = key {
                         asked.insert(k, (start as u32, found.len() as u32));
                     }
                     start..found.len()
