@@ -150,7 +150,7 @@ pub struct AppState {
     pub collapse: CollapseSlider,
     /// Annotate mode (pen ink and text notes on the step, see [`crate::annotate`]).
     pub annotate: crate::annotate::Annotate,
-    /// A diagram export running off the UI thread (desktop; see [`crate::export_job`]).
+    /// A long export while it runs: diagrams or an animation (see [`crate::export_job`]).
     pub export: Option<crate::export_job::ExportJob>,
 }
 

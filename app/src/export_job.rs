@@ -1,15 +1,23 @@
-//! Long exports off the UI thread (desktop): the diagrams of a document, or its folding as an animation, made
-//! and written by a worker thread that reports how far it is and stops when asked; the window shows a progress
-//! bar and a cancel button while it runs. (The browser has no threads here: it exports diagrams on the spot, and
-//! animations are left to the desktop app and `kamiori animate`.)
+//! Long exports that keep the app live: the diagrams of a document, or its folding as an animation, made and
+//! written while the window goes on drawing, reporting how far they are and stopping when asked; the window shows
+//! a progress bar and a cancel button while one runs. On the desktop a worker thread makes the file. The browser
+//! has no threads here: it makes diagrams on the spot, and an animation a picture at a time, each drawn by the
+//! window on its own GPU and read back on a later frame ([`ExportJob::start_animation_frames`]), then downloads it.
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+#[cfg(not(target_arch = "wasm32"))]
 use std::thread::JoinHandle;
 
 use kamiori_core::Document;
 use kamiori_render::diagram::{DiagramError, diagram_steps_with_progress, pdf, sheet, sheet_svg};
+use kamiori_render::gpu::PendingReadback;
+
+use crate::animation_file::{
+    AnimationOptions, AnimationWriter, FrameRequest, SharedBytes, check_options, output_format,
+};
+use crate::cli::Failure;
 
 /// An export running on its own thread.
 pub struct ExportJob {
@@ -22,17 +30,48 @@ pub struct ExportJob {
     /// How many there are in all (0 until the worker knows).
     total: Arc<AtomicUsize>,
     cancel: Arc<AtomicBool>,
-    worker: Option<JoinHandle<Result<String, String>>>,
+    work: Work,
+}
+
+/// Who makes the file, or what came of it.
+enum Work {
+    /// A worker thread makes and writes it (desktop).
+    #[cfg(not(target_arch = "wasm32"))]
+    Thread(JoinHandle<Result<String, String>>),
+    /// The window draws its pictures one at a time (see [`ExportJob::draw_frames`]).
+    Frames(Box<FramedAnimation>),
+    /// The outcome, until [`ExportJob::wait`] takes it.
+    Finished(Result<String, String>),
+    Collected,
+}
+
+/// An animation whose pictures the window draws: the writer, the bytes it writes, and the picture on its way back
+/// from the GPU.
+struct FramedAnimation {
+    writer: AnimationWriter<SharedBytes>,
+    bytes: SharedBytes,
+    pending: Option<PendingReadback>,
+}
+
+/// What a cancelled export says.
+const CANCELLED: &str = "The export was cancelled; nothing was written.";
+
+fn failure_text(e: Failure) -> String {
+    match e {
+        Failure::Cancelled(_) => CANCELLED.into(),
+        other => other.message().to_string(),
+    }
 }
 
 impl ExportJob {
     /// Starts exporting `doc`'s diagrams to `path` (.pdf or .svg); the file is written only when all is made.
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn start(doc: &Document, path: &Path) -> Result<Self, String> {
         let format = diagram_format(path)?;
         if doc.steps().is_empty() {
             return Err("there are no steps to draw yet".into());
         }
-        let total = Arc::new(AtomicUsize::new(doc_steps(doc)));
+        let total = Arc::new(AtomicUsize::new(doc.steps().len()));
         let (done, cancel) = (Arc::new(AtomicUsize::new(0)), Arc::new(AtomicBool::new(false)));
         let (doc, out) = (doc.clone(), path.to_path_buf());
         let (done_w, cancel_w) = (done.clone(), cancel.clone());
@@ -54,19 +93,15 @@ impl ExportJob {
             done,
             total,
             cancel,
-            worker: Some(worker),
+            work: Work::Thread(worker),
         })
     }
 
     /// Starts writing `doc`'s folding to `path` (.gif or .apng) as `kamiori animate` would with `options`; the
     /// file is renamed into place only when every frame is written.
     #[cfg(not(target_arch = "wasm32"))]
-    pub fn start_animation(
-        doc: &Document,
-        path: &Path,
-        options: crate::cmd_animate::AnimationOptions,
-    ) -> Result<Self, String> {
-        crate::cmd_animate::check_options(path, &options).map_err(|e| e.message().to_string())?;
+    pub fn start_animation(doc: &Document, path: &Path, options: AnimationOptions) -> Result<Self, String> {
+        check_options(path, &options).map_err(failure_text)?;
         if doc.steps().is_empty() {
             return Err("there are no steps to animate yet".into());
         }
@@ -82,25 +117,62 @@ impl ExportJob {
                     done_w.store(k, Ordering::Relaxed);
                     !cancel_w.load(Ordering::Relaxed)
                 })
-                .map_err(|e| match e {
-                    crate::cli::Failure::Cancelled(_) => "The export was cancelled; nothing was written.".into(),
-                    other => other.message().to_string(),
-                })?;
+                .map_err(failure_text)?;
                 Ok(format!("Exported the animation to {}.", out.display()))
             })
             .map_err(|e| format!("the export could not start: {e}"))?;
         Ok(Self {
             path: path.to_path_buf(),
             what: "the animation",
-            unit: "frame",
+            unit: "picture",
             done,
             total,
             cancel,
-            worker: Some(worker),
+            work: Work::Thread(worker),
         })
     }
 
-    /// Steps (or frames) made so far, of all (0 of 0 until the worker knows how many).
+    /// Starts `doc`'s folding as an animation (.gif or .apng) whose pictures the window draws, one per call of
+    /// [`ExportJob::draw_frames`]; the file is written (downloaded, in the browser) once every picture is in.
+    pub fn start_animation_frames(doc: &Document, path: &Path, options: AnimationOptions) -> Result<Self, String> {
+        check_options(path, &options).map_err(failure_text)?;
+        let format = output_format(path).map_err(failure_text)?;
+        let bytes = SharedBytes::default();
+        let writer = AnimationWriter::new(doc, &options, format, bytes.clone()).map_err(failure_text)?;
+        let total = Arc::new(AtomicUsize::new(writer.progress().1));
+        Ok(Self {
+            path: path.to_path_buf(),
+            what: "the animation",
+            unit: "picture",
+            done: Arc::new(AtomicUsize::new(0)),
+            total,
+            cancel: Arc::new(AtomicBool::new(false)),
+            work: Work::Frames(Box::new(FramedAnimation { writer, bytes, pending: None })),
+        })
+    }
+
+    /// Whether the window is to draw this job's pictures (then it calls [`ExportJob::draw_frames`] every frame).
+    pub fn wants_frames(&self) -> bool {
+        matches!(self.work, Work::Frames(_))
+    }
+
+    /// For a job the window draws: takes the picture on its way back once the GPU has it, and asks `draw` for the
+    /// next one (it draws the scene and starts reading it back). After the last picture the file is written.
+    /// Does nothing for other jobs.
+    pub fn draw_frames(&mut self, device: &wgpu::Device, draw: &mut dyn FnMut(&FrameRequest) -> PendingReadback) {
+        let Work::Frames(frames) = &mut self.work else { return };
+        let outcome = if self.cancel.load(Ordering::Relaxed) {
+            Some(Err(CANCELLED.to_string()))
+        } else {
+            frames.advance(device, draw, &self.path)
+        };
+        self.done.store(frames.writer.progress().0, Ordering::Relaxed);
+        if let Some(outcome) = outcome {
+            self.work = Work::Finished(outcome);
+        }
+    }
+
+    /// Steps (or pictures) made so far, of all (0 of 0 until the worker knows how many).
     pub fn progress(&self) -> (usize, usize) {
         let total = self.total.load(Ordering::Relaxed);
         (self.done.load(Ordering::Relaxed).min(total), total)
@@ -111,22 +183,70 @@ impl ExportJob {
         self.cancel.store(true, Ordering::Relaxed);
     }
 
-    /// Whether the worker has finished (then [`ExportJob::wait`] returns at once).
+    /// Whether the export has finished (then [`ExportJob::wait`] returns at once).
     pub fn is_finished(&self) -> bool {
-        self.worker.as_ref().is_none_or(JoinHandle::is_finished)
+        match &self.work {
+            #[cfg(not(target_arch = "wasm32"))]
+            Work::Thread(worker) => worker.is_finished(),
+            Work::Frames(_) => false,
+            Work::Finished(_) | Work::Collected => true,
+        }
     }
 
-    /// Waits for the outcome.
+    /// Waits for the outcome (of a job the window draws: the outcome, or that it has not finished).
     pub fn wait(mut self) -> Result<String, String> {
-        match self.worker.take() {
-            Some(w) => w.join().unwrap_or_else(|_| Err("the export stopped unexpectedly".into())),
-            None => Err("the export was already collected".into()),
+        match std::mem::replace(&mut self.work, Work::Collected) {
+            #[cfg(not(target_arch = "wasm32"))]
+            Work::Thread(w) => w.join().unwrap_or_else(|_| Err("the export stopped unexpectedly".into())),
+            Work::Frames(_) => Err("the export has not finished".into()),
+            Work::Finished(outcome) => outcome,
+            Work::Collected => Err("the export was already collected".into()),
         }
     }
 }
 
-fn doc_steps(doc: &Document) -> usize {
-    doc.steps().len()
+impl FramedAnimation {
+    /// One frame's share: the picture back from the GPU into the writer, the next one asked for. The outcome once
+    /// there is one.
+    fn advance(
+        &mut self,
+        device: &wgpu::Device,
+        draw: &mut dyn FnMut(&FrameRequest) -> PendingReadback,
+        path: &Path,
+    ) -> Option<Result<String, String>> {
+        if let Some(pending) = &mut self.pending {
+            let image = match pending.poll(device)? {
+                Ok(image) => image,
+                Err(e) => return Some(Err(format!("reading a picture back failed: {e}"))),
+            };
+            self.pending = None;
+            if let Err(e) = self.writer.add_frame(&opaque(image)) {
+                return Some(Err(failure_text(e)));
+            }
+        }
+        match self.writer.next_frame() {
+            Ok(Some(request)) => {
+                self.pending = Some(draw(&request));
+                None
+            }
+            Ok(None) => Some(self.write(path)),
+            Err(e) => Some(Err(failure_text(e))),
+        }
+    }
+
+    fn write(&mut self, path: &Path) -> Result<String, String> {
+        self.writer.finish().map_err(failure_text)?;
+        crate::platform::write_bytes(path, &self.bytes.take())?;
+        Ok(format!("Exported the animation to {}.", path.display()))
+    }
+}
+
+/// A picture with every pixel opaque (a window's surface may leave alpha as it likes; the canvas is opaque).
+fn opaque(mut image: kamiori_render::gpu::RgbaImage) -> kamiori_render::gpu::RgbaImage {
+    for p in image.pixels.chunks_exact_mut(4) {
+        p[3] = 255;
+    }
+    image
 }
 
 /// The kinds of file diagrams are exported as.
@@ -178,7 +298,11 @@ pub fn export_window(ctx: &egui::Context, job: &ExportJob, out: &mut Vec<crate::
             job.cancel();
         }
     });
-    ctx.request_repaint_after(std::time::Duration::from_millis(50));
+    if job.wants_frames() {
+        ctx.request_repaint(); // the window draws a picture each frame
+    } else {
+        ctx.request_repaint_after(std::time::Duration::from_millis(50));
+    }
 }
 
 #[cfg(test)]
@@ -223,8 +347,8 @@ mod tests {
         Document::from_script(&Script::parse(text).expect("parses")).expect("replays")
     }
 
-    fn small() -> crate::cmd_animate::AnimationOptions {
-        crate::cmd_animate::AnimationOptions { size: [64, 64], fps: 4, step_seconds: 0.5, ..Default::default() }
+    fn small() -> AnimationOptions {
+        AnimationOptions { size: [64, 64], fps: 4, step_seconds: 0.5, ..Default::default() }
     }
 
     #[test]
@@ -233,7 +357,7 @@ mod tests {
         std::fs::create_dir_all(&dir).expect("temp dir");
         let path = dir.join("kite.gif");
         let job = ExportJob::start_animation(&kite(), &path, small()).expect("starts");
-        assert_eq!((job.what, job.unit), ("the animation", "frame"));
+        assert_eq!((job.what, job.unit), ("the animation", "picture"));
         let finished = loop {
             let (done, total) = job.progress();
             assert!(done <= total, "{done} of {total}");
@@ -242,8 +366,8 @@ mod tests {
             }
             std::thread::sleep(std::time::Duration::from_millis(5));
         };
-        // 5 steps of 2 frames each, and the flat sheet first: all of them made.
-        assert_eq!(finished, (11, 11));
+        // 5 steps of 2 frames each, and the flat sheet first, after the 3 pictures the palette is learnt from.
+        assert_eq!(finished, (14, 14));
         let message = job.wait().expect("exports");
         assert!(message.contains("kite.gif"), "{message}");
         assert!(std::fs::read(&path).expect("written").starts_with(b"GIF89a"));
@@ -257,7 +381,7 @@ mod tests {
         std::fs::create_dir_all(&dir).expect("temp dir");
         let path = dir.join("crane.apng");
         // The crane at 30 frames a second: hundreds of frames, so the cancel lands long before the last.
-        let many = crate::cmd_animate::AnimationOptions { fps: 30, step_seconds: 1.0, ..small() };
+        let many = AnimationOptions { fps: 30, step_seconds: 1.0, ..small() };
         let job = ExportJob::start_animation(&crane(), &path, many).expect("starts");
         job.cancel();
         let e = job.wait().expect_err("cancelled");
@@ -265,8 +389,78 @@ mod tests {
         assert!(!path.exists() && !dir.join("crane.apng.part").exists());
         let mp4 = ExportJob::start_animation(&kite(), &dir.join("kite.mp4"), small()).err().expect("refused");
         assert!(mp4.contains(".gif or .apng"), "{mp4}");
-        let fast = crate::cmd_animate::AnimationOptions { fps: 0, ..small() };
+        let fast = AnimationOptions { fps: 0, ..small() };
         assert!(ExportJob::start_animation(&kite(), &path, fast).is_err());
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    /// Draws a frames job's pictures as the browser's window does, a picture per call, on an offscreen GPU that
+    /// is polled, never waited on. Returns how many calls it took.
+    fn draw_like_the_window(job: &mut ExportJob, size: [u32; 2]) -> usize {
+        let mut offscreen = kamiori_render::gpu::Offscreen::new().expect("a GPU (lavapipe)");
+        offscreen.renderer_mut().pixels_per_point = crate::cmd_render::line_scale(size);
+        let device = offscreen.device().clone();
+        let none = kamiori_render::gpu::Overlays::default();
+        for calls in 1..1_000_000 {
+            job.draw_frames(&device, &mut |r| {
+                offscreen.render_pending(&r.scene, &none, &r.camera, r.size).expect("draws")
+            });
+            if job.is_finished() {
+                return calls;
+            }
+        }
+        panic!("the export never finished");
+    }
+
+    #[test]
+    fn an_animation_the_window_draws_is_the_file_kamiori_animate_writes() {
+        let dir = std::env::temp_dir().join(format!("kamiori-export-frames-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("temp dir");
+        for name in ["kite.gif", "kite.apng"] {
+            let (framed, threaded) = (dir.join(format!("framed-{name}")), dir.join(name));
+            let mut job = ExportJob::start_animation_frames(&kite(), &framed, small()).expect("starts");
+            assert!(job.wants_frames() && !job.is_finished());
+            let total = job.progress().1;
+            let calls = draw_like_the_window(&mut job, small().size);
+            assert!(calls > total, "one picture a call at most: {calls} calls for {total}");
+            assert_eq!(job.progress(), (total, total));
+            let message = job.wait().expect("exports");
+            assert!(message.contains(&format!("framed-{name}")), "{message}");
+            crate::cmd_animate::write_animation(&kite(), &threaded, &small(), &mut |_, _| true).expect("animates");
+            let (a, b) = (std::fs::read(&framed).expect("written"), std::fs::read(&threaded).expect("written"));
+            assert!(
+                a == b,
+                "{name}: the window's file ({} bytes) is not kamiori animate's ({} bytes)",
+                a.len(),
+                b.len()
+            );
+        }
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn an_animation_the_window_draws_can_be_cancelled_and_refuses_bad_options() {
+        let dir = std::env::temp_dir().join(format!("kamiori-export-frames-cancel-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("temp dir");
+        let path = dir.join("crane.gif");
+        let mut job = ExportJob::start_animation_frames(&crane(), &path, small()).expect("starts");
+        job.cancel();
+        draw_like_the_window(&mut job, small().size);
+        assert_eq!(job.progress().0, 0, "nothing drawn after the cancel");
+        let e = job.wait().expect_err("cancelled");
+        assert!(e.contains("cancelled"), "{e}");
+        assert!(!path.exists());
+        assert!(ExportJob::start_animation_frames(&kite(), &dir.join("kite.mp4"), small()).is_err());
+        let empty = Document::from_script(
+            &Script::parse(
+                r#"{"format": "kamiori-script", "version": 2,
+            "paper": {"shape": "square"}, "steps": []}"#,
+            )
+            .expect("parses"),
+        )
+        .expect("replays");
+        let e = ExportJob::start_animation_frames(&empty, &path, small()).err().expect("refused");
+        assert!(e.contains("no steps"), "{e}");
         let _ = std::fs::remove_dir_all(&dir);
     }
 }

@@ -9,6 +9,7 @@
 //! side is `web` (wasm32 only). `autosave` writes the history after each committed change and offers it back.
 
 pub mod animation;
+pub mod animation_file;
 mod annotate;
 mod app_state;
 pub mod autosave;

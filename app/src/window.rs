@@ -492,6 +492,19 @@ impl WindowApp {
         if let Some(web) = &mut self.web {
             web.poll_picture(&gpu.device, &mut self.state);
         }
+        // An animation export the window draws (the browser's): a picture a frame, read back on a later one.
+        if let Some(job) = &mut self.state.export
+            && job.wants_frames()
+        {
+            let (device, screen_ppp) = (gpu.device.clone(), gpu.renderer.pixels_per_point);
+            job.draw_frames(&device, &mut |request| {
+                gpu.renderer.pixels_per_point = crate::cmd_render::line_scale(request.size);
+                let none = Overlays::default();
+                let texture = gpu.draw_to_texture(request.size, &request.scene, &none, &request.camera, None);
+                kamiori_render::gpu::PendingReadback::start(&gpu.device, &gpu.queue, &texture)
+            });
+            gpu.renderer.pixels_per_point = screen_ppp;
+        }
         for id in &textures.free {
             gpu.egui_renderer.free_texture(id);
         }
@@ -586,6 +599,8 @@ impl ApplicationHandler for WindowApp {
         // A picture on its way back from the GPU is asked for on each frame.
         #[cfg(target_arch = "wasm32")]
         let animating = animating || self.web.as_ref().is_some_and(crate::web::WebSide::picture_pending);
+        // So is each picture of an animation export the window draws.
+        let animating = animating || self.state.export.as_ref().is_some_and(crate::export_job::ExportJob::wants_frames);
         if let Some(window) = &self.window
             && (animating || self.state.busy() || self.show_stats)
         {

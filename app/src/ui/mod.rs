@@ -80,7 +80,7 @@ pub enum FileAction {
     ExportCp,
     ExportPicture,
     ExportDiagrams,
-    /// The folding as an animation (GIF or APNG), drawn off the UI thread (desktop).
+    /// The folding as an animation (GIF or APNG), made while the app goes on (see [`crate::export_job`]).
     ExportAnimation,
     /// The paper in 3D: OBJ, STL or glTF binary.
     ExportModel,
@@ -512,13 +512,19 @@ fn file_action(app: &mut AppState, action: FileAction, path: &Path) -> Result<St
             if app.export.is_some() {
                 return Err("An export is running: wait for it or cancel it.".into());
             }
-            let options = crate::cmd_animate::AnimationOptions::default();
+            let options = crate::animation_file::AnimationOptions::default();
             app.export = Some(crate::export_job::ExportJob::start_animation(app.doc(), path, options)?);
             Ok(format!("Exporting the animation to {}…", path.display()))
         }
+        // The browser draws the pictures itself, one a frame, and downloads the file at the end.
         #[cfg(target_arch = "wasm32")]
         FileAction::ExportAnimation => {
-            Err("Animations are made by the desktop app or `kamiori animate`, not in the browser.".into())
+            if app.export.is_some() {
+                return Err("An export is running: wait for it or cancel it.".into());
+            }
+            let options = crate::animation_file::AnimationOptions::default();
+            app.export = Some(crate::export_job::ExportJob::start_animation_frames(app.doc(), path, options)?);
+            Ok(format!("Exporting the animation to {}…", path.display()))
         }
         FileAction::ExportModel => {
             let format = Format3d::of(path)?;

@@ -271,19 +271,12 @@ pub fn steps_panel(ui: &mut Ui, app: &AppState, st: &mut UiState, out: &mut Vec<
     if diagrams {
         st.file = Some(FileAction::ExportDiagrams);
     }
-    #[cfg(not(target_arch = "wasm32"))]
-    {
-        let (model, animation) = pair(ui, ("3D model", false), ("Animation", false));
-        if model {
-            st.file = Some(FileAction::ExportModel);
-        }
-        if animation {
-            st.file = Some(FileAction::ExportAnimation);
-        }
-    }
-    #[cfg(target_arch = "wasm32")]
-    if big(ui, "3D model", false) {
+    let (model, animation) = pair(ui, ("3D model", false), ("Animation", false));
+    if model {
         st.file = Some(FileAction::ExportModel);
+    }
+    if animation {
+        st.file = Some(FileAction::ExportAnimation);
     }
     ui.separator();
     ui.heading("Steps");

@@ -192,7 +192,7 @@ export async function tapWidget(t, w) {
 
 /** The right panel's file buttons by name (its first three rows: New Open / Save FOLD / CP Picture). */
 export async function fileButton(t, name) {
-  const names = [['New', 'Open'], ['Save', 'FOLD'], ['CP', 'Picture']];
+  const names = [['New', 'Open'], ['Save', 'FOLD'], ['CP', 'Picture'], ['Diagram', 'Diagrams'], ['3D model', 'Animation']];
   const rows = await widgetRows(t, 'right');
   const r = names.findIndex((row) => row.includes(name));
   const w = rows[r]?.[names[r].indexOf(name)];
@@ -204,7 +204,10 @@ export async function fileButton(t, name) {
  * Saves by a file button: taps it, taps the file window's formats (`choose`, e.g. ['PNG']) and OK, and returns
  * the download's name and bytes.
  */
-export async function saveBy(t, name, choose = []) {
+/** Where a format's button stands in its row (CP: SVG PNG; animation: GIF APNG). */
+const FORMAT_COLUMN = { SVG: 0, PNG: 1, GIF: 0, APNG: 1 };
+
+export async function saveBy(t, name, choose = [], { timeout = 30000 } = {}) {
   // The file window's rows run down from its close button, a few px apart; the message bar (its layer too)
   // lies far below, at the bottom of the page.
   const windowRows = async () => {
@@ -215,14 +218,14 @@ export async function saveBy(t, name, choose = []) {
   await tapWidget(t, await fileButton(t, name));
   await frame(t);
   for (const label of choose) {
-    // The CP window's rows: the close button, the name field, SVG PNG, OK Cancel.
+    // The window's rows: the close button, the name field, the formats (SVG PNG, GIF APNG...), OK Cancel.
     const rows = await windowRows();
-    await tapWidget(t, rows.at(-2)[['SVG', 'PNG'].indexOf(label)]);
+    await tapWidget(t, rows.at(-2)[FORMAT_COLUMN[label]]);
   }
   const rows = await windowRows();
   const ok = rows.at(-1)?.[0];
   if (!ok) throw new Error(`no file window after "${name}"`);
-  const download = t.page.waitForEvent('download', { timeout: 30000 });
+  const download = t.page.waitForEvent('download', { timeout });
   await tapWidget(t, ok);
   const d = await download.catch(async (e) => {
     throw new Error(`no download after "${name}" ${choose}: the app says ${(await snapshot(t)).message}; ${e.message}`);
@@ -254,6 +257,36 @@ export async function decodePng(t, bytes) {
     }
     const mean = sum.map((v) => Math.round(v / Math.max(differing, 1)));
     return { width: bitmap.width, height: bitmap.height, corner, differing, mean };
+  }, Buffer.from(bytes).toString('base64'));
+}
+
+/**
+ * Decodes a GIF in the page (WebCodecs' ImageDecoder): its frame count and size, and for its first and last
+ * frames how many pixels differ from the top-left one by more than 40 in a channel.
+ */
+export async function decodeGif(t, bytes) {
+  return t.page.evaluate(async (b64) => {
+    const data = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+    const decoder = new ImageDecoder({ data, type: 'image/gif' });
+    await decoder.tracks.ready;
+    const count = decoder.tracks.selectedTrack.frameCount;
+    const look = async (frameIndex) => {
+      const { image } = await decoder.decode({ frameIndex });
+      const canvas = new OffscreenCanvas(image.displayWidth, image.displayHeight);
+      const ctx = canvas.getContext('2d');
+      ctx.drawImage(image, 0, 0);
+      const px = ctx.getImageData(0, 0, canvas.width, canvas.height).data;
+      let differing = 0;
+      for (let i = 0; i < px.length; i += 4) {
+        if ([0, 1, 2].some((c) => Math.abs(px[i + c] - px[c]) > 40)) differing++;
+      }
+      const size = [image.displayWidth, image.displayHeight];
+      image.close();
+      return { size, differing };
+    };
+    const first = await look(0);
+    const last = await look(count - 1);
+    return { count, size: first.size, first, last };
   }, Buffer.from(bytes).toString('base64'));
 }
 

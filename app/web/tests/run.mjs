@@ -9,7 +9,7 @@ import assert from 'node:assert/strict';
 import { chromium } from 'playwright-core';
 import {
   FLAGS, SITE, startServer, openApp, waitReady, snapshot, toScreen, frame, touch, fingerDrag, penStroke, ops, lift,
-  widgetRows, fileButton, tapWidget, saveBy, decodePng, dropFile,
+  widgetRows, fileButton, tapWidget, saveBy, decodePng, decodeGif, dropFile,
 } from './lib.mjs';
 
 const BACKENDS = (process.env.KAMIORI_WEB_BACKENDS || 'webgpu,webgl').split(',').filter(Boolean);
@@ -235,6 +235,37 @@ const tests = {
     await dropFile(fresh, 'kamiori.json', script.bytes.toString('utf8'));
     await fresh.page.waitForFunction(() => window.kamiori.snapshot().script.steps.length === 1, null, { timeout: 10000 });
     assert.deepEqual((await snapshot(fresh)).script, snap.script, 'the saved script reopens to the same document');
+    return t;
+  },
+
+  /**
+   * Animation downloads a GIF (and APNG by its format button) made in the page, a picture a frame, with a progress
+   * window while it runs; the GIF has a frame per moment (the flat sheet, 15 of the one step) at 600x600, from the
+   * flat sheet to the folded one.
+   */
+  async 'animation export: a GIF and an APNG made in the page'(browser, backend) {
+    const t = await openApp(browser, backend, '&open=/fixtures/creased.json');
+    await fingerDrag(t, new Map(), 1, [0.5, 0.9], [0.5, 0.1], 14);
+    assert.equal((await snapshot(t)).script.steps.length, 1, 'one step to animate');
+    const gifDone = saveBy(t, 'Animation', [], { timeout: 120000 });
+    await t.page.waitForFunction(() => /Exporting the animation/.test(window.kamiori.snapshot().message ?? ''));
+    await shot(t, 'animation-export-progress');
+    const gif = await gifDone;
+    assert.equal(gif.name, 'kamiori.gif');
+    assert.equal(gif.bytes.subarray(0, 6).toString('latin1'), 'GIF89a', 'a GIF signature');
+    fs.writeFileSync(path.join(SHOTS, `${backend}-animation.gif`), gif.bytes);
+    const frames = await decodeGif(t, gif.bytes);
+    assert.equal(frames.count, 16, `a frame per moment: ${JSON.stringify(frames)}`);
+    assert.deepEqual(frames.size, [600, 600], 'the default size');
+    assert.ok(frames.first.differing > 600 * 600 * 0.1, `the sheet is in the first frame: ${JSON.stringify(frames)}`);
+    assert.ok(frames.last.differing < frames.first.differing * 0.8, `the last frame is folded: ${JSON.stringify(frames)}`);
+    await t.page.waitForFunction(() => /Exported the animation to kamiori\.gif/.test(window.kamiori.snapshot().message));
+    const apng = await saveBy(t, 'Animation', ['APNG'], { timeout: 120000 });
+    assert.equal(apng.name, 'kamiori.apng');
+    assert.deepEqual([...apng.bytes.subarray(0, 8)], [137, 80, 78, 71, 13, 10, 26, 10], 'a PNG signature');
+    assert.ok(apng.bytes.includes(Buffer.from('acTL')), 'an animated PNG');
+    const first = await decodePng(t, apng.bytes);
+    assert.deepEqual([first.width, first.height], [600, 600], 'the APNG is the default size');
     return t;
   },
 
