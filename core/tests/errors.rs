@@ -161,11 +161,17 @@ fn a_diverging_solver_is_rolled_back_and_reported() {
 }
 
 #[test]
-fn a_crease_pattern_whose_creases_leave_a_sliver_outside_the_border_is_refused_with_a_reason() {
+fn a_crease_pattern_whose_creases_leave_a_sliver_outside_the_border_opens_without_it() {
     // Found by the `opx` fuzzer (kept as its regression seed): a crease ends 4e-8 outside the border near a
-    // corner, and the sheet it made had a border edge with faces on both sides.
+    // corner, and its piece there (within the weld distance, so kept) closed a sliver face outside the border:
+    // the sheet had a border edge with faces on both sides. The sliver is dropped, and said so.
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../fuzz/regressions/opx/border-edge-with-two-faces.opx");
     let text = std::fs::read_to_string(path).expect("the regression seed");
-    let err = kamiori_core::io::read_document(&text).err().expect("refused");
-    assert!(err.to_string().contains("do not make a sheet that holds together"), "{err}");
+    let (doc, notes) = kamiori_core::io::read_document_with_notes(&text).expect("opens");
+    let mesh = &doc.model().mesh;
+    mesh.validate().expect("a sheet that holds together");
+    let area: f64 = mesh.face_ids().map(|f| mesh.face_area(f)).sum();
+    let outline = kamiori_core::geometry::signed_area(mesh.outline());
+    assert!((area - outline).abs() <= 1e-9 * outline, "the faces cover the outline and no more: {area} vs {outline}");
+    assert!(notes.iter().any(|n| n.contains("outside the sheet")), "the note says what was left out: {notes:?}");
 }

@@ -123,10 +123,21 @@ pub fn build_sheet<K: LineKind>(
     dropped.outside = graph.retain_edges(|g, e| inside_or_on(outline, g.midpoint(e), weld));
     dropped.dangling = graph.prune_dangling().0;
     dropped.islands = graph.drop_islands();
-    let cycles = graph.face_cycles();
+    let (cycles, outside): (Vec<Cycle>, Vec<Cycle>) = graph
+        .face_cycles()
+        .into_iter()
+        .filter(|c| signed_area(&graph.corners(&c.vertices)) > 0.0)
+        .partition(|c| !lies_outside(&graph, outline, c, weld));
+    // A sliver between the border and a crease piece just outside it (within the weld distance, so kept): the
+    // face goes, and the pieces only it used.
+    let used: Option<std::collections::HashSet<usize>> =
+        (!outside.is_empty()).then(|| cycles.iter().flat_map(|c| c.edges.iter().copied()).collect());
+    if let Some(used) = &used {
+        dropped.outside += graph.edges.len() - used.len();
+    }
     let mut sheet = PlanarSheet { dropped, ..PlanarSheet::default() };
     let mut faces = Vec::new();
-    for cycle in cycles.into_iter().filter(|c| signed_area(&graph.corners(&c.vertices)) > 0.0) {
+    for cycle in cycles {
         if let Some(e) = cycle.repeated_edge() {
             return Err(ArrangeError::FaceWithHole { source: graph.edges[e].source });
         }
@@ -146,7 +157,9 @@ pub fn build_sheet<K: LineKind>(
     sheet.edges = graph
         .edges
         .iter()
-        .map(|e| SheetEdge {
+        .enumerate()
+        .filter(|(i, _)| used.as_ref().is_none_or(|u| u.contains(i)))
+        .map(|(_, e)| SheetEdge {
             ends: e.ends,
             kind: if e.assignment == K::BORDER { SheetEdgeKind::Border } else { SheetEdgeKind::Crease(e.assignment) },
         })
@@ -169,6 +182,25 @@ pub fn build_sheet<K: LineKind>(
     }
     sheet.compact();
     Ok(sheet)
+}
+
+/// Whether a face (a counter-clockwise cycle: its inside on the left of each edge) lies outside the outline: it
+/// walks a piece of the outline's border against the outline's own direction, so the border has it on its
+/// outer side. Exact for a face of any width (no point is tested against the outline).
+fn lies_outside<K: LineKind>(graph: &Graph<K>, outline: &[DVec2], cycle: &Cycle, weld: f64) -> bool {
+    let n = cycle.vertices.len();
+    (0..n).any(|k| {
+        let edge = &graph.edges[cycle.edges[k]];
+        if edge.assignment != K::BORDER {
+            return false;
+        }
+        let (u, v) = (graph.points[cycle.vertices[k]], graph.points[cycle.vertices[(k + 1) % n]]);
+        // The outline side it lies along (a border line inside the sheet, a slit, lies along none).
+        let side = (0..outline.len())
+            .map(|i| (outline[i], outline[(i + 1) % outline.len()]))
+            .find(|&(a, b)| segment_distance(u, a, b) <= weld && segment_distance(v, a, b) <= weld);
+        side.is_some_and(|(a, b)| (v - u).dot(b - a) < 0.0)
+    })
 }
 
 /// Whether a face is convex and counter-clockwise as the mesh's validation wants it, on a sheet of `size`.
