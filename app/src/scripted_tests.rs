@@ -492,6 +492,11 @@ fn a_named_valley_is_a_line_then_a_touch_on_the_flap_and_one_undo_step() {
     app.handle(event(2, PointerKind::Finger, Phase::Down, at, t + 0.5));
     let shown = app.display_model().into_owned();
     assert!(shown.mesh.vertices().all(|(_, v)| v.world.y <= 0.5 + 1e-9), "the preview shows the half folded down");
+    let marked = &app.overlays().snap_markers;
+    assert!(
+        marked.len() == 1 && (marked[0].truncate() - DVec2::new(0.5, 0.8)).length() < 1e-6,
+        "the finger's point is drawn where it touched: {marked:?}"
+    );
     assert!(app.doc().steps().is_empty(), "still nothing made");
     // ...and the lift makes it: one step, one op, version 2, the paper as previewed.
     app.handle(event(2, PointerKind::Finger, Phase::Up, at, t + 0.55));

@@ -157,7 +157,7 @@ impl Tool for NamedTool {
                     return (NamedTool::Idle, out);
                 };
                 let at = xy(hit.world);
-                let preview = fold_preview(cx, choice, from, to, at);
+                let preview = fold_preview(cx, choice, from, to, hit.world);
                 (NamedTool::Picking { pointer: g.pointer, from, to, at }, vec![preview])
             }
             (NamedTool::Drawing { pointer, start, end }, ToolPhase::Move) if pointer == g.pointer => {
@@ -189,7 +189,7 @@ impl Tool for NamedTool {
                 if moved == at {
                     return (NamedTool::Picking { pointer, from, to, at }, Vec::new());
                 }
-                let preview = fold_preview(cx, choice, from, to, moved);
+                let preview = fold_preview(cx, choice, from, to, hit.world);
                 (NamedTool::Picking { pointer, from, to, at: moved }, vec![preview])
             }
             (NamedTool::Picking { pointer, from, to, at }, ToolPhase::End { .. }) if pointer == g.pointer => {
@@ -244,9 +244,11 @@ fn made(cx: &ToolContext, op: &Op) -> Result<Model, String> {
     })
 }
 
-/// The preview while the flap is touched: the fold made, or the line alone when the paper refuses it.
-fn fold_preview(cx: &ToolContext, choice: NamedChoice, from: DVec3, to: DVec3, at: [f64; 2]) -> ToolCommand {
-    let op = choice.kind.op(xy(from), xy(to), at, choice.width);
+/// The preview while the flap is touched at `touch` (world): the fold made, or the line alone when the paper
+/// refuses it, and the finger's point (where it touched the paper before the fold).
+fn fold_preview(cx: &ToolContext, choice: NamedChoice, from: DVec3, to: DVec3, touch: DVec3) -> ToolCommand {
+    let op = choice.kind.op(xy(from), xy(to), xy(touch), choice.width);
     let model = made(cx, &op).ok();
-    ToolCommand::Preview(Box::new(Preview { stroke: Some([from, to]), model, ..Preview::default() }))
+    let snap_markers = vec![touch];
+    ToolCommand::Preview(Box::new(Preview { stroke: Some([from, to]), model, snap_markers, ..Preview::default() }))
 }
