@@ -25,7 +25,7 @@ const MAX_STEP_SECONDS: f64 = 60.0;
 const DEFAULT_VIEW: &str = "iso";
 /// The view of a step that sets none and whose diagram is seen from below.
 const DEFAULT_VIEW_BELOW: &str = "iso-below";
-/// GIF's NeuQuant: 1 learns from every pixel of the sample frames (best), 30 from one in 30 (fastest).
+/// GIF's NeuQuant: 1 learns from every pixel it is given (best), 30 from one in 30 (fastest).
 const GIF_SAMPLE_FACTOR: i32 = 10;
 
 /// What an animation is made with (the command line's flags, or the app's defaults).
@@ -363,34 +363,51 @@ impl Write for SharedBytes {
     }
 }
 
-/// A 256-colour palette learnt once (NeuQuant), and a table of the colours already looked up (indexed by the
-/// 24-bit colour; `UNKNOWN` until first seen): 32 MiB, one index per pixel however many frames.
+/// A 256-colour palette learnt once (NeuQuant), and a cache of the colours already looked up: 2^16 slots of
+/// (24-bit colour + 1, its index) chosen by a hash of the colour, a colour that finds its slot taken by another
+/// looked up again (the palette's answer is the same either way). A picture of folded paper holds a few thousand
+/// colours; the cache is 512 KiB, where a table of every colour would be 32 MiB to fill before the first frame.
 struct Palette {
     quant: color_quant::NeuQuant,
     rgb: Vec<u8>,
-    table: Vec<u16>,
+    cache: Vec<(u32, u8)>,
 }
 
-const UNKNOWN: u16 = u16::MAX;
+/// The palette is learnt from every `PALETTE_SAMPLE_STRIDE`-th pixel of every such row of its pictures.
+const PALETTE_SAMPLE_STRIDE: usize = 3;
+const CACHE_BITS: u32 = 16;
 
 impl Palette {
     fn learn(sample: &[RgbaImage]) -> Self {
-        let pixels: Vec<u8> = sample.iter().flat_map(|i| i.pixels.iter().copied()).collect();
+        // Every third pixel of every third row: the same colours in the same shares, for a ninth of the learning.
+        let stride = PALETTE_SAMPLE_STRIDE;
+        let mut pixels = Vec::new();
+        for image in sample {
+            let w = image.width as usize;
+            for row in image.pixels.chunks_exact(4 * w).step_by(stride) {
+                for p in row.chunks_exact(4).step_by(stride) {
+                    pixels.extend_from_slice(p);
+                }
+            }
+        }
         let quant = color_quant::NeuQuant::new(GIF_SAMPLE_FACTOR, 256, &pixels);
         let rgb = quant.color_map_rgb();
-        Self { quant, rgb, table: vec![UNKNOWN; 1 << 24] }
+        Self { quant, rgb, cache: vec![(0, 0); 1 << CACHE_BITS] }
     }
 
     fn indices(&mut self, rgba: &[u8]) -> Vec<u8> {
         let mut out = Vec::with_capacity(rgba.len() / 4);
         for p in rgba.chunks_exact(4) {
-            let key = (usize::from(p[0]) << 16) | (usize::from(p[1]) << 8) | usize::from(p[2]);
-            let mut index = self.table[key];
-            if index == UNKNOWN {
-                index = self.quant.index_of(&[p[0], p[1], p[2], 255]) as u16;
-                self.table[key] = index;
+            let colour = (u32::from(p[0]) << 16) | (u32::from(p[1]) << 8) | u32::from(p[2]);
+            let slot = (colour.wrapping_mul(0x9E37_79B1) >> (32 - CACHE_BITS)) as usize;
+            let (kept, index) = self.cache[slot];
+            if kept == colour + 1 {
+                out.push(index);
+            } else {
+                let index = self.quant.index_of(&[p[0], p[1], p[2], 255]) as u8;
+                self.cache[slot] = (colour + 1, index);
+                out.push(index);
             }
-            out.push(index as u8);
         }
         out
     }

@@ -32,6 +32,19 @@ impl Clock {
     }
 }
 
+/// The samples per pixel asked for the live view, overriding the choice by the GPU (see
+/// `window::live_view_samples`): `KAMIORI_MSAA=1` or `4` on the desktop, `?msaa=1` or `4` in the page.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn asked_msaa() -> Option<u32> {
+    std::env::var("KAMIORI_MSAA").ok()?.trim().parse().ok()
+}
+
+/// The samples per pixel asked for the live view by the page's address (`?msaa=1` or `4`).
+#[cfg(target_arch = "wasm32")]
+pub fn asked_msaa() -> Option<u32> {
+    browser::query("msaa")?.trim().parse().ok()
+}
+
 /// Reads a text file; the error names the file. A file over [`MAX_FILE_BYTES`] is refused before it is read.
 ///
 /// [`MAX_FILE_BYTES`]: kamiori_core::limits::MAX_FILE_BYTES

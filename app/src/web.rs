@@ -23,6 +23,7 @@ use crate::camera_control::ViewCamera;
 use crate::demo::DemoPlayer;
 use crate::input::{CanvasInput, PointerKind};
 use crate::platform::Instant;
+use crate::platform::browser::query;
 use crate::ui::{FileAction, UiState};
 use crate::view::ScreenView;
 use crate::web_files::{self, Inbox};
@@ -36,6 +37,8 @@ const ERROR_ID: &str = "kamiori-error";
 const LOADING_ID: &str = "kamiori-loading";
 /// Frame times kept for the average in the snapshot.
 const FRAME_TIMES_KEPT: usize = 120;
+/// Frames kept in the pacing log (at 60 a second, the last 20 s).
+const FRAME_LOG_KEPT: usize = 1200;
 /// Pen pressures kept for the snapshot.
 const PEN_PRESSURES_KEPT: usize = 256;
 
@@ -46,11 +49,6 @@ pub enum Backend {
     Auto,
     WebGl,
     WebGpu,
-}
-
-fn query(name: &str) -> Option<String> {
-    let search = web_sys::window()?.location().search().ok()?;
-    web_sys::UrlSearchParams::new_with_str(&search).ok()?.get(name)
 }
 
 fn backend_param() -> Backend {
@@ -198,6 +196,8 @@ struct Shared {
     frames: u64,
     first_frame_ms: Option<f64>,
     frame_ms: VecDeque<f64>,
+    /// The last frames' times, for the tests' pacing checks.
+    frame_log: VecDeque<FrameLog>,
     message: Option<String>,
     pen: PenState,
     pen_pressures: VecDeque<f64>,
@@ -205,6 +205,19 @@ struct Shared {
     widgets: Vec<Widget>,
     /// The name of the file offered beside the document, while it is.
     offer: Option<String>,
+}
+
+/// One frame's times in ms: when it began (the page's clock), since the frame before began, and its parts:
+/// the input handled since the frame before (a fold that lands runs there), the panels, the scene, drawing.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct FrameLog {
+    pub at_ms: f64,
+    pub gap_ms: f64,
+    pub frame_ms: f64,
+    pub input_ms: f64,
+    pub ui_ms: f64,
+    pub scene_ms: f64,
+    pub render_ms: f64,
 }
 
 /// A widget that can be tapped, as the last frame laid it out (for the tests' hit targets).
@@ -255,6 +268,8 @@ pub struct WebSide {
     seen_revision: Option<u64>,
     saved_json: Option<String>,
     frame_start: Option<Instant>,
+    /// When the frame began on the page's clock (ms).
+    frame_start_ms: f64,
     /// A picture export on its way back from the GPU, and the name it is downloaded as.
     picture: Option<(std::path::PathBuf, PendingReadback)>,
 }
@@ -273,6 +288,7 @@ impl WebSide {
             seen_revision: None,
             saved_json: None,
             frame_start: None,
+            frame_start_ms: 0.0,
             picture: None,
         };
         if let Err(e) = web_files::listen_for_drops(&side.inbox) {
@@ -319,6 +335,7 @@ impl WebSide {
     /// Returns a document the user opened (it replaces a demo too).
     pub fn before_frame(&mut self, ctx: &egui::Context, state: &mut AppState) -> Option<Document> {
         self.frame_start = Some(Instant::now());
+        self.frame_start_ms = page_now_ms();
         if let Some(note) = self.note.take() {
             state.say(note);
         }
@@ -391,9 +408,17 @@ impl WebSide {
         }
     }
 
-    /// After a frame: the hook's state, and the document into `localStorage` when it changed.
-    pub fn after_frame(&mut self, state: &AppState, scale: f64, adapter: &str, demo_done: Option<bool>) {
-        let now_ms = web_sys::window().and_then(|w| w.performance()).map_or(0.0, |p| p.now());
+    /// After a frame: the hook's state (`parts`: the frame's times as the window measured them, in ms), and the
+    /// document into `localStorage` when it changed.
+    pub fn after_frame(
+        &mut self,
+        state: &AppState,
+        scale: f64,
+        adapter: &str,
+        demo_done: Option<bool>,
+        parts: FrameLog,
+    ) {
+        let now_ms = page_now_ms();
         let mut shared = self.shared.borrow_mut();
         if self.seen_revision != Some(state.revision) {
             self.seen_revision = Some(state.revision);
@@ -418,12 +443,23 @@ impl WebSide {
             if shared.frame_ms.len() >= FRAME_TIMES_KEPT {
                 shared.frame_ms.pop_front();
             }
-            shared.frame_ms.push_back(start.elapsed().as_secs_f64() * 1000.0);
+            let frame_ms = start.elapsed().as_secs_f64() * 1000.0;
+            shared.frame_ms.push_back(frame_ms);
+            let gap_ms = shared.frame_log.back().map_or(0.0, |f| self.frame_start_ms - f.at_ms);
+            if shared.frame_log.len() >= FRAME_LOG_KEPT {
+                shared.frame_log.pop_front();
+            }
+            shared.frame_log.push_back(FrameLog { at_ms: self.frame_start_ms, gap_ms, frame_ms, ..parts });
         }
         shared.message = state.message.as_ref().map(|m| m.text.clone());
         shared.offer = state.offer.as_ref().map(|o| o.name.clone());
         shared.demo_done = demo_done;
     }
+}
+
+/// The page's clock, ms.
+fn page_now_ms() -> f64 {
+    web_sys::window().and_then(|w| w.performance()).map_or(0.0, |p| p.now())
 }
 
 /// A capture-phase listener on the page sees each pointer event before winit's own listener on the canvas.
@@ -497,6 +533,8 @@ fn snapshot_json(s: &Shared) -> String {
         "first_frame_ms": s.first_frame_ms,
         "frame_ms_avg": s.frame_ms.iter().sum::<f64>() / n,
         "frame_ms_max": s.frame_ms.iter().copied().fold(0.0, f64::max),
+        // [at, gap, frame, input, ui, scene, render] per frame, ms.
+        "frame_log": s.frame_log.iter().map(|f| [f.at_ms, f.gap_ms, f.frame_ms, f.input_ms, f.ui_ms, f.scene_ms, f.render_ms]).collect::<Vec<_>>(),
         "message": s.message,
         "pen": { "pressures": s.pen_pressures, "tilt_deg": s.pen.tilt_deg },
         "demo_done": s.demo_done,

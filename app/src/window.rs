@@ -515,7 +515,15 @@ impl WindowApp {
         #[cfg(target_arch = "wasm32")]
         if let Some(web) = &mut self.web {
             let done = self.demo.as_ref().map(|d| d.player.done_at_s().is_some());
-            web.after_frame(&self.state, window.scale_factor(), &gpu.adapter_name, done);
+            let ms = |s: f64| s * 1000.0;
+            let parts = crate::web::FrameLog {
+                input_ms: ms(self.input_s),
+                ui_ms: ms(ui_s),
+                scene_ms: ms(scene_s),
+                render_ms: ms(render_s),
+                ..Default::default()
+            };
+            web.after_frame(&self.state, window.scale_factor(), &gpu.adapter_name, done, parts);
         }
         self.scene = Some((self.state.revision, scene));
         self.record(ui_s, scene_s, render_s, faces);
@@ -679,6 +687,20 @@ impl WindowApp {
     }
 }
 
+/// Samples per pixel of the live view: 4× MSAA, but none on a GPU that draws in software (a CPU adapter:
+/// lavapipe, llvmpipe, SwiftShader, which WebGL names and WebGPU marks as a fallback adapter), where the
+/// multisampled targets would set the pace of every frame; `asked` (1 or 4) overrides.
+fn live_view_samples(info: &wgpu::AdapterInfo, asked: Option<u32>) -> u32 {
+    use kamiori_render::gpu::{MSAA_SAMPLES, NO_MSAA};
+    if let Some(n) = asked.filter(|n| [NO_MSAA, MSAA_SAMPLES].contains(n)) {
+        return n;
+    }
+    let name = info.name.to_ascii_lowercase();
+    let software = info.device_type == wgpu::DeviceType::Cpu
+        || ["swiftshader", "llvmpipe", "lavapipe", "softpipe"].iter().any(|s| name.contains(s));
+    if software { NO_MSAA } else { MSAA_SAMPLES }
+}
+
 impl Gpu {
     async fn new(instance: &wgpu::Instance, window: Arc<Window>) -> Result<Self, String> {
         let size = window.inner_size();
@@ -722,7 +744,9 @@ impl Gpu {
         // A browser's WebGL2 may lack what a shader needs: say so instead of stopping with a panic.
         #[cfg(target_arch = "wasm32")]
         let scopes = [wgpu::ErrorFilter::Internal, wgpu::ErrorFilter::Validation].map(|f| device.push_error_scope(f));
-        let renderer = kamiori_render::gpu::Renderer::new(&device, format);
+        let info = adapter.get_info();
+        let samples = live_view_samples(&info, crate::platform::asked_msaa());
+        let renderer = kamiori_render::gpu::Renderer::with_samples(&device, format, samples);
         let egui_renderer = egui_wgpu::Renderer::new(&device, format, egui_wgpu::RendererOptions::default());
         #[cfg(target_arch = "wasm32")]
         for scope in scopes.into_iter().rev() {
@@ -731,7 +755,6 @@ impl Gpu {
                 return Err(format!("this browser's graphics ({backend:?}) cannot draw Kamiori: {e}"));
             }
         }
-        let info = adapter.get_info();
         Ok(Self {
             surface,
             device,
@@ -739,7 +762,7 @@ impl Gpu {
             config,
             renderer,
             egui_renderer,
-            adapter_name: format!("{} ({:?})", info.name, info.backend),
+            adapter_name: format!("{} ({:?}, {samples}× MSAA)", info.name, info.backend),
         })
     }
 

@@ -12,6 +12,12 @@ pub fn js_error(e: JsValue) -> String {
     e.as_string().or_else(|| js_sys::JSON::stringify(&e).ok().and_then(|s| s.as_string())).unwrap_or_default()
 }
 
+/// A parameter of the page's address (`?name=value`).
+pub fn query(name: &str) -> Option<String> {
+    let search = web_sys::window()?.location().search().ok()?;
+    web_sys::UrlSearchParams::new_with_str(&search).ok()?.get(name)
+}
+
 /// The page's document.
 pub fn document() -> Result<web_sys::Document, String> {
     web_sys::window().and_then(|w| w.document()).ok_or_else(|| "no document".to_string())
@@ -49,6 +55,14 @@ fn mime(name: &str) -> &'static str {
     let lower = name.to_ascii_lowercase();
     if lower.ends_with(".png") {
         "image/png"
+    } else if lower.ends_with(".apng") {
+        "image/apng"
+    } else if lower.ends_with(".gif") {
+        "image/gif"
+    } else if lower.ends_with(".pdf") {
+        "application/pdf"
+    } else if lower.ends_with(".glb") {
+        "model/gltf-binary"
     } else if lower.ends_with(".svg") {
         "image/svg+xml"
     } else {

@@ -39,6 +39,47 @@ const tests = {
   },
 
   /**
+   * Frame pacing: a finger folds the creased sheet in half slowly (back and forth, a move every frame, several
+   * seconds) and lifts. Each of our frames after the first second of the drag, the lift's included, is timed on the
+   * page's clock with where its time went (input handled since the frame before, where a fold that lands runs;
+   * the panels; the scene; drawing): none may take over 50 ms. The page's own frame rate (requestAnimationFrame,
+   * set here by SwiftShader drawing and compositing the canvas on the CPU) is reported beside it.
+   */
+  async 'frame pacing: a slow fold drag and its lift'(browser, backend) {
+    const t = await openApp(browser, backend, '&open=/fixtures/creased.json');
+    const fingers = new Map();
+    await t.page.evaluate(() => {
+      window.kamioriRafs = [];
+      const loop = (at) => { window.kamioriRafs.push(at); requestAnimationFrame(loop); };
+      requestAnimationFrame(loop);
+    });
+    await fingerDrag(t, fingers, 1, [0.5, 0.9], [0.5, 0.15], 1, { up: false });
+    const start = await t.page.evaluate(() => performance.now());
+    for (let round = 0; round < 2; round++) {
+      await fingerDrag(t, fingers, 1, [0.5, 0.15], [0.5, 0.6], 12, { down: false, up: false });
+      await fingerDrag(t, fingers, 1, [0.5, 0.6], [0.5, 0.15], 12, { down: false, up: false });
+    }
+    fingers.delete(1);
+    await lift(t, fingers);
+    for (let i = 0; i < 5; i++) await frame(t);
+    const [end, rafs] = await t.page.evaluate(() => [performance.now(), window.kamioriRafs]);
+    const snap = await snapshot(t);
+    assert.equal(ops(snap).at(-1)?.op, 'fold', `the drag folded: ${JSON.stringify(snap.script)}`);
+    assert.ok(end - start > 2000, `the drag lasted more than two seconds: ${end - start} ms`);
+    const log = snap.frame_log.filter(([at]) => at >= start + 1000 && at <= end);
+    assert.ok(log.length >= 40, `frames were logged through the drag: ${log.length}`);
+    const worst = log.reduce((a, b) => (b[2] > a[2] ? b : a));
+    const gaps = rafs.filter((at) => at >= start + 1000).map((at, i, all) => (i ? at - all[i - 1] : 0)).slice(1).sort((a, b) => a - b);
+    t.pacing = `${log.length} frames after the first second: worst ${worst[2].toFixed(1)} ms at ${Math.round(worst[0] - start)} ms `
+      + `(input ${worst[3].toFixed(1)}, ui ${worst[4].toFixed(1)}, scene ${worst[5].toFixed(1)}, render ${worst[6].toFixed(1)}); `
+      + `the page's frames ${gaps[gaps.length >> 1].toFixed(0)} ms apart (median), ${gaps.at(-1).toFixed(0)} at most`;
+    console.log(`     ${backend} pacing: ${t.pacing}`);
+    fs.writeFileSync(path.join(SHOTS, `${backend}-pacing-frames.json`), JSON.stringify({ start, log: snap.frame_log, rafs }));
+    assert.ok(worst[2] <= 50, `a frame over 50 ms: ${t.pacing}`);
+    return t;
+  },
+
+  /**
    * A shared link (?open=) that is reloaded, as tablets reload background tabs: the folding comes back from
    * localStorage whatever the link asks to open, and the link's file is offered beside it (a tap opens it).
    */
@@ -483,8 +524,16 @@ for (const backend of BACKENDS) {
     try {
       t = await test(browser, backend);
       const s = await snapshot(t);
+      const slug = name.replace(/[^a-z0-9]+/gi, '-');
+      fs.writeFileSync(path.join(SHOTS, `${backend}-${slug}-frames.json`), JSON.stringify(s.frame_log));
+      // The page's first second (the font atlas, the pipelines' first use) apart.
+      const settled = s.frame_log.filter(([at]) => at >= s.first_frame_ms + 1000);
+      const w = settled.reduce((a, b) => (b[2] > (a?.[2] ?? -1) ? b : a), null);
+      const settledMax = w ? `${w[2].toFixed(1)} (input ${w[3].toFixed(1)}, ui ${w[4].toFixed(1)}, scene ${w[5].toFixed(1)}, `
+        + `render ${w[6].toFixed(1)})` : '-';
       console.log(`ok   ${backend} ${name} (${Date.now() - started} ms; first frame ${Math.round(s.first_frame_ms)} ms, `
-        + `frame ${s.frame_ms_avg.toFixed(1)} ms avg / ${s.frame_ms_max.toFixed(1)} max, ${s.adapter})`);
+        + `frame ${s.frame_ms_avg.toFixed(1)} ms avg / ${s.frame_ms_max.toFixed(1)} max, `
+        + `${settledMax} max after the first second, ${s.adapter})`);
       if (t.errors.length) console.log(`     console errors: ${t.errors.join(' | ').slice(0, 500)}`);
     } catch (e) {
       failed++;

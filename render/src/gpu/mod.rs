@@ -36,7 +36,7 @@ use std::path::Path;
 pub use camera::{Camera, FIELD_OF_VIEW_DEG, FRAME_MARGIN, ORBIT_RAD_PER_PX, Projection, ZOOM_RANGE};
 pub use offscreen::{Offscreen, PendingReadback};
 pub use overlays::{Circle, Overlays};
-pub use renderer::{MSAA_SAMPLES, Renderer, TABLE_COLOR};
+pub use renderer::{MSAA_SAMPLES, NO_MSAA, Renderer, TABLE_COLOR};
 pub use scene::{LineKind, Scene, SceneBend, SceneEdge, SceneFace};
 /// The wgpu this renderer is built with, for callers that need its types.
 pub use wgpu;

@@ -350,4 +350,36 @@ mod tests {
         assert!(blocking.pixels.chunks_exact(4).any(|p| p != background), "the paper is in the picture");
         assert!(matches!(pending.poll(offscreen.device()), Some(Err(RenderError::Readback(_)))), "taken once");
     }
+
+    /// The live view's renderer without multisampling (software GPUs) draws the 4× picture but for the edges'
+    /// antialiasing, and one renderer drawing at two sizes by turns (a window and an export's pictures) keeps
+    /// each size's targets: the same picture every time.
+    #[test]
+    fn one_sample_draws_the_picture_but_its_edges_and_sizes_can_alternate() {
+        let script = Script::parse(
+            r#"{ "format": "kamiori-script", "version": 1, "paper": {}, "steps": [ { "title": "half", "ops": [
+                { "op": "crease", "from": [0.0, 0.5], "to": [1.0, 0.5] },
+                { "op": "fold", "at": [0.5, 0.9], "angle": 120 } ] } ] }"#,
+        )
+        .expect("a valid script");
+        let doc = Document::from_script(&script).expect("the script replays");
+        let scene = Scene::from_model(doc.model(), doc.paper(), doc.thickness());
+        let camera = Camera::iso(scene.sheet_min, scene.sheet_max);
+        let none = Overlays::default();
+        let mut offscreen = Offscreen::new().expect("the render tests need a graphics adapter");
+        let antialiased = offscreen.render(&scene, &none, &camera, [200, 160]).expect("drawn");
+        let format = offscreen.renderer.target_format();
+        offscreen.renderer = Renderer::with_samples(&offscreen.device, format, crate::gpu::NO_MSAA);
+        assert_eq!(offscreen.renderer.samples(), crate::gpu::NO_MSAA);
+        let plain = offscreen.render(&scene, &none, &camera, [200, 160]).expect("drawn");
+        let close = |a: &[u8], b: &[u8]| a.iter().zip(b).all(|(x, y)| x.abs_diff(*y) <= 8);
+        let pixels = |i: &RgbaImage| i.pixels.chunks_exact(4).map(<[u8]>::to_vec).collect::<Vec<_>>();
+        let (a, p) = (pixels(&antialiased), pixels(&plain));
+        let same = a.iter().zip(&p).filter(|(x, y)| close(x, y)).count();
+        assert!(same as f64 >= 0.97 * a.len() as f64, "{same} of {} pixels as at 4×", a.len());
+        assert!(same < a.len(), "the edges are not antialiased");
+        let small = offscreen.render(&scene, &none, &camera, [64, 48]).expect("drawn");
+        assert_eq!(offscreen.render(&scene, &none, &camera, [200, 160]).expect("drawn"), plain);
+        assert_eq!(offscreen.render(&scene, &none, &camera, [64, 48]).expect("drawn"), small);
+    }
 }

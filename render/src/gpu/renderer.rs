@@ -15,6 +15,9 @@ use super::style;
 
 /// Samples per pixel of the antialiased colour and depth targets.
 pub const MSAA_SAMPLES: u32 = 4;
+/// Samples per pixel without multisampling: a GPU that draws in software (SwiftShader, lavapipe) keeps up with a
+/// live view only so (in the browser tests a fold drag's frames come 116 ms apart on WebGPU at 4×, 33 ms at 1×).
+pub const NO_MSAA: u32 = 1;
 /// The table under the paper (sRGB).
 pub const TABLE_COLOR: [u8; 3] = [0x30, 0x36, 0x3d];
 /// Depth format of the pass.
@@ -84,10 +87,14 @@ impl FrameBuffer {
     }
 }
 
-/// The MSAA colour and depth targets, for one size.
+/// How many sizes' targets a renderer keeps.
+const TARGET_SIZES_KEPT: usize = 2;
+
+/// The MSAA colour (none without multisampling: the pass draws into the target itself) and depth targets, for
+/// one size.
 struct Targets {
     size: [u32; 2],
-    color: wgpu::TextureView,
+    color: Option<wgpu::TextureView>,
     depth: wgpu::TextureView,
 }
 
@@ -103,6 +110,8 @@ struct Pipelines {
 /// Draws scenes into textures of one format (a window surface's, or an offscreen image's).
 pub struct Renderer {
     target_format: wgpu::TextureFormat,
+    /// Samples per pixel: [`MSAA_SAMPLES`] or [`NO_MSAA`].
+    samples: u32,
     pipelines: Pipelines,
     uniforms: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
@@ -111,14 +120,24 @@ pub struct Renderer {
     model_lines: FrameBuffer,
     overlay_lines: FrameBuffer,
     points: FrameBuffer,
-    targets: Option<Targets>,
+    /// The targets of the last sizes drawn at, the latest last (a window that also draws an export's pictures
+    /// keeps both instead of making them anew twice a frame).
+    targets: Vec<Targets>,
     /// Physical pixels per logical pixel: scales every line width and marker size (HiDPI screens). Default 1.
     pub pixels_per_point: f32,
 }
 
 impl Renderer {
-    /// Pipelines for drawing into textures of `target_format` (sRGB or not: the shaders encode when needed).
+    /// Pipelines for drawing into textures of `target_format` (sRGB or not: the shaders encode when needed), with
+    /// [`MSAA_SAMPLES`] samples a pixel.
     pub fn new(device: &wgpu::Device, target_format: wgpu::TextureFormat) -> Self {
+        Self::with_samples(device, target_format, MSAA_SAMPLES)
+    }
+
+    /// As [`Renderer::new`] with `samples` a pixel: [`MSAA_SAMPLES`], or [`NO_MSAA`] (any other count is taken as
+    /// [`MSAA_SAMPLES`]).
+    pub fn with_samples(device: &wgpu::Device, target_format: wgpu::TextureFormat, samples: u32) -> Self {
+        let samples = if samples == NO_MSAA { NO_MSAA } else { MSAA_SAMPLES };
         let uniforms = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("kamiori frame uniforms"),
             contents: bytemuck::bytes_of(&FrameUniforms::zeroed()),
@@ -144,7 +163,8 @@ impl Renderer {
         });
         Self {
             target_format,
-            pipelines: Pipelines::new(device, &layout, target_format),
+            samples,
+            pipelines: Pipelines::new(device, &layout, target_format, samples),
             uniforms,
             bind_group,
             paper: FrameBuffer::new("kamiori paper"),
@@ -152,7 +172,7 @@ impl Renderer {
             model_lines: FrameBuffer::new("kamiori edges"),
             overlay_lines: FrameBuffer::new("kamiori overlay lines"),
             points: FrameBuffer::new("kamiori markers"),
-            targets: None,
+            targets: Vec::new(),
             pixels_per_point: 1.0,
         }
     }
@@ -160,6 +180,11 @@ impl Renderer {
     /// The format this renderer draws into.
     pub fn target_format(&self) -> wgpu::TextureFormat {
         self.target_format
+    }
+
+    /// Samples per pixel.
+    pub fn samples(&self) -> u32 {
+        self.samples
     }
 
     /// Clears to the table colour and draws scene + overlays into `target` (resolving MSAA), in its own render
@@ -187,14 +212,28 @@ impl Renderer {
         self.model_lines.upload(device, queue, &geometry::model_lines(scene));
         self.overlay_lines.upload(device, queue, &geometry::overlay_lines(overlays));
         self.points.upload(device, queue, &geometry::overlay_points(overlays));
-        let Some(targets) = &self.targets else { return };
+        let Some(targets) = self.targets.last() else { return };
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("kamiori scene"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: &targets.color,
-                depth_slice: None,
-                resolve_target: Some(target),
-                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(self.clear_color()), store: wgpu::StoreOp::Discard },
+            color_attachments: &[Some(match &targets.color {
+                Some(msaa) => wgpu::RenderPassColorAttachment {
+                    view: msaa,
+                    depth_slice: None,
+                    resolve_target: Some(target),
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(self.clear_color()),
+                        store: wgpu::StoreOp::Discard,
+                    },
+                },
+                None => wgpu::RenderPassColorAttachment {
+                    view: target,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(self.clear_color()),
+                        store: wgpu::StoreOp::Store,
+                    },
+                },
             })],
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                 view: &targets.depth,
@@ -214,9 +253,15 @@ impl Renderer {
         draw_instances(&mut pass, &p.points, &self.points);
     }
 
+    /// Makes the targets of `size` the last of [`Renderer::targets`], made if none is kept.
     fn ensure_targets(&mut self, device: &wgpu::Device, size: [u32; 2]) {
-        if self.targets.as_ref().is_some_and(|t| t.size == size) {
+        if let Some(k) = self.targets.iter().position(|t| t.size == size) {
+            let kept = self.targets.remove(k);
+            self.targets.push(kept);
             return;
+        }
+        if self.targets.len() >= TARGET_SIZES_KEPT {
+            self.targets.remove(0);
         }
         let texture = |label, format| {
             device
@@ -224,7 +269,7 @@ impl Renderer {
                     label: Some(label),
                     size: wgpu::Extent3d { width: size[0], height: size[1], depth_or_array_layers: 1 },
                     mip_level_count: 1,
-                    sample_count: MSAA_SAMPLES,
+                    sample_count: self.samples,
                     dimension: wgpu::TextureDimension::D2,
                     format,
                     usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
@@ -232,9 +277,9 @@ impl Renderer {
                 })
                 .create_view(&wgpu::TextureViewDescriptor::default())
         };
-        self.targets = Some(Targets {
+        self.targets.push(Targets {
             size,
-            color: texture("kamiori msaa colour", self.target_format),
+            color: (self.samples > NO_MSAA).then(|| texture("kamiori msaa colour", self.target_format)),
             depth: texture("kamiori msaa depth", DEPTH_FORMAT),
         });
     }
@@ -326,7 +371,12 @@ struct PipelineSpec<'a> {
 }
 
 impl Pipelines {
-    fn new(device: &wgpu::Device, bind_layout: &wgpu::BindGroupLayout, format: wgpu::TextureFormat) -> Self {
+    fn new(
+        device: &wgpu::Device,
+        bind_layout: &wgpu::BindGroupLayout,
+        format: wgpu::TextureFormat,
+        samples: u32,
+    ) -> Self {
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("kamiori"),
             bind_group_layouts: &[Some(bind_layout)],
@@ -341,7 +391,7 @@ impl Pipelines {
         let paper = module("kamiori paper", include_str!("shaders/paper.wgsl"));
         let lines = module("kamiori lines", include_str!("shaders/lines.wgsl"));
         let points = module("kamiori points", include_str!("shaders/points.wgsl"));
-        let build = |spec: PipelineSpec| build_pipeline(device, &layout, format, spec);
+        let build = |spec: PipelineSpec| build_pipeline(device, &layout, format, samples, spec);
         let face_bias = wgpu::DepthBiasState { constant: 0, slope_scale: FACE_SLOPE_BIAS, clamp: 0.0 };
         let paper_buffer = vertex_layout::<PaperVertex>(wgpu::VertexStepMode::Vertex, &PAPER_ATTRIBUTES);
         let line_buffer = vertex_layout::<LineInstance>(wgpu::VertexStepMode::Instance, &LINE_ATTRIBUTES);
@@ -392,6 +442,7 @@ fn build_pipeline(
     device: &wgpu::Device,
     layout: &wgpu::PipelineLayout,
     format: wgpu::TextureFormat,
+    samples: u32,
     spec: PipelineSpec,
 ) -> wgpu::RenderPipeline {
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
@@ -416,7 +467,7 @@ fn build_pipeline(
             stencil: wgpu::StencilState::default(),
             bias: spec.bias,
         }),
-        multisample: wgpu::MultisampleState { count: MSAA_SAMPLES, ..Default::default() },
+        multisample: wgpu::MultisampleState { count: samples, ..Default::default() },
         fragment: Some(wgpu::FragmentState {
             module: spec.module,
             entry_point: Some(spec.fragment),
