@@ -40,6 +40,11 @@ enum Work {
     Thread(JoinHandle<Result<String, String>>),
     /// The window draws its pictures one at a time (see [`ExportJob::draw_frames`]).
     Frames(Box<FramedAnimation>),
+    /// The window draws one picture: what to draw (until it is drawn), then the picture on its way back.
+    Picture {
+        request: Option<Box<FrameRequest>>,
+        pending: Option<PendingReadback>,
+    },
     /// The outcome, until [`ExportJob::wait`] takes it.
     Finished(Result<String, String>),
     Collected,
@@ -151,22 +156,56 @@ impl ExportJob {
         })
     }
 
+    /// A picture of the model (.png) the window draws as `request` says and writes once it is back from the GPU
+    /// (a download in the browser). Too quick for a progress window.
+    pub fn start_picture(path: &Path, request: FrameRequest) -> Self {
+        Self {
+            path: path.to_path_buf(),
+            what: "the picture",
+            unit: "picture",
+            done: Arc::new(AtomicUsize::new(0)),
+            total: Arc::new(AtomicUsize::new(1)),
+            cancel: Arc::new(AtomicBool::new(false)),
+            work: Work::Picture { request: Some(Box::new(request)), pending: None },
+        }
+    }
+
     /// Whether the window is to draw this job's pictures (then it calls [`ExportJob::draw_frames`] every frame).
     pub fn wants_frames(&self) -> bool {
-        matches!(self.work, Work::Frames(_))
+        matches!(self.work, Work::Frames(_) | Work::Picture { .. })
+    }
+
+    /// Whether the job shows a window with its progress and Cancel (a single picture does not).
+    pub fn shows_progress(&self) -> bool {
+        !matches!(self.work, Work::Picture { .. })
     }
 
     /// For a job the window draws: takes the picture on its way back once the GPU has it, and asks `draw` for the
     /// next one (it draws the scene and starts reading it back). After the last picture the file is written.
     /// Does nothing for other jobs.
     pub fn draw_frames(&mut self, device: &wgpu::Device, draw: &mut dyn FnMut(&FrameRequest) -> PendingReadback) {
-        let Work::Frames(frames) = &mut self.work else { return };
-        let outcome = if self.cancel.load(Ordering::Relaxed) {
-            Some(Err(CANCELLED.to_string()))
-        } else {
-            frames.advance(device, draw, &self.path)
+        let outcome = match &mut self.work {
+            _ if self.cancel.load(Ordering::Relaxed) => Some(Err(CANCELLED.to_string())),
+            Work::Frames(frames) => {
+                let outcome = frames.advance(device, draw, &self.path);
+                self.done.store(frames.writer.progress().0, Ordering::Relaxed);
+                outcome
+            }
+            Work::Picture { request, pending } => {
+                if let Some(request) = request.take() {
+                    *pending = Some(draw(&request));
+                }
+                let image = pending.as_mut().and_then(|p| p.poll(device));
+                image.map(|image| {
+                    self.done.store(1, Ordering::Relaxed);
+                    let image = image.map_err(|e| format!("reading the picture back failed: {e}"))?;
+                    let png = kamiori_render::gpu::png_bytes(&opaque(image)).map_err(|e| e.to_string())?;
+                    crate::platform::write_bytes(&self.path, &png)?;
+                    Ok(format!("Saved a picture to {}.", self.path.display()))
+                })
+            }
+            _ => None,
         };
-        self.done.store(frames.writer.progress().0, Ordering::Relaxed);
         if let Some(outcome) = outcome {
             self.work = Work::Finished(outcome);
         }
@@ -188,7 +227,7 @@ impl ExportJob {
         match &self.work {
             #[cfg(not(target_arch = "wasm32"))]
             Work::Thread(worker) => worker.is_finished(),
-            Work::Frames(_) => false,
+            Work::Frames(_) | Work::Picture { .. } => false,
             Work::Finished(_) | Work::Collected => true,
         }
     }
@@ -198,7 +237,7 @@ impl ExportJob {
         match std::mem::replace(&mut self.work, Work::Collected) {
             #[cfg(not(target_arch = "wasm32"))]
             Work::Thread(w) => w.join().unwrap_or_else(|_| Err("the export stopped unexpectedly".into())),
-            Work::Frames(_) => Err("the export has not finished".into()),
+            Work::Frames(_) | Work::Picture { .. } => Err("the export has not finished".into()),
             Work::Finished(outcome) => outcome,
             Work::Collected => Err("the export was already collected".into()),
         }
@@ -288,6 +327,10 @@ pub fn export_bytes(
 pub fn export_window(ctx: &egui::Context, job: &ExportJob, out: &mut Vec<crate::ui::UiCommand>) {
     if job.is_finished() {
         out.push(crate::ui::UiCommand::ExportDone);
+        return;
+    }
+    if !job.shows_progress() {
+        ctx.request_repaint();
         return;
     }
     let (done, total) = job.progress();
@@ -461,6 +504,26 @@ mod tests {
         .expect("replays");
         let e = ExportJob::start_animation_frames(&empty, &path, small()).err().expect("refused");
         assert!(e.contains("no steps"), "{e}");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_picture_the_window_draws_is_written_once_it_is_back_and_shows_no_progress_window() {
+        let dir = std::env::temp_dir().join(format!("kamiori-export-picture-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("temp dir");
+        let path = dir.join("kite.png");
+        let doc = kite();
+        let scene = kamiori_render::gpu::Scene::from_model(doc.model(), doc.paper(), doc.thickness());
+        let camera = kamiori_render::gpu::Camera::iso(scene.sheet_min, scene.sheet_max);
+        let mut job = ExportJob::start_picture(&path, FrameRequest { scene, camera, size: [96, 64] });
+        assert!(job.wants_frames() && !job.shows_progress() && !job.is_finished());
+        draw_like_the_window(&mut job, [96, 64]);
+        assert_eq!(job.progress(), (1, 1));
+        assert_eq!(job.wait().expect("saved"), format!("Saved a picture to {}.", path.display()));
+        let bytes = std::fs::read(&path).expect("written");
+        let decoder = png::Decoder::new(std::io::Cursor::new(bytes));
+        let info = decoder.read_info().expect("a PNG").info().clone();
+        assert_eq!((info.width, info.height), (96, 64));
         let _ = std::fs::remove_dir_all(&dir);
     }
 }

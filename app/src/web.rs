@@ -14,7 +14,6 @@ use std::rc::Rc;
 
 use glam::DVec3;
 use kamiori_core::{Document, PaperSpec, Script, fold_file};
-use kamiori_render::gpu::PendingReadback;
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 
@@ -270,8 +269,6 @@ pub struct WebSide {
     frame_start: Option<Instant>,
     /// When the frame began on the page's clock (ms).
     frame_start_ms: f64,
-    /// A picture export on its way back from the GPU, and the name it is downloaded as.
-    picture: Option<(std::path::PathBuf, PendingReadback)>,
 }
 
 impl WebSide {
@@ -289,7 +286,6 @@ impl WebSide {
             saved_json: None,
             frame_start: None,
             frame_start_ms: 0.0,
-            picture: None,
         };
         if let Err(e) = web_files::listen_for_drops(&side.inbox) {
             show_error(&e);
@@ -376,35 +372,6 @@ impl WebSide {
             if let Err(e) = web_files::pick_file(&self.inbox) {
                 state.say(e);
             }
-        }
-    }
-
-    /// A picture export has been drawn: it is downloaded once it has come back from the GPU.
-    pub fn start_picture(&mut self, path: std::path::PathBuf, pending: PendingReadback) {
-        self.picture = Some((path, pending));
-    }
-
-    /// Whether a picture is on its way back from the GPU (the window keeps drawing frames to ask for it).
-    pub fn picture_pending(&self) -> bool {
-        self.picture.is_some()
-    }
-
-    /// Asks for the picture on its way back; once it is there, downloads it as a PNG and says so.
-    pub fn poll_picture(&mut self, device: &wgpu::Device, state: &mut AppState) {
-        let Some((path, pending)) = &mut self.picture else { return };
-        let Some(image) = pending.poll(device) else { return };
-        let path = path.clone();
-        self.picture = None;
-        let saved = image.map_err(|e| e.to_string()).and_then(|mut image| {
-            for p in image.pixels.chunks_exact_mut(4) {
-                p[3] = 255; // the canvas is opaque
-            }
-            let png = kamiori_render::gpu::png_bytes(&image).map_err(|e| e.to_string())?;
-            crate::platform::write_bytes(&path, &png)
-        });
-        match saved {
-            Ok(()) => state.say(format!("Saved a picture to {}.", path.display())),
-            Err(e) => state.say(format!("The picture could not be saved: {e}")),
         }
     }
 

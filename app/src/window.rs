@@ -383,6 +383,9 @@ impl WindowApp {
         for c in commands {
             picture = ui::apply(&mut self.state, c).or(picture);
         }
+        if let Some(path) = picture {
+            self.start_picture(&path);
+        }
         self.autosave();
         self.free_pt = free;
         let mut textures = std::mem::take(&mut output.textures_delta);
@@ -461,38 +464,8 @@ impl WindowApp {
                 });
             event_loop.exit();
         }
-        if let Some(path) = picture {
-            let picture_scene =
-                Scene::from_model(self.state.doc().model(), self.state.paper(), self.state.doc().thickness());
-            let mut cam = self.state.view;
-            cam.viewport_px = PICTURE_SIZE;
-            cam.free_px = [DVec2::ZERO, DVec2::new(f64::from(PICTURE_SIZE[0]), f64::from(PICTURE_SIZE[1]))];
-            let (min, max) = crate::app_state::sheet_box(self.state.doc());
-            cam.frame(crate::camera_control::NamedView::Top, min, max);
-            cam.camera.rotation = self.state.view.camera.rotation;
-            cam.camera.projection = self.state.view.camera.projection;
-            #[cfg(not(target_arch = "wasm32"))]
-            match gpu
-                .capture(PICTURE_SIZE, &picture_scene, &Overlays::default(), &cam.camera, None)
-                .and_then(|image| save_png(&image, &path).map_err(|e| e.to_string()))
-            {
-                Ok(()) => self.state.say(format!("Saved a picture to {}.", path.display())),
-                Err(e) => self.state.say(e),
-            }
-            // A page cannot wait for the GPU: the picture is read back on later frames and then downloaded.
-            #[cfg(target_arch = "wasm32")]
-            if let Some(web) = &mut self.web {
-                let texture =
-                    gpu.draw_to_texture(PICTURE_SIZE, &picture_scene, &Overlays::default(), &cam.camera, None);
-                let pending = kamiori_render::gpu::PendingReadback::start(&gpu.device, &gpu.queue, &texture);
-                web.start_picture(path, pending);
-            }
-        }
-        #[cfg(target_arch = "wasm32")]
-        if let Some(web) = &mut self.web {
-            web.poll_picture(&gpu.device, &mut self.state);
-        }
-        // An animation export the window draws (the browser's): a picture a frame, read back on a later one.
+        // An export the window draws (a picture; an animation in the browser): a picture a frame, each read back
+        // on a later one.
         if let Some(job) = &mut self.state.export
             && job.wants_frames()
         {
@@ -604,10 +577,7 @@ impl ApplicationHandler for WindowApp {
     fn about_to_wait(&mut self, _event_loop: &ActiveEventLoop) {
         let animating = self.demo.as_ref().is_some_and(|d| d.player.done_at_s().is_none() || d.screenshot.is_some())
             || self.input_script.as_ref().is_some_and(|s| !s.done());
-        // A picture on its way back from the GPU is asked for on each frame.
-        #[cfg(target_arch = "wasm32")]
-        let animating = animating || self.web.as_ref().is_some_and(crate::web::WebSide::picture_pending);
-        // So is each picture of an animation export the window draws.
+        // A picture an export has the window draw is asked for on each frame, until it is back from the GPU.
         let animating = animating || self.state.export.as_ref().is_some_and(crate::export_job::ExportJob::wants_frames);
         if let Some(window) = &self.window
             && (animating || self.state.busy() || self.show_stats)
@@ -618,6 +588,26 @@ impl ApplicationHandler for WindowApp {
 }
 
 impl WindowApp {
+    /// Starts exporting a picture of the model to `path`: the view's direction, framed to the whole sheet, at
+    /// [`PICTURE_SIZE`]; the window draws it on the next frame and writes it once it is back from the GPU.
+    fn start_picture(&mut self, path: &std::path::Path) {
+        if self.state.export.is_some() {
+            self.state.say("An export is running: wait for it or cancel it.");
+            return;
+        }
+        let doc = self.state.doc();
+        let scene = Scene::from_model(doc.model(), self.state.paper(), doc.thickness());
+        let mut cam = self.state.view;
+        cam.viewport_px = PICTURE_SIZE;
+        cam.free_px = [DVec2::ZERO, DVec2::new(f64::from(PICTURE_SIZE[0]), f64::from(PICTURE_SIZE[1]))];
+        let (min, max) = crate::app_state::sheet_box(doc);
+        cam.frame(crate::camera_control::NamedView::Top, min, max);
+        cam.camera.rotation = self.state.view.camera.rotation;
+        cam.camera.projection = self.state.view.camera.projection;
+        let request = crate::animation_file::FrameRequest { scene, camera: cam.camera, size: PICTURE_SIZE };
+        self.state.export = Some(crate::export_job::ExportJob::start_picture(path, request));
+    }
+
     fn needs_redraw(&self, event: &WindowEvent) -> bool {
         !matches!(event, WindowEvent::RedrawRequested)
     }
