@@ -27,6 +27,7 @@ mod input;
 pub mod input_script;
 #[cfg(test)]
 mod monkey_tests;
+mod page;
 pub mod platform;
 #[cfg(test)]
 mod scripted_tests;

@@ -21,6 +21,7 @@ use crate::app_state::{AppState, FileOffer};
 use crate::camera_control::ViewCamera;
 use crate::demo::DemoPlayer;
 use crate::input::{CanvasInput, PointerKind};
+use crate::page::FrameLog;
 use crate::platform::Instant;
 use crate::platform::browser::query;
 use crate::ui::{FileAction, UiState};
@@ -204,19 +205,6 @@ struct Shared {
     widgets: Vec<Widget>,
     /// The name of the file offered beside the document, while it is.
     offer: Option<String>,
-}
-
-/// One frame's times in ms: when it began (the page's clock), since the frame before began, and its parts:
-/// the input handled since the frame before (a fold that lands runs there), the panels, the scene, drawing.
-#[derive(Clone, Copy, Debug, Default)]
-pub struct FrameLog {
-    pub at_ms: f64,
-    pub gap_ms: f64,
-    pub frame_ms: f64,
-    pub input_ms: f64,
-    pub ui_ms: f64,
-    pub scene_ms: f64,
-    pub render_ms: f64,
 }
 
 /// A widget that can be tapped, as the last frame laid it out (for the tests' hit targets).

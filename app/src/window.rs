@@ -130,9 +130,9 @@ struct WindowApp {
     autosaver: Option<Autosaver>,
     /// Input played by a test (`--input-script`).
     input_script: Option<Box<InputScript>>,
-    /// The browser's side of the window (files, the pen, the test hook, the stored document).
-    #[cfg(target_arch = "wasm32")]
-    web: Option<crate::web::WebSide>,
+    /// The browser's side of the window (files, the pen, the test hook, the stored document); never on the
+    /// desktop.
+    web: Option<crate::page::PageSide>,
     /// The GPU, once the page's asynchronous set-up has made it.
     #[cfg(target_arch = "wasm32")]
     gpu_slot: std::rc::Rc<std::cell::RefCell<Option<Result<Gpu, String>>>>,
@@ -182,7 +182,6 @@ impl WindowApp {
             input_s: 0.0,
             autosaver,
             input_script,
-            #[cfg(target_arch = "wasm32")]
             web: None,
             #[cfg(target_arch = "wasm32")]
             gpu_slot: Default::default(),
@@ -275,12 +274,10 @@ impl WindowApp {
 
     fn feed_canvas(&mut self, event: &WindowEvent, now: f64) {
         let start = Instant::now();
-        #[cfg(target_arch = "wasm32")]
         if let Some(web) = &self.web {
             self.translator.mouse_is_pen = web.pen_active();
         }
         for input in self.translator.translate(event, now) {
-            #[cfg(target_arch = "wasm32")]
             let input = self.web.as_ref().map_or(input, |web| web.patched(input));
             self.state.handle(input);
         }
@@ -335,8 +332,14 @@ impl WindowApp {
         // The page's GPU comes a little after its first frames: egui waits for it (its first frame carries the
         // font texture, which must reach the GPU).
         #[cfg(target_arch = "wasm32")]
-        if !self.web_before_frame()? {
+        if !self.take_web_gpu()? {
             return Ok(());
+        }
+        if let Some(web) = &mut self.web
+            && let Some(doc) = web.before_frame(&self.egui_ctx, &mut self.state)
+        {
+            self.demo = None;
+            self.state.replace_document(doc);
         }
         self.play_input(event_loop, self.clock.now_s());
         let (Some(window), Some(egui_state)) = (self.window.clone(), self.egui_state.as_mut()) else { return Ok(()) };
@@ -375,7 +378,6 @@ impl WindowApp {
         if output.viewport_output.get(&egui::ViewportId::ROOT).is_some_and(|v| v.repaint_delay.is_zero()) {
             window.request_redraw();
         }
-        #[cfg(target_arch = "wasm32")]
         if let Some(web) = &self.web {
             web.after_ui(&mut self.state, &mut self.ui);
         }
@@ -485,11 +487,10 @@ impl WindowApp {
         shot_result?;
         let render_s = render_start.elapsed().as_secs_f64();
         let faces = scene.faces.len();
-        #[cfg(target_arch = "wasm32")]
         if let Some(web) = &mut self.web {
             let done = self.demo.as_ref().map(|d| d.player.done_at_s().is_some());
             let ms = |s: f64| s * 1000.0;
-            let parts = crate::web::FrameLog {
+            let parts = crate::page::FrameLog {
                 input_ms: ms(self.input_s),
                 ui_ms: ms(ui_s),
                 scene_ms: ms(scene_s),
@@ -548,7 +549,6 @@ impl ApplicationHandler for WindowApp {
     }
 
     fn window_event(&mut self, event_loop: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
-        #[cfg(target_arch = "wasm32")]
         if let Some(web) = &self.web {
             web.trace(&event);
         }
@@ -656,8 +656,8 @@ impl WindowApp {
         None
     }
 
-    /// Takes the GPU when it is ready, and the page's files, before a frame. Returns whether the GPU is there.
-    fn web_before_frame(&mut self) -> Result<bool, String> {
+    /// Takes the page's GPU once its asynchronous set-up has made it; whether there is one to draw with.
+    fn take_web_gpu(&mut self) -> Result<bool, String> {
         if self.gpu.is_none()
             && let Some(gpu) = self.gpu_slot.borrow_mut().take()
         {
@@ -667,11 +667,6 @@ impl WindowApp {
                 gpu.resize(size.width, size.height);
             }
             self.gpu = Some(gpu);
-        }
-        let Some(web) = &mut self.web else { return Ok(self.gpu.is_some()) };
-        if let Some(doc) = web.before_frame(&self.egui_ctx, &mut self.state) {
-            self.demo = None;
-            self.state.replace_document(doc);
         }
         Ok(self.gpu.is_some())
     }
