@@ -319,10 +319,8 @@ mod tests {
 
     use super::*;
 
-    /// A sheet folded in half, drawn at 300x200 (rows of 1200 bytes padded to 1280): the picture that comes back
-    /// by polling is the blocking one's, pixel for pixel.
-    #[test]
-    fn a_pending_read_back_gives_the_blocking_picture() {
+    /// A sheet folded in half (to 120°) and the iso camera on it.
+    fn half_folded() -> (Scene, Camera) {
         let script = Script::parse(
             r#"{ "format": "kamiori-script", "version": 1, "paper": {}, "steps": [ { "title": "half", "ops": [
                 { "op": "crease", "from": [0.0, 0.5], "to": [1.0, 0.5] },
@@ -332,6 +330,14 @@ mod tests {
         let doc = Document::from_script(&script).expect("the script replays");
         let scene = Scene::from_model(doc.model(), doc.paper(), doc.thickness());
         let camera = Camera::iso(scene.sheet_min, scene.sheet_max);
+        (scene, camera)
+    }
+
+    /// A sheet folded in half, drawn at 300x200 (rows of 1200 bytes padded to 1280): the picture that comes back
+    /// by polling is the blocking one's, pixel for pixel.
+    #[test]
+    fn a_pending_read_back_gives_the_blocking_picture() {
+        let (scene, camera) = half_folded();
         let size = [300, 200];
         let mut offscreen = Offscreen::new().expect("the render tests need a graphics adapter");
         let blocking = offscreen.render(&scene, &Overlays::default(), &camera, size).expect("drawn");
@@ -356,15 +362,7 @@ mod tests {
     /// each size's targets: the same picture every time.
     #[test]
     fn one_sample_draws_the_picture_but_its_edges_and_sizes_can_alternate() {
-        let script = Script::parse(
-            r#"{ "format": "kamiori-script", "version": 1, "paper": {}, "steps": [ { "title": "half", "ops": [
-                { "op": "crease", "from": [0.0, 0.5], "to": [1.0, 0.5] },
-                { "op": "fold", "at": [0.5, 0.9], "angle": 120 } ] } ] }"#,
-        )
-        .expect("a valid script");
-        let doc = Document::from_script(&script).expect("the script replays");
-        let scene = Scene::from_model(doc.model(), doc.paper(), doc.thickness());
-        let camera = Camera::iso(scene.sheet_min, scene.sheet_max);
+        let (scene, camera) = half_folded();
         let none = Overlays::default();
         let mut offscreen = Offscreen::new().expect("the render tests need a graphics adapter");
         let antialiased = offscreen.render(&scene, &none, &camera, [200, 160]).expect("drawn");
