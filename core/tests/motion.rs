@@ -141,9 +141,8 @@ fn inside_and_outside_crimps_move_rigidly_through_3d_without_crossing() {
     check_script_step("tests/fixtures/v2-scripts/half-crimp-outside.json", 1);
 }
 
-/// One layer: a triangle of paper. (The same rabbit ear through both layers of a square folded in half,
-/// tests/fixtures/v2-scripts/tri-rabbit-0.json, has two faces of different layers cross on the way: a known
-/// short of the path, in the README.)
+/// One layer: a triangle of paper. (Through both layers of a square folded in half, tri-rabbit-0.json, the path
+/// crosses: a known short, in the README.)
 #[test]
 fn a_rabbit_ear_of_one_layer_moves_rigidly_through_3d_without_crossing() {
     let triangle = r#"{ "format": "kamiori-script", "version": 2,
