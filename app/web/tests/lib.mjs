@@ -10,6 +10,7 @@ const REPO = path.resolve(HERE, '../../..');
 export const SITE = process.env.KAMIORI_WEB_DIR
   || path.resolve(REPO, process.env.CARGO_TARGET_DIR || 'target', 'web');
 const FIXTURES = path.join(HERE, 'fixtures');
+const THREE = path.join(HERE, 'node_modules', 'three');
 
 /** Debian's Chromium, headless, with WebGL2 (ANGLE on SwiftShader) and WebGPU (Dawn on SwiftShader's Vulkan). */
 export const FLAGS = [
@@ -27,7 +28,9 @@ const TYPES = {
 export function startServer() {
   const server = http.createServer((req, res) => {
     const p = decodeURIComponent(new URL(req.url, 'http://x').pathname);
-    const [root, rel] = p.startsWith('/fixtures/') ? [FIXTURES, p.slice('/fixtures/'.length)] : [SITE, p.slice(1)];
+    // The app's site, the tests' fixtures, and three.js (npm) for the glTF viewer fixture.
+    const [root, rel] = p.startsWith('/fixtures/') ? [FIXTURES, p.slice('/fixtures/'.length)]
+      : p.startsWith('/three/') ? [THREE, p.slice('/three/'.length)] : [SITE, p.slice(1)];
     const file = path.resolve(root, rel || 'index.html');
     if (!file.startsWith(root) || !fs.existsSync(file) || fs.statSync(file).isDirectory()) {
       res.writeHead(404).end('not found');

@@ -310,6 +310,30 @@ const tests = {
     return t;
   },
 
+  /**
+   * 3D model downloads the folding as glTF binary, which a browser glTF viewer (three.js's GLTFLoader and
+   * WebGLRenderer, npm three) reads and draws: the paper's mesh, the folding's animation, the flat sheet at its
+   * start and the folded half, smaller, at its end.
+   */
+  async 'glTF export: opened and played in three.js'(browser, backend) {
+    const t = await openApp(browser, backend, '&open=/fixtures/creased.json');
+    await fingerDrag(t, new Map(), 1, [0.5, 0.9], [0.5, 0.1], 14);
+    const glb = await saveBy(t, '3D model');
+    assert.equal(glb.name, 'kamiori.glb');
+    assert.equal(glb.bytes.subarray(0, 4).toString('latin1'), 'glTF', 'a glTF binary');
+    const viewer = await t.context.newPage();
+    await viewer.goto(`${browser.kamioriBase}/fixtures/gltf-viewer.html`);
+    await viewer.waitForFunction(() => window.viewerReady === true, null, { timeout: 30000 });
+    const seen = await viewer.evaluate((b64) => window.viewGlb(b64), glb.bytes.toString('base64'));
+    await viewer.screenshot({ path: path.join(SHOTS, `${backend}-gltf-three.png`) });
+    assert.ok(seen.meshes >= 1 && seen.vertices >= 4, `three.js read the paper: ${JSON.stringify(seen)}`);
+    assert.ok(seen.animations >= 1 && seen.duration > 0, `and the folding's animation: ${JSON.stringify(seen)}`);
+    assert.ok(seen.start.share > 0.05 && seen.end.share > 0.05, `the paper is drawn: ${JSON.stringify(seen)}`);
+    const area = (s) => { const [a, b] = [...s].sort((x, y) => y - x); return a * b; }; // glTF is y-up
+    assert.ok(area(seen.end.size) < 0.75 * area(seen.start.size), `folded in half at the end: ${JSON.stringify(seen)}`);
+    return t;
+  },
+
   /** A phone in landscape: the panels fit beside a canvas, every button is a 44 px target, a finger folds. */
   async 'phone in landscape: 44 px targets and a one-finger fold'(browser, backend) {
     const device = { viewport: { width: 740, height: 360 }, deviceScaleFactor: 3, isMobile: true };
