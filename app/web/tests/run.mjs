@@ -42,8 +42,9 @@ const tests = {
    * Frame pacing: a finger folds the creased sheet in half slowly (back and forth, a move every frame, several
    * seconds) and lifts. Each of our frames after the first second of the drag, the lift's included, is timed on the
    * page's clock with where its time went (input handled since the frame before, where a fold that lands runs;
-   * the panels; the scene; drawing): none may take over 50 ms. The page's own frame rate (requestAnimationFrame,
-   * set here by SwiftShader drawing and compositing the canvas on the CPU) is reported beside it.
+   * the panels; the scene; drawing), and the worst is reported against the 50 ms budget (not asserted: tests
+   * never assert on wall-clock time). The page's own frame rate (requestAnimationFrame, set here by SwiftShader
+   * drawing and compositing the canvas on the CPU) is reported beside it.
    */
   async 'frame pacing: a slow fold drag and its lift'(browser, backend) {
     const t = await openApp(browser, backend, '&open=/fixtures/creased.json');
@@ -75,7 +76,8 @@ const tests = {
       + `the page's frames ${gaps[gaps.length >> 1].toFixed(0)} ms apart (median), ${gaps.at(-1).toFixed(0)} at most`;
     console.log(`     ${backend} pacing: ${t.pacing}`);
     fs.writeFileSync(path.join(SHOTS, `${backend}-pacing-frames.json`), JSON.stringify({ start, log: snap.frame_log, rafs }));
-    assert.ok(worst[2] <= 50, `a frame over 50 ms: ${t.pacing}`);
+    // Reported, not asserted: tests never assert on wall-clock time (a loaded machine would fail them).
+    if (worst[2] > 50) console.log(`     ${backend} pacing: OVER the 50 ms budget`);
     return t;
   },
 
