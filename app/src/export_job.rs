@@ -1,8 +1,10 @@
-//! Long exports that keep the app live: the diagrams of a document, or its folding as an animation, made and
-//! written while the window goes on drawing, reporting how far they are and stopping when asked; the window shows
-//! a progress bar and a cancel button while one runs. On the desktop a worker thread makes the file. The browser
-//! has no threads here: it makes diagrams on the spot, and an animation a picture at a time, each drawn by the
-//! window on its own GPU and read back on a later frame ([`ExportJob::start_animation_frames`]), then downloads it.
+//! Exports that keep the app live: the diagrams of a document, its folding as an animation, or a picture of the
+//! model, made and written while the window goes on drawing, reporting how far they are and stopping when asked;
+//! the window shows a progress bar and a cancel button while a long one runs. On the desktop a worker thread makes
+//! diagrams and animations. The browser has no threads here: it makes diagrams on the spot, and an animation a
+//! picture at a time, each drawn by the window on its own GPU and read back on a later frame
+//! ([`ExportJob::start_animation_frames`]), then downloads it; a picture is drawn so on both
+//! ([`ExportJob::start_picture`]).
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -19,12 +21,12 @@ use crate::animation_file::{
 };
 use crate::cli::Failure;
 
-/// An export running on its own thread.
+/// An export under way: on a worker thread, or drawn by the window a picture a frame.
 pub struct ExportJob {
     pub path: PathBuf,
     /// What is exported, for the window's title ("the diagrams", "the animation").
     pub what: &'static str,
-    /// What the progress counts ("step", "frame").
+    /// What the progress counts ("step", "picture").
     unit: &'static str,
     done: Arc<AtomicUsize>,
     /// How many there are in all (0 until the worker knows).
