@@ -282,11 +282,9 @@ impl FramedAnimation {
     }
 }
 
-/// A picture with every pixel opaque (a window's surface may leave alpha as it likes; the canvas is opaque).
+/// A picture with every pixel opaque (the window's canvas is).
 fn opaque(mut image: kamiori_render::gpu::RgbaImage) -> kamiori_render::gpu::RgbaImage {
-    for p in image.pixels.chunks_exact_mut(4) {
-        p[3] = 255;
-    }
+    image.make_opaque();
     image
 }
 

@@ -195,7 +195,6 @@ struct Shared {
     adapter: String,
     frames: u64,
     first_frame_ms: Option<f64>,
-    frame_ms: VecDeque<f64>,
     /// The last frames' times, for the tests' pacing checks.
     frame_log: VecDeque<FrameLog>,
     message: Option<String>,
@@ -395,11 +394,7 @@ impl WebSide {
             hide_loading();
         }
         if let Some(start) = self.frame_start.take() {
-            if shared.frame_ms.len() >= FRAME_TIMES_KEPT {
-                shared.frame_ms.pop_front();
-            }
             let frame_ms = start.elapsed().as_secs_f64() * 1000.0;
-            shared.frame_ms.push_back(frame_ms);
             let gap_ms = shared.frame_log.back().map_or(0.0, |f| self.frame_start_ms - f.at_ms);
             if shared.frame_log.len() >= FRAME_LOG_KEPT {
                 shared.frame_log.pop_front();
@@ -478,7 +473,9 @@ fn snapshot_json(s: &Shared) -> String {
             "free_css": [v.free_px[0].to_array().map(|p| p / s.scale), v.free_px[1].to_array().map(|p| p / s.scale)],
         })
     });
-    let n = s.frame_ms.len().max(1) as f64;
+    // The average and the worst of the last frames, from the log.
+    let recent: Vec<f64> = s.frame_log.iter().rev().take(FRAME_TIMES_KEPT).map(|f| f.frame_ms).collect();
+    let n = recent.len().max(1) as f64;
     serde_json::json!({
         "script": script,
         "camera": camera,
@@ -486,8 +483,8 @@ fn snapshot_json(s: &Shared) -> String {
         "scale": s.scale,
         "frames": s.frames,
         "first_frame_ms": s.first_frame_ms,
-        "frame_ms_avg": s.frame_ms.iter().sum::<f64>() / n,
-        "frame_ms_max": s.frame_ms.iter().copied().fold(0.0, f64::max),
+        "frame_ms_avg": recent.iter().sum::<f64>() / n,
+        "frame_ms_max": recent.iter().copied().fold(0.0, f64::max),
         // [at, gap, frame, input, ui, scene, render] per frame, ms.
         "frame_log": s.frame_log.iter().map(|f| [f.at_ms, f.gap_ms, f.frame_ms, f.input_ms, f.ui_ms, f.scene_ms, f.render_ms]).collect::<Vec<_>>(),
         "message": s.message,

@@ -830,9 +830,7 @@ impl Gpu {
         let mut image = kamiori_render::gpu::PendingReadback::start(&self.device, &self.queue, &texture)
             .wait(&self.device)
             .map_err(|e| format!("reading the frame back failed: {e}"))?;
-        for p in image.pixels.chunks_exact_mut(4) {
-            p[3] = 255; // the window is opaque
-        }
+        image.make_opaque();
         Ok(image)
     }
 }

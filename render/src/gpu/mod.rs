@@ -85,6 +85,13 @@ impl RgbaImage {
         let i = ((y * self.width + x) * 4) as usize;
         self.pixels.get(i..i + 4).and_then(|p| p.try_into().ok())
     }
+
+    /// Every pixel made opaque (a window's surface may leave alpha as it likes; a window or a page is opaque).
+    pub fn make_opaque(&mut self) {
+        for p in self.pixels.chunks_exact_mut(4) {
+            p[3] = 255;
+        }
+    }
 }
 
 /// `image` as an 8-bit RGBA PNG (sRGB), in memory.
