@@ -27,7 +27,7 @@ mod input;
 pub mod input_script;
 #[cfg(test)]
 mod monkey_tests;
-mod page;
+pub mod page;
 pub mod platform;
 #[cfg(test)]
 mod scripted_tests;
@@ -39,3 +39,4 @@ pub mod web;
 #[cfg(target_arch = "wasm32")]
 mod web_files;
 pub mod window;
+mod window_gpu;

@@ -77,7 +77,7 @@ fn animate(_args: &cli::AnimateArgs) -> Result<(), Failure> {
 
 #[cfg(not(target_arch = "wasm32"))]
 fn run_window(launch: window::Launch) -> Result<(), Failure> {
-    window::run(launch).map_err(Failure::Internal)
+    window::run(launch, None).map_err(Failure::Internal)
 }
 
 /// Built for wasm32 this binary has no window: the browser build opens it from the page (`app/web`).

@@ -28,10 +28,20 @@ mod desktop {
     use super::{FrameLog, PageSide};
     use crate::app_state::AppState;
     use crate::input::CanvasInput;
+    use crate::platform::GpuBackend;
     use crate::ui::UiState;
 
     /// The browser side's calls, for a type with no values: each body is unreachable.
     impl PageSide {
+        pub fn backend(&self) -> GpuBackend {
+            match *self {}
+        }
+        pub fn show_failure(&self, _message: &str) {
+            match *self {}
+        }
+        pub fn set_wake(&self, _wake: Box<dyn Fn()>) {
+            match *self {}
+        }
         pub fn trace(&self, _event: &winit::event::WindowEvent) {
             match *self {}
         }

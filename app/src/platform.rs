@@ -1,6 +1,7 @@
-//! The seams to the platform: the clock, files (the autosave among them), and starting the event loop.
-//! Everything else in the app is platform-free; the browser build (wasm32) swaps in its side here ([`browser`]):
-//! the clock is the page's, saving a file downloads it, and the event loop is spawned into the page's own.
+//! The seams to the platform: the clock, files (the autosave among them), starting the event loop, the GPU's
+//! instance and waiting for asynchronous work. Everything else in the app is platform-free; the browser build
+//! (wasm32) swaps in its side here ([`browser`]): the clock is the page's, saving a file downloads it, the event
+//! loop is spawned into the page's own, and asynchronous work runs in the page's time instead of being waited for.
 //! This module imports from no other module of the app: `window` and `web` build on it, never the other way.
 
 #[cfg(target_arch = "wasm32")]
@@ -174,24 +175,68 @@ pub fn remove_file(_path: &Path) -> Result<(), String> {
     Ok(())
 }
 
-/// Makes the event loop and runs `app` on it until the app exits.
-/// Returns the app when the loop ends.
+/// Makes the event loop and runs `app` on it until the app exits; returns the app when the loop ends.
 #[cfg(not(target_arch = "wasm32"))]
-pub fn run_event_loop<A: ApplicationHandler>(make: impl FnOnce(&EventLoop<()>) -> A) -> Result<A, String> {
+pub fn run_event_loop<A: ApplicationHandler + 'static>(
+    make: impl FnOnce(&EventLoop<()>) -> A,
+) -> Result<Option<A>, String> {
     let event_loop = EventLoop::new().map_err(|e| format!("cannot open a window here: {e}"))?;
     let mut app = make(&event_loop);
     event_loop.run_app(&mut app).map_err(|e| format!("the window's event loop failed: {e}"))?;
-    Ok(app)
+    Ok(Some(app))
 }
 
-/// Makes the event loop and hands `app` to the page's own loop; returns at once (the page keeps it alive).
+/// In the page: makes the event loop and hands `app` to the page's own loop; returns at once, with no app (the
+/// page keeps it alive).
 #[cfg(target_arch = "wasm32")]
-pub fn spawn_event_loop<A: ApplicationHandler + 'static>(make: impl FnOnce(&EventLoop<()>) -> A) -> Result<(), String> {
+pub fn run_event_loop<A: ApplicationHandler + 'static>(
+    make: impl FnOnce(&EventLoop<()>) -> A,
+) -> Result<Option<A>, String> {
     use winit::platform::web::EventLoopExtWebSys;
     let event_loop = EventLoop::new().map_err(|e| format!("cannot start the app in this page: {e}"))?;
     let app = make(&event_loop);
     event_loop.spawn_app(app);
-    Ok(())
+    Ok(None)
+}
+
+/// Runs asynchronous work (a GPU's set-up): the desktop waits for it here; the page cannot wait, and runs it in
+/// its own time (the work says when it is done, e.g. by asking for a frame).
+#[cfg(not(target_arch = "wasm32"))]
+pub fn run_task(task: impl std::future::Future<Output = ()> + 'static) {
+    pollster::block_on(task);
+}
+
+#[cfg(target_arch = "wasm32")]
+pub fn run_task(task: impl std::future::Future<Output = ()> + 'static) {
+    wasm_bindgen_futures::spawn_local(task);
+}
+
+/// Which graphics API the window's GPU is asked on (the page's `?backend=`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum GpuBackend {
+    /// The desktop's wgpu picks by its environment (`WGPU_BACKEND`); the page takes WebGPU where the browser gives
+    /// an adapter, WebGL2 otherwise.
+    Auto,
+    WebGl,
+    WebGpu,
+}
+
+/// The wgpu instance the window's GPU comes from. The desktop has only [`GpuBackend::Auto`].
+#[cfg(not(target_arch = "wasm32"))]
+pub async fn gpu_instance(_backend: GpuBackend, display: winit::event_loop::OwnedDisplayHandle) -> wgpu::Instance {
+    wgpu::Instance::new(wgpu::InstanceDescriptor::new_with_display_handle_from_env(Box::new(display)))
+}
+
+/// The page's instance: WebGPU only where the browser really gives an adapter (else `Auto` falls back to WebGL2).
+#[cfg(target_arch = "wasm32")]
+pub async fn gpu_instance(backend: GpuBackend, display: winit::event_loop::OwnedDisplayHandle) -> wgpu::Instance {
+    let mut desc = wgpu::InstanceDescriptor::new_with_display_handle(Box::new(display));
+    desc.backends = match backend {
+        GpuBackend::Auto => wgpu::Backends::BROWSER_WEBGPU | wgpu::Backends::GL,
+        GpuBackend::WebGl => wgpu::Backends::GL,
+        GpuBackend::WebGpu => wgpu::Backends::BROWSER_WEBGPU,
+    };
+    wgpu::util::new_instance_with_webgpu_detection(desc).await
 }
 
 /// The window's attributes as the platform needs them: in the browser the window is the page's canvas.

@@ -22,8 +22,8 @@ use crate::camera_control::ViewCamera;
 use crate::demo::DemoPlayer;
 use crate::input::{CanvasInput, PointerKind};
 use crate::page::FrameLog;
-use crate::platform::Instant;
 use crate::platform::browser::query;
+use crate::platform::{GpuBackend, Instant};
 use crate::ui::{FileAction, UiState};
 use crate::view::ScreenView;
 use crate::web_files::{self, Inbox};
@@ -43,19 +43,11 @@ const FRAME_LOG_KEPT: usize = 1200;
 const PEN_PRESSURES_KEPT: usize = 256;
 
 /// Which graphics backend the page asked for.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Backend {
-    /// WebGPU where the browser gives an adapter, WebGL2 otherwise.
-    Auto,
-    WebGl,
-    WebGpu,
-}
-
-fn backend_param() -> Backend {
+fn backend_param() -> GpuBackend {
     match query("backend").as_deref() {
-        Some("webgl" | "webgl2" | "gl") => Backend::WebGl,
-        Some("webgpu") => Backend::WebGpu,
-        _ => Backend::Auto,
+        Some("webgl" | "webgl2" | "gl") => GpuBackend::WebGl,
+        Some("webgpu") => GpuBackend::WebGpu,
+        _ => GpuBackend::Auto,
     }
 }
 
@@ -92,7 +84,7 @@ pub fn start() {
     console_error_panic_hook::set_once();
     wasm_bindgen_futures::spawn_local(async {
         let started = match launch().await {
-            Ok((launch, start)) => crate::window::spawn(launch, start),
+            Ok((launch, start)) => crate::window::run(launch, Some(WebSide::new(start))),
             Err(e) => Err(e),
         };
         if let Err(e) = started {
@@ -245,7 +237,7 @@ fn clickable_widgets(ctx: &egui::Context) -> Vec<Widget> {
 
 /// The window's browser side: the inbox of opened files, the pen, the hook's shared state, the stored document.
 pub struct WebSide {
-    pub backend: Backend,
+    backend: GpuBackend,
     trace: bool,
     pub inbox: Rc<RefCell<Inbox>>,
     shared: Rc<RefCell<Shared>>,
@@ -287,6 +279,16 @@ impl WebSide {
         if self.trace && !matches!(event, winit::event::WindowEvent::RedrawRequested) {
             web_sys::console::log_1(&JsValue::from_str(&format!("kamiori event: {event:?}")));
         }
+    }
+
+    /// Which graphics backend the page asked for (`?backend=`).
+    pub fn backend(&self) -> GpuBackend {
+        self.backend
+    }
+
+    /// Shows the window's failure over the page.
+    pub fn show_failure(&self, message: &str) {
+        show_error(message);
     }
 
     /// Wakes the window when a file arrives.
@@ -496,15 +498,4 @@ fn snapshot_json(s: &Shared) -> String {
         })).collect::<Vec<_>>(),
     })
     .to_string()
-}
-
-/// The wgpu instance for the page's backend choice.
-pub async fn instance(backend: Backend, display: winit::event_loop::OwnedDisplayHandle) -> wgpu::Instance {
-    let mut desc = wgpu::InstanceDescriptor::new_with_display_handle(Box::new(display));
-    desc.backends = match backend {
-        Backend::Auto => wgpu::Backends::BROWSER_WEBGPU | wgpu::Backends::GL,
-        Backend::WebGl => wgpu::Backends::GL,
-        Backend::WebGpu => wgpu::Backends::BROWSER_WEBGPU,
-    };
-    wgpu::util::new_instance_with_webgpu_detection(desc).await
 }

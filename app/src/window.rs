@@ -8,10 +8,10 @@ use std::sync::Arc;
 
 use glam::DVec2;
 use kamiori_core::Document;
-use kamiori_render::gpu::{Overlays, RgbaImage, Scene, save_png};
+use kamiori_render::gpu::{Overlays, Scene, save_png};
 use winit::application::ApplicationHandler;
 use winit::event::{ElementState, TouchPhase, WindowEvent};
-use winit::event_loop::{ActiveEventLoop, EventLoop};
+use winit::event_loop::ActiveEventLoop;
 use winit::window::{Window, WindowId};
 
 use crate::app_state::AppState;
@@ -20,9 +20,11 @@ use crate::demo::DemoPlayer;
 use crate::input::PointerTranslator;
 use crate::input::{Button, CanvasInput, PointerEvent, PointerId};
 use crate::input_script::{Action, InputScript};
-use crate::platform::{self, Clock, Instant};
+use crate::page::{FrameLog, PageSide};
+use crate::platform::{self, Clock, GpuBackend, Instant};
 use crate::ui::{self, UiCommand, UiState};
 use crate::view::ScreenView;
+use crate::window_gpu::{Gpu, GpuSetup};
 
 /// The window's first size, in logical pixels.
 const WINDOW_SIZE: [f64; 2] = [1200.0, 760.0];
@@ -53,35 +55,15 @@ impl Launch {
     }
 }
 
-/// Opens the window and runs until it closes. A failure to open or draw comes back as its message.
-#[cfg(not(target_arch = "wasm32"))]
-pub fn run(launch: Launch) -> Result<(), String> {
-    let app = platform::run_event_loop(|event_loop| WindowApp::new(event_loop, launch))?;
-    match app.failure {
+/// Opens the window and runs until it closes; a failure to open or draw comes back as its message. In the
+/// browser (`page`) the window is the page's canvas, and this returns at once: the page keeps the app alive, and
+/// the start's note and offer come on the first frame.
+pub fn run(launch: Launch, page: Option<PageSide>) -> Result<(), String> {
+    let app = platform::run_event_loop(|_event_loop| WindowApp::new(launch, page))?;
+    match app.and_then(|app| app.failure) {
         Some(message) => Err(message),
         None => Ok(()),
     }
-}
-
-/// Starts the app on the page's canvas and returns at once; the start's note and offer come on the first frame.
-#[cfg(target_arch = "wasm32")]
-pub fn spawn(launch: Launch, start: crate::web::Start) -> Result<(), String> {
-    platform::spawn_event_loop(|event_loop| {
-        let mut app = WindowApp::new(event_loop, launch);
-        app.web = Some(crate::web::WebSide::new(start));
-        app
-    })
-}
-
-/// The GPU resources of the window.
-struct Gpu {
-    surface: wgpu::Surface<'static>,
-    device: wgpu::Device,
-    queue: wgpu::Queue,
-    config: wgpu::SurfaceConfiguration,
-    renderer: kamiori_render::gpu::Renderer,
-    egui_renderer: egui_wgpu::Renderer,
-    adapter_name: String,
 }
 
 struct Demo {
@@ -101,11 +83,18 @@ struct FrameStats {
     faces: usize,
 }
 
+/// Seconds a frame's stages took.
+#[derive(Clone, Copy)]
+struct StageTimes {
+    ui_s: f64,
+    scene_s: f64,
+    render_s: f64,
+}
+
 struct WindowApp {
-    /// The desktop's wgpu instance (the page makes its own once it knows which backend it gets).
-    #[cfg_attr(target_arch = "wasm32", allow(dead_code))]
-    instance: wgpu::Instance,
     window: Option<Arc<Window>>,
+    /// The GPU while it is set up, then the GPU itself.
+    gpu_setup: Option<GpuSetup>,
     gpu: Option<Gpu>,
     egui_ctx: egui::Context,
     egui_state: Option<egui_winit::State>,
@@ -132,17 +121,11 @@ struct WindowApp {
     input_script: Option<Box<InputScript>>,
     /// The browser's side of the window (files, the pen, the test hook, the stored document); never on the
     /// desktop.
-    web: Option<crate::page::PageSide>,
-    /// The GPU, once the page's asynchronous set-up has made it.
-    #[cfg(target_arch = "wasm32")]
-    gpu_slot: std::rc::Rc<std::cell::RefCell<Option<Result<Gpu, String>>>>,
+    web: Option<PageSide>,
 }
 
 impl WindowApp {
-    fn new(event_loop: &EventLoop<()>, launch: Launch) -> Self {
-        let desc =
-            wgpu::InstanceDescriptor::new_with_display_handle_from_env(Box::new(event_loop.owned_display_handle()));
-        let instance = wgpu::Instance::new(desc);
+    fn new(launch: Launch, page: Option<PageSide>) -> Self {
         let (doc, file, input_script, demo) = match launch {
             Launch::Document { doc, file, input } => (*doc, file, input, None),
             Launch::Demo { player, screenshot } => {
@@ -151,8 +134,8 @@ impl WindowApp {
         };
         let free = [DVec2::ZERO, DVec2::new(WINDOW_SIZE[0], WINDOW_SIZE[1])];
         let mut state = AppState::new(doc, [WINDOW_SIZE[0] as u32, WINDOW_SIZE[1] as u32], free);
-        // The browser keeps its work in `localStorage` (`web`); the desktop in autosave files.
-        let autosaver = (demo.is_none() && !cfg!(target_arch = "wasm32")).then(|| {
+        // The page keeps its work in the browser's storage (`web`); the desktop in autosave files.
+        let autosaver = (demo.is_none() && page.is_none()).then(|| {
             match autosave::find_recovery(file.as_deref(), state.doc()) {
                 Ok(recovery) => state.recovery = recovery,
                 Err(e) => state.say(format!("An autosave could not be read: {e}")),
@@ -161,8 +144,8 @@ impl WindowApp {
             Autosaver::new(&state)
         });
         Self {
-            instance,
             window: None,
+            gpu_setup: None,
             gpu: None,
             egui_ctx: egui::Context::default(),
             egui_state: None,
@@ -182,9 +165,7 @@ impl WindowApp {
             input_s: 0.0,
             autosaver,
             input_script,
-            web: None,
-            #[cfg(target_arch = "wasm32")]
-            gpu_slot: Default::default(),
+            web: page,
         }
     }
 
@@ -194,26 +175,45 @@ impl WindowApp {
             .with_inner_size(winit::dpi::LogicalSize::new(WINDOW_SIZE[0], WINDOW_SIZE[1]));
         let attributes = platform::window_attributes(attributes);
         let window = Arc::new(event_loop.create_window(attributes).map_err(|e| format!("cannot open a window: {e}"))?);
-        #[cfg(not(target_arch = "wasm32"))]
-        let (gpu, max_texture) = {
-            let gpu = pollster::block_on(Gpu::new(&self.instance, window.clone()))?;
-            let max_texture = gpu.device.limits().max_texture_dimension_2d as usize;
-            (Some(gpu), Some(max_texture))
-        };
-        #[cfg(target_arch = "wasm32")]
-        let (gpu, max_texture) = (self.start_web_gpu(event_loop, &window), None);
+        if let Some(web) = &self.web {
+            let wake = window.clone();
+            web.set_wake(Box::new(move || wake.request_redraw()));
+        }
+        // egui learns the largest texture when the GPU is there (`take_gpu`).
         self.egui_state = Some(egui_winit::State::new(
             self.egui_ctx.clone(),
             egui::ViewportId::ROOT,
             &window,
             Some(window.scale_factor() as f32),
             None,
-            max_texture,
+            None,
         ));
-        self.gpu = gpu;
+        let backend = self.web.as_ref().map_or(GpuBackend::Auto, PageSide::backend);
+        self.gpu_setup = Some(GpuSetup::start(window.clone(), event_loop.owned_display_handle(), backend));
         window.request_redraw();
         self.window = Some(window);
+        // The desktop's GPU is there now, or its failure ends the start.
+        self.take_gpu()?;
         Ok(())
+    }
+
+    /// Takes the GPU once its set-up is done (at once on the desktop, a few frames in in the page); whether there
+    /// is one to draw with.
+    fn take_gpu(&mut self) -> Result<bool, String> {
+        if self.gpu.is_none()
+            && let Some(gpu) = self.gpu_setup.as_ref().and_then(GpuSetup::take)
+        {
+            let mut gpu = gpu?;
+            if let Some(window) = &self.window {
+                let size = window.inner_size();
+                gpu.resize(size.width, size.height);
+            }
+            if let Some(egui_state) = &mut self.egui_state {
+                egui_state.set_max_texture_side(gpu.device.limits().max_texture_dimension_2d as usize);
+            }
+            self.gpu = Some(gpu);
+        }
+        Ok(self.gpu.is_some())
     }
 
     /// Whether a point (physical pixels) lies on the canvas and not on an egui panel or window.
@@ -327,12 +327,14 @@ impl WindowApp {
         }
     }
 
-    /// One frame: the demo moves on, egui lays out and its commands apply, the scene is drawn, egui over it.
+    /// One frame, in stages: the page's news and the input played since the last frame (a gesture's tools
+    /// and its document changes run as events come, in `route`), the panels (egui and the commands they give),
+    /// the scene (the model as triangles), drawing (the scene, egui over it, a screenshot or an export's
+    /// pictures), and the frame's report. Platform-free: the desktop and the page run the same stages.
     fn frame(&mut self, event_loop: &ActiveEventLoop) -> Result<(), String> {
         // The page's GPU comes a little after its first frames: egui waits for it (its first frame carries the
         // font texture, which must reach the GPU).
-        #[cfg(target_arch = "wasm32")]
-        if !self.take_web_gpu()? {
+        if !self.take_gpu()? {
             return Ok(());
         }
         if let Some(web) = &mut self.web
@@ -342,7 +344,7 @@ impl WindowApp {
             self.state.replace_document(doc);
         }
         self.play_input(event_loop, self.clock.now_s());
-        let (Some(window), Some(egui_state)) = (self.window.clone(), self.egui_state.as_mut()) else { return Ok(()) };
+        let Some(window) = self.window.clone() else { return Ok(()) };
         // A window of no size (the page's canvas before the page is laid out, a minimised window) has nothing to
         // show: egui would lay the panels out against its default 10000-point screen, and the page's tests would
         // read those places. Its `Resized` asks for the next frame.
@@ -351,19 +353,44 @@ impl WindowApp {
             return Ok(());
         }
         let now = self.clock.now_s();
+
         let ui_start = Instant::now();
-        if let Some(demo) = &mut self.demo {
-            let before = demo.player.progress();
-            demo.player.advance(now);
-            if demo.player.progress() != before {
-                self.state.follow_document(demo.player.doc());
-                if let Some(e) = demo.player.error() {
-                    self.state.say(format!("The demo stopped: {e}"));
-                }
+        self.advance_demo(now);
+        let Some(panels) = self.panels(&window) else { return Ok(()) };
+        let ui_s = ui_start.elapsed().as_secs_f64();
+
+        let scene_start = Instant::now();
+        let (scene, overlays) = self.scene(now);
+        let scene_s = scene_start.elapsed().as_secs_f64();
+
+        let render_start = Instant::now();
+        let drawn = self.draw(event_loop, &window, panels, &scene, &overlays, now);
+        let render_s = render_start.elapsed().as_secs_f64();
+
+        self.report(&window, StageTimes { ui_s, scene_s, render_s }, scene.faces.len());
+        self.scene = Some((self.state.revision, scene));
+        drawn
+    }
+
+    /// The demo's player moves on to `now`; the app's document follows it.
+    fn advance_demo(&mut self, now: f64) {
+        let Some(demo) = &mut self.demo else { return };
+        let before = demo.player.progress();
+        demo.player.advance(now);
+        if demo.player.progress() != before {
+            self.state.follow_document(demo.player.doc());
+            if let Some(e) = demo.player.error() {
+                self.state.say(format!("The demo stopped: {e}"));
             }
         }
+    }
+
+    /// The panels' stage: egui lays the panels out and their commands apply to the app (a picture export
+    /// starts); the canvas learns the room the panels leave. Returns what egui draws.
+    fn panels(&mut self, window: &Window) -> Option<egui::FullOutput> {
+        let (egui_state, gpu) = (self.egui_state.as_mut()?, self.gpu.as_ref()?);
         let caption = self.demo.as_ref().and_then(|d| d.player.caption());
-        let raw = egui_state.take_egui_input(&window);
+        let raw = egui_state.take_egui_input(window);
         let mut commands = Vec::new();
         let mut free = egui::Rect::NOTHING;
         let (state, ui_state) = (&self.state, &mut self.ui);
@@ -372,12 +399,18 @@ impl WindowApp {
             commands = c;
             free = f;
         });
-        egui_state.handle_platform_output(&window, output.platform_output);
+        egui_state.handle_platform_output(window, std::mem::take(&mut output.platform_output));
         // egui asks for another frame at once when it needs one (a window's first, sizing pass is invisible):
         // after a tap nothing else would wake the window.
         if output.viewport_output.get(&egui::ViewportId::ROOT).is_some_and(|v| v.repaint_delay.is_zero()) {
             window.request_redraw();
         }
+        let size = [gpu.config.width, gpu.config.height];
+        let ppp = output.pixels_per_point;
+        let free_px = [
+            DVec2::new(f64::from(free.min.x * ppp), f64::from(free.min.y * ppp)),
+            DVec2::new(f64::from(free.max.x * ppp), f64::from(free.max.y * ppp)),
+        ];
         if let Some(web) = &self.web {
             web.after_ui(&mut self.state, &mut self.ui);
         }
@@ -390,42 +423,45 @@ impl WindowApp {
         }
         self.autosave();
         self.free_pt = free;
-        let mut textures = std::mem::take(&mut output.textures_delta);
+        self.state.resize(size, free_px);
+        Some(output)
+    }
+
+    /// The scene's stage: the model shown now (the demo's, or the app's with its preview) as the renderer's
+    /// triangles, made again only when it changed; the overlays over it.
+    fn scene(&mut self, now: f64) -> (Scene, Overlays) {
+        if let Some(demo) = &self.demo {
+            let model = demo.player.display_model(now);
+            let overlays = Overlays { axis: demo.player.axis(), ..Overlays::default() };
+            return (Scene::from_model(&model, demo.player.doc().paper(), demo.player.doc().thickness()), overlays);
+        }
+        let scene = match self.scene.take() {
+            Some((revision, scene)) if revision == self.state.revision => scene,
+            _ => Scene::from_model(&self.state.display_model(), self.state.paper(), self.state.doc().thickness()),
+        };
+        (scene, self.state.overlays())
+    }
+
+    /// The drawing stage: the scene, egui's panels over it, and presents the frame; then a demo's screenshot when
+    /// it is due (which ends the app) and the pictures an export asks the window for.
+    fn draw(
+        &mut self,
+        event_loop: &ActiveEventLoop,
+        window: &Window,
+        panels: egui::FullOutput,
+        scene: &Scene,
+        overlays: &Overlays,
+        now: f64,
+    ) -> Result<(), String> {
+        // egui's texture changes are applied here, or cleared unapplied without a GPU (the frame is lost).
+        let mut textures = panels.textures_delta;
         let Some(gpu) = &mut self.gpu else {
             textures.clear();
             return Ok(());
         };
         let size = [gpu.config.width, gpu.config.height];
-        let ppp = output.pixels_per_point;
-        let free_px = [
-            DVec2::new(f64::from(free.min.x * ppp), f64::from(free.min.y * ppp)),
-            DVec2::new(f64::from(free.max.x * ppp), f64::from(free.max.y * ppp)),
-        ];
-        self.state.resize(size, free_px);
-        let ui_s = ui_start.elapsed().as_secs_f64();
-
-        let scene_start = Instant::now();
-        let (scene, overlays) = match &self.demo {
-            Some(demo) => {
-                let model = demo.player.display_model(now);
-                let overlays = Overlays { axis: demo.player.axis(), ..Overlays::default() };
-                (Scene::from_model(&model, demo.player.doc().paper(), demo.player.doc().thickness()), overlays)
-            }
-            None => {
-                let key = self.state.revision;
-                let scene = match self.scene.take() {
-                    Some((k, s)) if k == key => s,
-                    _ => {
-                        Scene::from_model(&self.state.display_model(), self.state.paper(), self.state.doc().thickness())
-                    }
-                };
-                (scene, self.state.overlays())
-            }
-        };
-        let scene_s = scene_start.elapsed().as_secs_f64();
-
-        let render_start = Instant::now();
-        let jobs = self.egui_ctx.tessellate(output.shapes, ppp);
+        let ppp = panels.pixels_per_point;
+        let jobs = self.egui_ctx.tessellate(panels.shapes, ppp);
         for (id, deltas) in &textures.set {
             for delta in deltas {
                 gpu.egui_renderer.update_texture(&gpu.device, &gpu.queue, *id, delta);
@@ -437,7 +473,7 @@ impl WindowApp {
         match gpu.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(frame) | wgpu::CurrentSurfaceTexture::Suboptimal(frame) => {
                 let view = frame.texture.create_view(&wgpu::TextureViewDescriptor::default());
-                gpu.draw(&view, size, &scene, &overlays, &camera, Some((&jobs, &screen)));
+                gpu.draw(&view, size, scene, overlays, &camera, Some((&jobs, &screen)));
                 window.pre_present_notify();
                 gpu.queue.present(frame);
             }
@@ -453,7 +489,7 @@ impl WindowApp {
         let mut shot_result = Ok(());
         if let Some(path) = shot {
             shot_result = gpu
-                .capture(size, &scene, &overlays, &camera, Some((&jobs, &screen)))
+                .capture(size, scene, overlays, &camera, Some((&jobs, &screen)))
                 .and_then(|image| save_png(&image, &path).map_err(|e| e.to_string()).map(|()| image))
                 .map(|image| {
                     eprintln!(
@@ -484,33 +520,34 @@ impl WindowApp {
             gpu.egui_renderer.free_texture(id);
         }
         textures.clear();
-        shot_result?;
-        let render_s = render_start.elapsed().as_secs_f64();
-        let faces = scene.faces.len();
+        shot_result
+    }
+
+    /// The report's stage: the frame's times to the page's log (and `KAMIORI_FRAME_STATS`).
+    fn report(&mut self, window: &Window, times: StageTimes, faces: usize) {
         if let Some(web) = &mut self.web {
             let done = self.demo.as_ref().map(|d| d.player.done_at_s().is_some());
             let ms = |s: f64| s * 1000.0;
-            let parts = crate::page::FrameLog {
+            let parts = FrameLog {
                 input_ms: ms(self.input_s),
-                ui_ms: ms(ui_s),
-                scene_ms: ms(scene_s),
-                render_ms: ms(render_s),
-                ..Default::default()
+                ui_ms: ms(times.ui_s),
+                scene_ms: ms(times.scene_s),
+                render_ms: ms(times.render_s),
+                ..FrameLog::default()
             };
-            web.after_frame(&self.state, window.scale_factor(), &gpu.adapter_name, done, parts);
+            let adapter = self.gpu.as_ref().map_or("", |gpu| gpu.adapter_name.as_str());
+            web.after_frame(&self.state, window.scale_factor(), adapter, done, parts);
         }
-        self.scene = Some((self.state.revision, scene));
-        self.record(ui_s, scene_s, render_s, faces);
-        Ok(())
+        self.record(times, faces);
     }
 
-    fn record(&mut self, ui_s: f64, scene_s: f64, render_s: f64, faces: usize) {
+    fn record(&mut self, times: StageTimes, faces: usize) {
         let s = &mut self.stats;
         s.frames += 1;
         s.input_s += std::mem::take(&mut self.input_s);
-        s.ui_s += ui_s;
-        s.scene_s += scene_s;
-        s.render_s += render_s;
+        s.ui_s += times.ui_s;
+        s.scene_s += times.scene_s;
+        s.render_s += times.render_s;
         s.faces = faces;
         let since = *s.since.get_or_insert_with(Instant::now);
         let elapsed = since.elapsed().as_secs_f64();
@@ -543,8 +580,7 @@ impl ApplicationHandler for WindowApp {
         if self.window.is_none()
             && let Err(e) = self.open(event_loop)
         {
-            self.failure = Some(e);
-            event_loop.exit();
+            self.fail(event_loop, e);
         }
     }
 
@@ -565,8 +601,7 @@ impl ApplicationHandler for WindowApp {
             }
             WindowEvent::RedrawRequested => {
                 if let Err(e) = self.frame(event_loop) {
-                    self.failure = Some(e);
-                    event_loop.exit();
+                    self.fail(event_loop, e);
                 }
             }
             _ => self.route(&window, &event),
@@ -588,6 +623,15 @@ impl ApplicationHandler for WindowApp {
 }
 
 impl WindowApp {
+    /// Ends the app on a failure to open or draw: `run` returns it (the page shows it).
+    fn fail(&mut self, event_loop: &ActiveEventLoop, message: String) {
+        if let Some(web) = &self.web {
+            web.show_failure(&message);
+        }
+        self.failure = Some(message);
+        event_loop.exit();
+    }
+
     /// Starts exporting a picture of the model to `path`: the view's direction, framed to the whole sheet, at
     /// [`PICTURE_SIZE`]; the window draws it on the next frame and writes it once it is back from the GPU.
     fn start_picture(&mut self, path: &std::path::Path) {
@@ -623,214 +667,5 @@ impl RedrawIf for Window {
         if yes {
             self.request_redraw();
         }
-    }
-}
-
-/// The limits the window's device asks for: wgpu's defaults, or in the browser what WebGL2 guarantees.
-#[cfg(not(target_arch = "wasm32"))]
-fn device_limits(_adapter: &wgpu::Adapter) -> wgpu::Limits {
-    wgpu::Limits::default()
-}
-
-#[cfg(target_arch = "wasm32")]
-fn device_limits(adapter: &wgpu::Adapter) -> wgpu::Limits {
-    wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits())
-}
-
-#[cfg(target_arch = "wasm32")]
-impl WindowApp {
-    /// Sets the GPU up in the page's own time (it cannot block): the result lands in `gpu_slot`.
-    fn start_web_gpu(&mut self, event_loop: &ActiveEventLoop, window: &Arc<Window>) -> Option<Gpu> {
-        let backend = self.web.as_ref().map_or(crate::web::Backend::Auto, |w| w.backend);
-        if let Some(web) = &self.web {
-            let wake = window.clone();
-            web.set_wake(Box::new(move || wake.request_redraw()));
-        }
-        let (slot, window, display) = (self.gpu_slot.clone(), window.clone(), event_loop.owned_display_handle());
-        wasm_bindgen_futures::spawn_local(async move {
-            let instance = crate::web::instance(backend, display).await;
-            let gpu = Gpu::new(&instance, window.clone()).await;
-            *slot.borrow_mut() = Some(gpu);
-            window.request_redraw();
-        });
-        None
-    }
-
-    /// Takes the page's GPU once its asynchronous set-up has made it; whether there is one to draw with.
-    fn take_web_gpu(&mut self) -> Result<bool, String> {
-        if self.gpu.is_none()
-            && let Some(gpu) = self.gpu_slot.borrow_mut().take()
-        {
-            let mut gpu = gpu.inspect_err(|e| crate::web::show_error(e))?;
-            if let Some(window) = &self.window {
-                let size = window.inner_size();
-                gpu.resize(size.width, size.height);
-            }
-            self.gpu = Some(gpu);
-        }
-        Ok(self.gpu.is_some())
-    }
-}
-
-/// Samples per pixel of the live view: 4× MSAA, but none on a GPU that draws in software (a CPU adapter:
-/// lavapipe, llvmpipe, SwiftShader, which WebGL names and WebGPU marks as a fallback adapter), where the
-/// multisampled targets would set the pace of every frame; `asked` (1 or 4) overrides.
-fn live_view_samples(info: &wgpu::AdapterInfo, asked: Option<u32>) -> u32 {
-    use kamiori_render::gpu::{MSAA_SAMPLES, NO_MSAA};
-    if let Some(n) = asked.filter(|n| [NO_MSAA, MSAA_SAMPLES].contains(n)) {
-        return n;
-    }
-    let name = info.name.to_ascii_lowercase();
-    let software = info.device_type == wgpu::DeviceType::Cpu
-        || ["swiftshader", "llvmpipe", "lavapipe", "softpipe"].iter().any(|s| name.contains(s));
-    if software { NO_MSAA } else { MSAA_SAMPLES }
-}
-
-impl Gpu {
-    async fn new(instance: &wgpu::Instance, window: Arc<Window>) -> Result<Self, String> {
-        let size = window.inner_size();
-        let surface = instance.create_surface(window).map_err(|e| format!("cannot draw into the window: {e}"))?;
-        let adapter = instance
-            .request_adapter(&wgpu::RequestAdapterOptions { compatible_surface: Some(&surface), ..Default::default() })
-            .await
-            .map_err(|e| {
-                format!(
-                    "no graphics adapter found ({e}); install a Vulkan driver, e.g. `apt-get install mesa-vulkan-drivers libvulkan1`"
-                )
-            })?;
-        let (device, queue) = adapter
-            .request_device(&wgpu::DeviceDescriptor {
-                label: Some("kamiori window"),
-                required_limits: device_limits(&adapter),
-                ..Default::default()
-            })
-            .await
-            .map_err(|e| format!("the graphics device could not be opened: {e}"))?;
-        let caps = surface.get_capabilities(&adapter);
-        let format = caps
-            .formats
-            .iter()
-            .copied()
-            .find(wgpu::TextureFormat::is_srgb)
-            .or(caps.formats.first().copied())
-            .ok_or("the window offers no pixel format")?;
-        let config = wgpu::SurfaceConfiguration {
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
-            format,
-            width: size.width.max(1),
-            height: size.height.max(1),
-            present_mode: wgpu::PresentMode::AutoVsync,
-            desired_maximum_frame_latency: 2,
-            alpha_mode: caps.alpha_modes.first().copied().unwrap_or(wgpu::CompositeAlphaMode::Auto),
-            view_formats: vec![],
-            color_space: wgpu::SurfaceColorSpace::Auto,
-        };
-        surface.configure(&device, &config);
-        // A browser's WebGL2 may lack what a shader needs: say so instead of stopping with a panic.
-        #[cfg(target_arch = "wasm32")]
-        let scopes = [wgpu::ErrorFilter::Internal, wgpu::ErrorFilter::Validation].map(|f| device.push_error_scope(f));
-        let info = adapter.get_info();
-        let samples = live_view_samples(&info, crate::platform::asked_msaa());
-        let renderer = kamiori_render::gpu::Renderer::with_samples(&device, format, samples);
-        let egui_renderer = egui_wgpu::Renderer::new(&device, format, egui_wgpu::RendererOptions::default());
-        #[cfg(target_arch = "wasm32")]
-        for scope in scopes.into_iter().rev() {
-            if let Some(e) = scope.pop().await {
-                let backend = adapter.get_info().backend;
-                return Err(format!("this browser's graphics ({backend:?}) cannot draw Kamiori: {e}"));
-            }
-        }
-        Ok(Self {
-            surface,
-            device,
-            queue,
-            config,
-            renderer,
-            egui_renderer,
-            adapter_name: format!("{} ({:?}, {samples}× MSAA)", info.name, info.backend),
-        })
-    }
-
-    fn resize(&mut self, width: u32, height: u32) {
-        if width > 0 && height > 0 {
-            self.config.width = width;
-            self.config.height = height;
-            self.surface.configure(&self.device, &self.config);
-        }
-    }
-
-    /// Encodes and submits one frame into `target`: the scene's pass, then egui's over it.
-    fn draw(
-        &mut self,
-        target: &wgpu::TextureView,
-        size: [u32; 2],
-        scene: &Scene,
-        overlays: &Overlays,
-        camera: &kamiori_render::gpu::Camera,
-        egui: Option<(&[egui::ClippedPrimitive], &egui_wgpu::ScreenDescriptor)>,
-    ) {
-        let mut encoder =
-            self.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("kamiori frame") });
-        self.renderer.draw(&self.device, &self.queue, &mut encoder, target, size, scene, overlays, camera);
-        let mut extra = Vec::new();
-        if let Some((jobs, screen)) = egui {
-            extra = self.egui_renderer.update_buffers(&self.device, &self.queue, &mut encoder, jobs, screen);
-            let pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("egui"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: target,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations { load: wgpu::LoadOp::Load, store: wgpu::StoreOp::Store },
-                })],
-                depth_stencil_attachment: None,
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
-            self.egui_renderer.render(&mut pass.forget_lifetime(), jobs, screen);
-        }
-        self.queue.submit(extra.into_iter().chain(std::iter::once(encoder.finish())));
-    }
-
-    /// Draws a frame into a new texture of the window's format that can be copied from.
-    fn draw_to_texture(
-        &mut self,
-        size: [u32; 2],
-        scene: &Scene,
-        overlays: &Overlays,
-        camera: &kamiori_render::gpu::Camera,
-        egui: Option<(&[egui::ClippedPrimitive], &egui_wgpu::ScreenDescriptor)>,
-    ) -> wgpu::Texture {
-        let texture = self.device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("kamiori capture"),
-            size: wgpu::Extent3d { width: size[0], height: size[1], depth_or_array_layers: 1 },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: self.config.format,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-            view_formats: &[],
-        });
-        let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
-        self.draw(&view, size, scene, overlays, camera, egui);
-        texture
-    }
-
-    /// Draws a frame into a texture of the window's format and reads it back (the screenshot, pictures).
-    fn capture(
-        &mut self,
-        size: [u32; 2],
-        scene: &Scene,
-        overlays: &Overlays,
-        camera: &kamiori_render::gpu::Camera,
-        egui: Option<(&[egui::ClippedPrimitive], &egui_wgpu::ScreenDescriptor)>,
-    ) -> Result<RgbaImage, String> {
-        let texture = self.draw_to_texture(size, scene, overlays, camera, egui);
-        let mut image = kamiori_render::gpu::PendingReadback::start(&self.device, &self.queue, &texture)
-            .wait(&self.device)
-            .map_err(|e| format!("reading the frame back failed: {e}"))?;
-        image.make_opaque();
-        Ok(image)
     }
 }

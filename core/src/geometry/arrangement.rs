@@ -736,22 +736,20 @@ impl PointGrid {
         let last = self.levels.len() - 1;
         let level = self.levels.iter().find(|l| span(l).4 <= Self::QUERY_CELLS).unwrap_or(&self.levels[last]);
         let (x0, y0, x1, y1, count) = span(level);
-        let direct: Vec<usize> = if count <= level.cells.len() as i64 {
-            (x0..=x1)
-                .flat_map(|x| (y0..=y1).map(move |y| (x, y)))
-                .filter_map(|k| level.cells.get(&k))
-                .flatten()
-                .copied()
-                .collect()
-        } else {
+        // A box of fewer cells than the level holds looks its cells up; a larger one scans the occupied cells.
+        // Neither copies the points out.
+        let look_up = count <= level.cells.len() as i64;
+        let by_cell = look_up.then(|| {
+            (x0..=x1).flat_map(move |x| (y0..=y1).map(move |y| (x, y))).filter_map(|k| level.cells.get(&k)).flatten()
+        });
+        let by_scan = (!look_up).then(|| {
             level
                 .cells
                 .iter()
-                .filter(|((x, y), _)| (x0..=x1).contains(x) && (y0..=y1).contains(y))
-                .flat_map(|(_, v)| v.iter().copied())
-                .collect()
-        };
-        direct.into_iter()
+                .filter(move |((x, y), _)| (x0..=x1).contains(x) && (y0..=y1).contains(y))
+                .flat_map(|(_, v)| v.iter())
+        });
+        by_cell.into_iter().flatten().chain(by_scan.into_iter().flatten()).copied()
     }
 }
 

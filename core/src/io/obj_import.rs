@@ -146,7 +146,8 @@ pub fn import_obj(text: &str) -> Result<ObjImport, ImportError> {
     }
     let (lo, hi) = bounds(sheet.iter().copied());
     let size = (hi - lo).max_element();
-    if !(size > 0.0) {
+    // Not `size <= 0.0`: a NaN size (a NaN coordinate) has no area either.
+    if size.is_nan() || size <= 0.0 {
         return Err(ImportError::NoArea);
     }
     let sheet: Vec<DVec2> = sheet.iter().map(|&p| (p - lo) / size).collect();
@@ -213,7 +214,7 @@ fn orient(sheet: &mut [DVec2], triangles: &[Triangle], notes: &mut Vec<String>) 
     let mut first_way: [Option<usize>; 2] = [None, None];
     for t in triangles {
         let a = area(t);
-        if !(a.abs() > FACE_AREA_EPS * size * size) {
+        if a.is_nan() || a.abs() <= FACE_AREA_EPS * size * size {
             return Err(ImportError::Obj(format!("triangle {} has no area in its texture coordinates", t.number)));
         }
         first_way[usize::from(a < 0.0)].get_or_insert(t.number);

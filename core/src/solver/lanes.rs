@@ -93,8 +93,8 @@ impl SpringLanes {
                 g.out.push([padding; LANES]);
             }
             let chunk = g.out.len() - 1;
-            for k in 0..n {
-                g.verts[chunk * n + k][lane] = corners[k];
+            for (k, &corner) in corners.iter().enumerate().take(n) {
+                g.verts[chunk * n + k][lane] = corner;
             }
             let np = g.pairs.len();
             for (s, spring) in springs.iter().enumerate() {
