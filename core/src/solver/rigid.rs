@@ -36,34 +36,30 @@ struct FaceShape {
     len: u32,
 }
 
-/// Four vertices across a crease (the two ends, the farthest corner of each side) and their remembered shape.
+/// Four vertices across a crease (the two ends, the farthest corner of each side) and their remembered shape,
+/// kept turned by the best rotation found so far: the shape matching needs the remembered shape only as it is
+/// turned, so neither the rest shape nor the rotation is kept beside it (a turn is applied to it instead).
 #[derive(Clone, Debug)]
 struct Hinge {
-    verts: [usize; 4],
-    rest: [DVec3; 4],
-    rotation: DQuat,
-    /// `rotation` as a matrix, kept so each step builds it once (after the update) instead of twice.
-    matrix: DMat3,
+    verts: [u32; 4],
+    /// The remembered shape, centred, turned by the rotation that best fits the vertices so far.
+    turned: [DVec3; 4],
     stiffness: f64,
 }
 
 impl Hinge {
     /// Takes the current shape of the four vertices as the one to keep.
     fn remember(&mut self, positions: &[DVec3]) {
-        let world = self.verts.map(|v| positions[v]);
+        let world = self.verts.map(|v| positions[v as usize]);
         let centre = world.iter().copied().sum::<DVec3>() / 4.0;
-        self.rest = world.map(|p| p - centre);
-        self.rotation = DQuat::IDENTITY;
-        self.matrix = DMat3::from_quat(DQuat::IDENTITY);
+        self.turned = world.map(|p| p - centre);
     }
 
-    /// One warm-started rotation-extraction step (one is enough: the projection itself iterates) toward the best rotation of the moment matrix `a`.
-    #[inline]
-    fn turn_toward(&mut self, a: &DMat3) {
-        if let Some(q) = extract_rotation_from(a, self.rotation, &self.matrix) {
-            self.rotation = q;
-            self.matrix = DMat3::from_quat(q);
-        }
+    /// Turns the remembered shape by `turn` (a step of [`rotation_step`]; rare once the paper is still).
+    #[inline(never)]
+    fn turn(&mut self, turn: DQuat) {
+        let turn = DMat3::from_quat(turn);
+        self.turned = self.turned.map(|q| turn * q);
     }
 }
 
@@ -95,7 +91,16 @@ impl RigidSolver {
                 face_sheet.push(mesh.vertex(v).sheet - centre);
             }
         }
+        // Stepped colour by colour: faces (and hinges) of one colour share no vertex, so the projection of one
+        // does not wait on the one before it (the sweep is still Gauss-Seidel, and still in a fixed order).
+        let vertex_count = mesh.vertex_count();
+        let order =
+            colour_order(faces.iter().map(|f| &face_verts[f.start as usize..(f.start + f.len) as usize]), vertex_count);
+        let faces = order.into_iter().map(|i| faces[i].clone()).collect();
         let hinges = build_hinges(mesh, params.crease_memory);
+        let hinge_verts: Vec<[usize; 4]> = hinges.iter().map(|h| h.verts.map(|v| v as usize)).collect();
+        let order = colour_order(hinge_verts.iter().map(|v| &v[..]), vertex_count);
+        let hinges = order.into_iter().map(|i| hinges[i].clone()).collect();
         Self { faces, face_verts, face_sheet, hinges, params, steps: 0 }
     }
 
@@ -137,6 +142,26 @@ impl RigidSolver {
     }
 }
 
+/// The items (each a set of vertices) ordered colour by colour, by a greedy colouring in which no two items of a
+/// colour share a vertex (the 64th colour takes whatever is left); within a colour, in their own order.
+fn colour_order<'a>(items: impl Iterator<Item = &'a [usize]>, vertex_count: usize) -> Vec<usize> {
+    const LAST_COLOUR: u32 = u64::BITS - 1;
+    let mut used = vec![0u64; vertex_count];
+    let mut coloured: Vec<(u32, usize)> = items
+        .enumerate()
+        .map(|(i, verts)| {
+            let taken = verts.iter().fold(0u64, |m, &v| m | used[v]);
+            let colour = taken.trailing_ones().min(LAST_COLOUR);
+            for &v in verts {
+                used[v] |= 1 << colour;
+            }
+            (colour, i)
+        })
+        .collect();
+    coloured.sort_unstable();
+    coloured.into_iter().map(|(_, i)| i).collect()
+}
+
 /// A crease-memory hinge for every interior edge; facet edges are held firmly (they never fold).
 fn build_hinges(mesh: &Mesh, crease_memory: f64) -> Vec<Hinge> {
     let sides = mesh.edge_faces();
@@ -159,13 +184,12 @@ fn build_hinges(mesh: &Mesh, crease_memory: f64) -> Vec<Hinge> {
         let (Some(c), Some(d)) = (wing(l), wing(r)) else {
             continue;
         };
-        let verts = [a.index(), b.index(), c.index(), d.index()];
+        let verts = [a, b, c, d].map(|v| v.raw());
         let stiffness = if edge.kind == EdgeKind::Facet { 1.0 } else { crease_memory };
         if stiffness <= 0.0 {
             continue;
         }
-        let (rest, rotation, matrix) = ([DVec3::ZERO; 4], DQuat::IDENTITY, DMat3::IDENTITY);
-        let mut hinge = Hinge { verts, rest, rotation, matrix, stiffness };
+        let mut hinge = Hinge { verts, turned: [DVec3::ZERO; 4], stiffness };
         hinge.remember(&positions);
         hinges.push(hinge);
     }
@@ -257,93 +281,77 @@ pub(super) fn closest_orthonormal_pair(u: DVec3, v: DVec3) -> Option<[DVec3; 2]>
     }
     let s = det.sqrt();
     let t = (a + d + 2.0 * s).sqrt();
-    // sqrt(S) = (S + s I) / t; its inverse:
-    let (p, q, r) = ((a + s) / t, b / t, (d + s) / t);
-    let inv_det = 1.0 / (p * r - q * q);
-    let (ip, iq, ir) = (r * inv_det, -q * inv_det, p * inv_det);
+    // sqrt(S) = (S + s I) / t, and det(S + s I) = 2 det + s (a + d) = s t², so its inverse is
+    // t (S + s I)⁻¹ = [[d + s, -b], [-b, a + s]] / (s t): one division.
+    let k = 1.0 / (s * t);
+    let (ip, iq, ir) = ((d + s) * k, -b * k, (a + s) * k);
     Some([u * ip + v * iq, u * iq + v * ir])
 }
 
 /// Pulls a hinge's four vertices toward the rigid placement of their remembered shape, by its stiffness.
 fn match_hinge(positions: &mut [DVec3], fixed: &[bool], hinge: &mut Hinge, held: f64) {
-    if !hinge.verts.iter().any(|&v| fixed[v]) {
+    let verts = hinge.verts.map(|v| v as usize);
+    if !verts.iter().any(|&v| fixed[v]) {
         return match_free_hinge(positions, hinge);
     }
-    let mass = |v: usize| if fixed[v] { held } else { 1.0 };
-    let (mut total, mut c, mut r0) = (0.0, DVec3::ZERO, DVec3::ZERO);
-    for (k, &v) in hinge.verts.iter().enumerate() {
-        let m = mass(v);
-        total += m;
-        c += positions[v] * m;
-        r0 += hinge.rest[k] * m;
+    let mass = verts.map(|v| if fixed[v] { held } else { 1.0 });
+    let total: f64 = mass.iter().sum();
+    let weighted = |p: [DVec3; 4]| (0..4).map(|k| p[k] * mass[k]).sum::<DVec3>() / total;
+    let x = verts.map(|v| positions[v]);
+    let (c, r0) = (weighted(x), weighted(hinge.turned));
+    let moment = std::array::from_fn(|k| (x[k] - c) * mass[k]);
+    if let Some(turn) = rotation_step(&moment, &hinge.turned.map(|q| q - r0)) {
+        hinge.turn(turn);
     }
-    let (c, r0) = (c / total, r0 / total);
-    let mut a = DMat3::ZERO;
-    for (k, &v) in hinge.verts.iter().enumerate() {
-        let x = (positions[v] - c) * mass(v);
-        let q = hinge.rest[k] - r0;
-        a += DMat3::from_cols(x * q.x, x * q.y, x * q.z);
-    }
-    hinge.turn_toward(&a);
-    let r = hinge.matrix;
-    for (k, &v) in hinge.verts.iter().enumerate() {
+    let r0 = weighted(hinge.turned);
+    for (k, &v) in verts.iter().enumerate() {
         if !fixed[v] {
-            positions[v] += (c + r * (hinge.rest[k] - r0) - positions[v]) * hinge.stiffness;
+            positions[v] += (c + hinge.turned[k] - r0 - positions[v]) * hinge.stiffness;
         }
     }
 }
 
-/// [`match_hinge`] with no held vertex: the remembered shape is centred, so sum (x - c) q^T = sum x q^T.
+/// [`match_hinge`] with no held vertex: the remembered shape is centred, so the vertices need no centring for the
+/// rotation.
 fn match_free_hinge(positions: &mut [DVec3], hinge: &mut Hinge) {
-    let x = hinge.verts.map(|v| positions[v]);
+    let verts = hinge.verts.map(|v| v as usize);
+    let x = verts.map(|v| positions[v]);
     let c = (x[0] + x[1] + x[2] + x[3]) * 0.25;
-    let mut a = DMat3::ZERO;
-    for (xk, q) in x.iter().zip(&hinge.rest) {
-        a.x_axis += *xk * q.x;
-        a.y_axis += *xk * q.y;
-        a.z_axis += *xk * q.z;
+    if let Some(turn) = rotation_step(&x, &hinge.turned) {
+        hinge.turn(turn);
     }
-    hinge.turn_toward(&a);
-    let r = hinge.matrix;
-    for ((&v, xk), q) in hinge.verts.iter().zip(&x).zip(&hinge.rest) {
-        positions[v] = *xk + (c + r * *q - *xk) * hinge.stiffness;
+    for ((&v, xk), q) in verts.iter().zip(&x).zip(&hinge.turned) {
+        positions[v] = *xk + (c + *q - *xk) * hinge.stiffness;
     }
 }
 
-/// Müller et al. 2016, "A Robust Method to Extract the Rotational Part of Deformations", warm-started.
-#[cfg(test)]
-fn extract_rotation(a: &DMat3, mut q: DQuat, iterations: usize) -> DQuat {
-    for _ in 0..iterations {
-        match extract_rotation_from(a, q, &DMat3::from_quat(q)) {
-            Some(next) => q = next,
-            None => break,
-        }
+/// One step of Müller et al. 2016, "A Robust Method to Extract the Rotational Part of Deformations", from the
+/// rotation found so far: the turn that brings the shape (as turned so far, `shape`) nearer to the points `x`
+/// (both weighted and centred alike). With A = Σ x_k q_kᵀ and R the rotation so far, the method's
+/// ω = Σ_i r_i × a_i / |Σ_i r_i · a_i| is Σ_k (R q_k) × x_k / |Σ_k (R q_k) · x_k|, so the turned shape is all it
+/// needs. `None` once converged.
+#[inline(always)]
+fn rotation_step(x: &[DVec3; 4], shape: &[DVec3; 4]) -> Option<DQuat> {
+    let (mut omega, mut dot) = (DVec3::ZERO, 0.0);
+    for (q, p) in shape.iter().zip(x) {
+        omega += q.cross(*p);
+        dot += q.dot(*p);
     }
-    q
-}
-
-/// One iteration of [`extract_rotation`] from `q` (whose matrix is `r`); `None` once it has converged.
-#[inline]
-fn extract_rotation_from(a: &DMat3, q: DQuat, r: &DMat3) -> Option<DQuat> {
-    {
-        let omega = r.x_axis.cross(a.x_axis) + r.y_axis.cross(a.y_axis) + r.z_axis.cross(a.z_axis);
-        let denom =
-            (r.x_axis.dot(a.x_axis) + r.y_axis.dot(a.y_axis) + r.z_axis.dot(a.z_axis)).abs() + ROTATION_DENOM_EPS;
-        // Converged when |omega| / denom is below the threshold: asked without the division and the square root
-        // first (most hinges of a still sheet stop here).
-        if omega.length_squared() < (ROTATION_CONVERGED_RAD * denom) * (ROTATION_CONVERGED_RAD * denom) {
-            return None;
-        }
-        let omega = omega / denom;
-        let w = omega.length();
-        if w < ROTATION_CONVERGED_RAD {
-            return None;
-        }
-        // Turn by omega; the half-angle quaternion to first order is exact enough inside the iteration and needs no
-        // trigonometry (the step is clamped so a large first turn cannot overshoot).
-        let half = omega * (0.5 * (1.0f64).min(1.0 / w));
-        Some((DQuat::from_xyzw(half.x, half.y, half.z, 1.0) * q).normalize())
+    let denom = dot.abs() + ROTATION_DENOM_EPS;
+    // Converged when |omega| / denom is below the threshold: asked without the division and the square root
+    // first (most hinges of a still sheet stop here).
+    if omega.length_squared() < (ROTATION_CONVERGED_RAD * denom) * (ROTATION_CONVERGED_RAD * denom) {
+        return None;
     }
+    let omega = omega / denom;
+    let w = omega.length();
+    if w < ROTATION_CONVERGED_RAD {
+        return None;
+    }
+    // Turn by omega; the half-angle quaternion to first order is exact enough inside the iteration and needs no
+    // trigonometry (the step is clamped so a large first turn cannot overshoot).
+    let half = omega * (0.5 * (1.0f64).min(1.0 / w));
+    Some(DQuat::from_xyzw(half.x, half.y, half.z, 1.0).normalize())
 }
 
 #[cfg(test)]
@@ -358,9 +366,27 @@ mod tests {
     }
 
     #[test]
-    fn rotation_extraction_recovers_a_quarter_turn() {
-        let target = DQuat::from_rotation_z(1.0);
-        let q = extract_rotation(&DMat3::from_quat(target), DQuat::IDENTITY, 30);
-        assert!(q.angle_between(target) < 1e-9);
+    fn rotation_steps_recover_a_turn_of_the_points() {
+        // Points turned by 1 rad about z (and a little about x) from a remembered shape: the steps turn the shape
+        // onto them.
+        let shape = [
+            DVec3::new(1.0, 0.0, 0.0),
+            DVec3::new(0.0, 1.0, 0.2),
+            DVec3::new(-1.0, 0.0, 0.0),
+            DVec3::new(0.0, -1.0, -0.2),
+        ];
+        let target = DQuat::from_rotation_z(1.0) * DQuat::from_rotation_x(0.3);
+        let x = shape.map(|q| target * q);
+        let mut turned = shape;
+        for _ in 0..40 {
+            match rotation_step(&x, &turned) {
+                Some(turn) => turned = turned.map(|q| turn * q),
+                None => break,
+            }
+        }
+        for (t, p) in turned.iter().zip(&x) {
+            assert!((*t - *p).length() < 1e-9, "{t} vs {p}");
+        }
+        assert!(rotation_step(&x, &turned).is_none(), "converged");
     }
 }
