@@ -95,16 +95,22 @@ fn turn(mesh: &Mesh, plan: &FoldPlan, angle_rad: f64, in_flap: &[bool]) -> Resul
 /// edges, which catch an edge that sweeps through a face while its ends ride the face's outline) through the other,
 /// or an edge through an edge. Nothing passes when one face lies wholly on one side of the other then and now.
 fn passes(before: &[DVec3], after: &[DVec3], still: &[DVec3], eps: f64) -> bool {
-    if one_side(still, &[before, after], eps) || one_side(&[before, after].concat(), &[still], eps) {
+    // Each face's plane once, not once per outline point.
+    let (still_plane, before_plane, after_plane) = (Plane::of(still), Plane::of(before), Plane::of(after));
+    if one_side(still, &[before_plane, after_plane], eps) || one_side(&[before, after].concat(), &[still_plane], eps) {
         return false;
     }
     let (n, m) = (after.len(), still.len());
     let along = |face: &[DVec3], i: usize, u: f64| face[i].lerp(face[(i + 1) % face.len()], u);
     let moving_through_still = (0..n).any(|i| {
-        OUTLINE_POINTS.iter().any(|&u| point_passes(along(before, i, u), along(after, i, u), still, still, eps))
+        OUTLINE_POINTS.iter().any(|&u| {
+            point_passes(along(before, i, u), along(after, i, u), (still, still_plane), (still, still_plane), eps)
+        })
     });
     let still_through_moving = (0..m).any(|i| {
-        OUTLINE_POINTS.iter().any(|&u| point_passes(along(still, i, u), along(still, i, u), before, after, eps))
+        OUTLINE_POINTS.iter().any(|&u| {
+            point_passes(along(still, i, u), along(still, i, u), (before, before_plane), (after, after_plane), eps)
+        })
     });
     let edges = (0..n).any(|i| {
         let (a0, b0, a1, b1) = (before[i], before[(i + 1) % n], after[i], after[(i + 1) % n]);
@@ -120,15 +126,14 @@ fn passes(before: &[DVec3], after: &[DVec3], still: &[DVec3], eps: f64) -> bool 
 /// points along it.
 const OUTLINE_POINTS: [f64; 4] = [0.0, 0.25, 0.5, 0.75];
 
-/// Whether every corner of `face` lies more than `eps` on one and the same side of each of the planes of `others`
-/// (the same face at two times, say).
-fn one_side(face: &[DVec3], others: &[&[DVec3]], eps: f64) -> bool {
+/// Whether every corner of `face` lies more than `eps` on one and the same side of each of the `planes` (of the
+/// same face at two times, say).
+fn one_side(face: &[DVec3], planes: &[Plane], eps: f64) -> bool {
     let mut sign = 0.0;
-    others.iter().all(|other| {
-        let n = polygon_normal(other);
-        n != DVec3::ZERO
+    planes.iter().all(|plane| {
+        plane.normal != DVec3::ZERO
             && face.iter().all(|&p| {
-                let d = n.dot(p - other[0]);
+                let d = plane.offset(p);
                 if sign == 0.0 {
                     sign = d.signum();
                 }
@@ -137,11 +142,35 @@ fn one_side(face: &[DVec3], others: &[&[DVec3]], eps: f64) -> bool {
     })
 }
 
+/// A polygon's plane: its (Newell) normal and its first corner.
+#[derive(Clone, Copy)]
+struct Plane {
+    normal: DVec3,
+    origin: DVec3,
+}
+
+impl Plane {
+    fn of(face: &[DVec3]) -> Self {
+        Self { normal: polygon_normal(face), origin: face[0] }
+    }
+
+    /// How far `p` lies along the normal.
+    fn offset(&self, p: DVec3) -> f64 {
+        self.normal.dot(p - self.origin)
+    }
+}
+
 /// Whether a point moving straight from `p0` to `p1` passes through the plane of the polygon (at `face0` then,
-/// `face1` now, corners moving straight) by more than `eps` either way, at a moment when it lies inside it.
-fn point_passes(p0: DVec3, p1: DVec3, face0: &[DVec3], face1: &[DVec3], eps: f64) -> bool {
-    let (n0, n1) = (polygon_normal(face0), polygon_normal(face1));
-    let (d0, d1) = (n0.dot(p0 - face0[0]), n1.dot(p1 - face1[0]));
+/// `face1` now, corners moving straight; each with its plane) by more than `eps` either way, at a moment when it
+/// lies inside it.
+fn point_passes(
+    p0: DVec3,
+    p1: DVec3,
+    (face0, plane0): (&[DVec3], Plane),
+    (face1, plane1): (&[DVec3], Plane),
+    eps: f64,
+) -> bool {
+    let (d0, d1) = (plane0.offset(p0), plane1.offset(p1));
     if !(d0 > eps && d1 < -eps || d0 < -eps && d1 > eps) {
         return false;
     }
