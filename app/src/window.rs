@@ -24,7 +24,7 @@ use crate::page::{FrameLog, PageSide};
 use crate::platform::{self, Clock, GpuBackend, Instant};
 use crate::ui::{self, UiCommand, UiState};
 use crate::view::ScreenView;
-use crate::window_gpu::{Gpu, GpuSetup};
+use crate::window_gpu::{FrameContent, Gpu, GpuSetup};
 
 /// The window's first size, in logical pixels.
 const WINDOW_SIZE: [f64; 2] = [1200.0, 760.0];
@@ -470,10 +470,11 @@ impl WindowApp {
         let screen = egui_wgpu::ScreenDescriptor { size_in_pixels: size, pixels_per_point: ppp };
         gpu.renderer.pixels_per_point = ppp;
         let camera = self.state.view.camera;
+        let content = FrameContent { scene, overlays, camera: &camera, egui: Some((&jobs, &screen)) };
         match gpu.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(frame) | wgpu::CurrentSurfaceTexture::Suboptimal(frame) => {
                 let view = frame.texture.create_view(&wgpu::TextureViewDescriptor::default());
-                gpu.draw(&view, size, scene, overlays, &camera, Some((&jobs, &screen)));
+                gpu.draw(&view, size, &content);
                 window.pre_present_notify();
                 gpu.queue.present(frame);
             }
@@ -489,7 +490,7 @@ impl WindowApp {
         let mut shot_result = Ok(());
         if let Some(path) = shot {
             shot_result = gpu
-                .capture(size, scene, overlays, &camera, Some((&jobs, &screen)))
+                .capture(size, &content)
                 .and_then(|image| save_png(&image, &path).map_err(|e| e.to_string()).map(|()| image))
                 .map(|image| {
                     eprintln!(
@@ -510,8 +511,10 @@ impl WindowApp {
             let (device, screen_ppp) = (gpu.device.clone(), gpu.renderer.pixels_per_point);
             job.draw_frames(&device, &mut |request| {
                 gpu.renderer.pixels_per_point = crate::cmd_render::line_scale(request.size);
-                let none = Overlays::default();
-                let texture = gpu.draw_to_texture(request.size, &request.scene, &none, &request.camera, None);
+                let overlays = Overlays::default();
+                let picture =
+                    FrameContent { scene: &request.scene, overlays: &overlays, camera: &request.camera, egui: None };
+                let texture = gpu.draw_to_texture(request.size, &picture);
                 kamiori_render::gpu::PendingReadback::start(&gpu.device, &gpu.queue, &texture)
             });
             gpu.renderer.pixels_per_point = screen_ppp;

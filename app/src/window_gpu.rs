@@ -22,6 +22,16 @@ pub struct Gpu {
     pub adapter_name: String,
 }
 
+/// What a frame draws: the scene with its overlays as the camera sees it, and egui's panels over it (none in an
+/// export's picture).
+#[derive(Clone, Copy)]
+pub struct FrameContent<'a> {
+    pub scene: &'a Scene,
+    pub overlays: &'a Overlays,
+    pub camera: &'a kamiori_render::gpu::Camera,
+    pub egui: Option<(&'a [egui::ClippedPrimitive], &'a egui_wgpu::ScreenDescriptor)>,
+}
+
 /// The window's GPU while it is being set up.
 pub struct GpuSetup(Rc<RefCell<Option<Result<Gpu, String>>>>);
 
@@ -139,17 +149,10 @@ impl Gpu {
     }
 
     /// Encodes and submits one frame into `target`: the scene's pass, then egui's over it.
-    pub fn draw(
-        &mut self,
-        target: &wgpu::TextureView,
-        size: [u32; 2],
-        scene: &Scene,
-        overlays: &Overlays,
-        camera: &kamiori_render::gpu::Camera,
-        egui: Option<(&[egui::ClippedPrimitive], &egui_wgpu::ScreenDescriptor)>,
-    ) {
+    pub fn draw(&mut self, target: &wgpu::TextureView, size: [u32; 2], content: &FrameContent) {
         let mut encoder =
             self.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("kamiori frame") });
+        let FrameContent { scene, overlays, camera, egui } = *content;
         self.renderer.draw(&self.device, &self.queue, &mut encoder, target, size, scene, overlays, camera);
         let mut extra = Vec::new();
         if let Some((jobs, screen)) = egui {
@@ -173,14 +176,7 @@ impl Gpu {
     }
 
     /// Draws a frame into a new texture of the window's format that can be copied from.
-    pub fn draw_to_texture(
-        &mut self,
-        size: [u32; 2],
-        scene: &Scene,
-        overlays: &Overlays,
-        camera: &kamiori_render::gpu::Camera,
-        egui: Option<(&[egui::ClippedPrimitive], &egui_wgpu::ScreenDescriptor)>,
-    ) -> wgpu::Texture {
+    pub fn draw_to_texture(&mut self, size: [u32; 2], content: &FrameContent) -> wgpu::Texture {
         let texture = self.device.create_texture(&wgpu::TextureDescriptor {
             label: Some("kamiori capture"),
             size: wgpu::Extent3d { width: size[0], height: size[1], depth_or_array_layers: 1 },
@@ -192,20 +188,13 @@ impl Gpu {
             view_formats: &[],
         });
         let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
-        self.draw(&view, size, scene, overlays, camera, egui);
+        self.draw(&view, size, content);
         texture
     }
 
     /// Draws a frame into a texture of the window's format and reads it back (the screenshot, pictures).
-    pub fn capture(
-        &mut self,
-        size: [u32; 2],
-        scene: &Scene,
-        overlays: &Overlays,
-        camera: &kamiori_render::gpu::Camera,
-        egui: Option<(&[egui::ClippedPrimitive], &egui_wgpu::ScreenDescriptor)>,
-    ) -> Result<RgbaImage, String> {
-        let texture = self.draw_to_texture(size, scene, overlays, camera, egui);
+    pub fn capture(&mut self, size: [u32; 2], content: &FrameContent) -> Result<RgbaImage, String> {
+        let texture = self.draw_to_texture(size, content);
         let mut image = kamiori_render::gpu::PendingReadback::start(&self.device, &self.queue, &texture)
             .wait(&self.device)
             .map_err(|e| format!("reading the frame back failed: {e}"))?;
