@@ -172,7 +172,7 @@ impl Animator {
 const NAMED_FRAMES: usize = 24;
 
 /// Whether an op is a named fold (script version 2; an axiom's crease is a crease).
-fn is_named(op: &Op) -> bool {
+pub(crate) fn is_named(op: &Op) -> bool {
     !matches!(op, Op::Crease { .. }) && op.version() >= 2
 }
 

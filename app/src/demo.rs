@@ -1,20 +1,46 @@
 //! The demo player (`kamiori --demo SCRIPT`): plays a fold script step by step, each fold turning over
-//! [`FOLD_ANIM_S`] (the core's plan, rotated on a copy of the model), every other op after a short pause.
+//! [`FOLD_ANIM_S`] (the core's plan, rotated on a copy of the model), each named fold (squash, petal, reverse,
+//! sink, ...) moving along its creases from the flat state before it to the one after over [`NAMED_ANIM_S`]
+//! (`named::fold_frames`, as `kamiori animate` plays it), every other op after a short pause.
 //! Time comes in as an argument: the player reads no clock.
 
+use glam::DVec3;
 use kamiori_core::{Document, FoldPlan, Model, Op, Script, plan_fold, rotate};
+
+use crate::animation::is_named;
 
 /// How long one fold takes on screen, in seconds.
 pub const FOLD_ANIM_S: f64 = 0.5;
+/// How long one named fold takes on screen, in seconds (its paper moves in several places at once).
+pub const NAMED_ANIM_S: f64 = 1.2;
 /// The pause after each op, in seconds.
 pub const OP_PAUSE_S: f64 = 0.25;
+/// Frames of a named fold's motion (each shown moment takes the nearest).
+const NAMED_FRAMES: usize = 24;
 
 /// A fold being shown.
 #[derive(Clone, Debug)]
 struct Anim {
-    plan: FoldPlan,
-    angle_rad: f64,
+    motion: Motion,
     start_s: f64,
+}
+
+/// How a fold being shown moves.
+#[derive(Clone, Debug)]
+enum Motion {
+    /// A fold: its flap turns about its axis.
+    Turn { plan: FoldPlan, angle_rad: f64 },
+    /// A named fold: the model after it, and its vertices' positions frame by frame on the way there.
+    Frames { after: Box<Model>, frames: Vec<Vec<DVec3>> },
+}
+
+impl Motion {
+    fn duration_s(&self) -> f64 {
+        match self {
+            Motion::Turn { .. } => FOLD_ANIM_S,
+            Motion::Frames { .. } => NAMED_ANIM_S,
+        }
+    }
 }
 
 /// Where the player is in the script.
@@ -69,7 +95,7 @@ impl DemoPlayer {
     pub fn advance(&mut self, now_s: f64) {
         loop {
             if let Some(anim) = &self.anim {
-                if now_s - anim.start_s < FOLD_ANIM_S {
+                if now_s - anim.start_s < anim.motion.duration_s() {
                     return;
                 }
                 self.anim = None;
@@ -86,35 +112,60 @@ impl DemoPlayer {
             if self.op == 0 {
                 self.doc.begin_step(&self.script.steps[self.step].title);
             }
-            match self.fold_plan(&op) {
-                Some((plan, angle_rad)) => self.anim = Some(Anim { plan, angle_rad, start_s: now_s }),
+            match self.motion(&op) {
+                Some(motion) => self.anim = Some(Anim { motion, start_s: now_s }),
                 None => self.apply_next(now_s),
             }
         }
     }
 
-    /// The model to draw at `now_s`: mid-fold, the flap turned part of the way.
+    /// The model to draw at `now_s`: mid-fold, the flap turned part of the way (or a named fold's paper part of
+    /// the way along its creases).
     pub fn display_model(&self, now_s: f64) -> Model {
-        let mut model = self.doc.model().clone();
-        if let Some(a) = &self.anim {
-            let t = ((now_s - a.start_s) / FOLD_ANIM_S).clamp(0.0, 1.0);
-            rotate(&mut model.mesh, &a.plan, a.angle_rad * smoothstep(t));
+        let Some(a) = &self.anim else { return self.doc.model().clone() };
+        let t = ((now_s - a.start_s) / a.motion.duration_s()).clamp(0.0, 1.0);
+        match &a.motion {
+            Motion::Turn { plan, angle_rad } => {
+                let mut model = self.doc.model().clone();
+                rotate(&mut model.mesh, plan, angle_rad * smoothstep(t));
+                model
+            }
+            Motion::Frames { .. } if t <= 0.0 => self.doc.model().clone(),
+            Motion::Frames { after, frames } => {
+                let mut model = (**after).clone();
+                let k = ((smoothstep(t) * frames.len() as f64).ceil() as usize).clamp(1, frames.len());
+                model.mesh.set_world_positions(&frames[k - 1]);
+                model
+            }
         }
-        model
     }
 
-    /// The axis of the fold being shown, in world space.
+    /// The axis of the fold being shown, in world space (a named fold has several; none is drawn).
     pub fn axis(&self) -> Option<[glam::DVec3; 2]> {
-        let a = self.anim.as_ref()?;
+        let Motion::Turn { plan, .. } = &self.anim.as_ref()?.motion else { return None };
         let mesh = &self.doc.model().mesh;
-        Some(mesh.edge(a.plan.axis_edge).ends.map(|v| mesh.vertex(v).world))
+        Some(mesh.edge(plan.axis_edge).ends.map(|v| mesh.vertex(v).world))
     }
 
     fn next_op(&self) -> Option<&Op> {
         self.script.steps.get(self.step)?.ops.get(self.op)
     }
 
-    /// A fold worth animating: its plan and angle. Others (and folds the core would refuse) apply at once.
+    /// How an op worth animating moves: a fold's plan and angle, a named fold's frames. Others (and ops the
+    /// core would refuse, or a named fold whose motion cannot be found) apply at once.
+    fn motion(&self, op: &Op) -> Option<Motion> {
+        if is_named(op) {
+            let mut after = self.doc.clone();
+            after.apply(op.clone()).ok()?;
+            let after = after.model().clone();
+            let frames = kamiori_core::named::fold_frames(&self.doc.model().mesh, &after.mesh, NAMED_FRAMES)?;
+            return (!frames.is_empty()).then(|| Motion::Frames { after: Box::new(after), frames });
+        }
+        let (plan, angle_rad) = self.fold_plan(op)?;
+        Some(Motion::Turn { plan, angle_rad })
+    }
+
+    /// A fold worth animating: its plan and angle.
     fn fold_plan(&self, op: &Op) -> Option<(FoldPlan, f64)> {
         let Op::Fold { at, angle, axis, layers, unfold: false } = op else { return None };
         let model = self.doc.model();
@@ -182,6 +233,32 @@ mod tests {
         assert!(p.done_at_s().is_some());
         assert!(p.error().is_none());
         assert_eq!(p.caption().as_deref(), Some("Step 1 of 1: Valley fold in half"));
+    }
+
+    #[test]
+    fn a_named_fold_moves_along_its_creases_instead_of_jumping() {
+        // The bird base's second step is a named valley fold in half (version 2): half way through its motion
+        // the flap stands up off the table, and the op lands only once it has moved.
+        let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../assets/scripts/bird-base.json"))
+            .expect("the sample");
+        let mut p = DemoPlayer::new(Script::parse(&text).expect("parses")).expect("player");
+        let mut now = 0.0;
+        while !matches!(p.anim.as_ref().map(|a| &a.motion), Some(Motion::Frames { .. })) {
+            assert!(now < 10.0 && p.error().is_none(), "the named fold never started: {:?}", p.error());
+            now += 0.05;
+            p.advance(now);
+        }
+        let start = p.anim.as_ref().map_or(now, |a| a.start_s);
+        assert_eq!(p.doc().steps().len(), 2);
+        assert!(p.doc().steps()[1].ops.is_empty(), "the named fold is not applied while it moves");
+        let height = |m: &Model| m.mesh.vertices().map(|(_, v)| v.world.z.abs()).fold(0.0, f64::max);
+        assert!(height(&p.display_model(start)) < 0.05, "it starts flat");
+        let mid = start + NAMED_ANIM_S / 2.0;
+        p.advance(mid);
+        assert!(height(&p.display_model(mid)) > 0.2, "half way the flap stands up: {}", height(&p.display_model(mid)));
+        p.advance(start + NAMED_ANIM_S);
+        assert_eq!(p.doc().steps()[1].ops.len(), 1, "then it lands");
+        assert!(height(&p.display_model(start + NAMED_ANIM_S)) < 0.05, "flat again");
     }
 
     #[test]
