@@ -340,6 +340,19 @@ impl AppState {
         self.touch();
     }
 
+    /// Frames a world box (a demo's model and where its next op lands) in the kept named view, unless the user
+    /// has moved the camera since; the sheet's own box is framed as [`Self::frame`] frames it.
+    pub fn keep_framed(&mut self, lo: DVec3, hi: DVec3) {
+        let Some(named) = self.auto_frame else { return };
+        let (min, max) = sheet_box(&self.doc);
+        if same_box(lo, hi, min, max) {
+            self.view.frame(named, min, max);
+        } else {
+            self.view.frame_box(named, lo, hi);
+        }
+        self.touch();
+    }
+
     /// The window or the panels changed size: keep the framing's kind, refit.
     pub fn resize(&mut self, viewport_px: [u32; 2], free_px: [DVec2; 2]) {
         if self.view.viewport_px == viewport_px && self.view.free_px == free_px {

@@ -35,6 +35,21 @@ enum Motion {
 }
 
 impl Motion {
+    /// The box round where the motion from `model` takes the paper: its frames (a turn at a few angles) and
+    /// where it lands.
+    fn end_box(&self, model: &Model) -> Option<(DVec3, DVec3)> {
+        match self {
+            Motion::Turn { plan, angle_rad } => [0.25, 0.5, 0.75, 1.0].iter().fold(None, |b, &f| {
+                let mut turned = model.clone();
+                rotate(&mut turned.mesh, plan, angle_rad * f);
+                union(b, world_box(&turned))
+            }),
+            Motion::Frames { after, frames } => {
+                frames.iter().fold(world_box(after), |b, frame| union(b, points_box(frame)))
+            }
+        }
+    }
+
     fn duration_s(&self) -> f64 {
         match self {
             Motion::Turn { .. } => FOLD_ANIM_S,
@@ -54,6 +69,8 @@ pub struct DemoPlayer {
     wait_until_s: f64,
     done_at_s: Option<f64>,
     error: Option<String>,
+    /// The world box to frame: the model and where the op being shown lands.
+    framing: Option<(DVec3, DVec3)>,
 }
 
 impl DemoPlayer {
@@ -62,7 +79,8 @@ impl DemoPlayer {
         let mut blank = script.clone();
         blank.steps.clear();
         let doc = Document::from_script(&blank).map_err(|e| e.to_string())?;
-        Ok(Self { script, doc, step: 0, op: 0, anim: None, wait_until_s: 0.0, done_at_s: None, error: None })
+        let framing = world_box(doc.model());
+        Ok(Self { script, doc, step: 0, op: 0, anim: None, wait_until_s: 0.0, done_at_s: None, error: None, framing })
     }
 
     /// The document as played so far.
@@ -113,10 +131,22 @@ impl DemoPlayer {
                 self.doc.begin_step(&self.script.steps[self.step].title);
             }
             match self.motion(&op) {
-                Some(motion) => self.anim = Some(Anim { motion, start_s: now_s }),
-                None => self.apply_next(now_s),
+                Some(motion) => {
+                    self.framing = union(world_box(self.doc.model()), motion.end_box(self.doc.model()));
+                    self.anim = Some(Anim { motion, start_s: now_s });
+                }
+                None => {
+                    self.apply_next(now_s);
+                    self.framing = world_box(self.doc.model());
+                }
             }
         }
+    }
+
+    /// The world box the view frames: the model, and where the op being shown lands, so the paper stays in view
+    /// as it moves. It changes when an op starts (or lands at once), not during a motion.
+    pub fn view_box(&self) -> Option<(DVec3, DVec3)> {
+        self.framing
     }
 
     /// The model to draw at `now_s`: mid-fold, the flap turned part of the way (or a named fold's paper part of
@@ -191,6 +221,25 @@ impl DemoPlayer {
     }
 }
 
+/// The box of a model's vertices in the world; `None` when it has none or they are not finite.
+fn world_box(model: &Model) -> Option<(DVec3, DVec3)> {
+    points_box(&model.mesh.world_positions())
+}
+
+/// The box round points; `None` when there are none or they are not finite.
+fn points_box(points: &[DVec3]) -> Option<(DVec3, DVec3)> {
+    let (lo, hi) = points.iter().fold((DVec3::MAX, DVec3::MIN), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+    (lo.cmple(hi).all() && (hi - lo).is_finite()).then_some((lo, hi))
+}
+
+/// The box round two boxes (either alone where the other is missing).
+fn union(a: Option<(DVec3, DVec3)>, b: Option<(DVec3, DVec3)>) -> Option<(DVec3, DVec3)> {
+    match (a, b) {
+        (Some(a), Some(b)) => Some((a.0.min(b.0), a.1.max(b.1))),
+        (a, b) => a.or(b),
+    }
+}
+
 fn smoothstep(t: f64) -> f64 {
     t * t * (3.0 - 2.0 * t)
 }
@@ -259,6 +308,31 @@ mod tests {
         p.advance(start + NAMED_ANIM_S);
         assert_eq!(p.doc().steps()[1].ops.len(), 1, "then it lands");
         assert!(height(&p.display_model(start + NAMED_ANIM_S)) < 0.05, "flat again");
+    }
+
+    #[test]
+    fn the_view_box_holds_the_paper_where_it_is_and_where_the_op_takes_it() {
+        let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../assets/scripts/bird-base.json"))
+            .expect("the sample");
+        let mut p = DemoPlayer::new(Script::parse(&text).expect("parses")).expect("player");
+        let width = |b: Option<(DVec3, DVec3)>| b.map_or(f64::NAN, |(lo, hi)| (hi - lo).truncate().max_element());
+        assert!((width(p.view_box()) - 1.0).abs() < 1e-9, "the sheet at first");
+        let mut now = 0.0;
+        while p.done_at_s().is_none() {
+            now += 0.05;
+            p.advance(now);
+            if let Some(a) = &p.anim {
+                let (lo, hi) = p.view_box().expect("a box");
+                let t = (now - a.start_s + 0.02).min(a.motion.duration_s());
+                for (_, v) in p.display_model(a.start_s + t).mesh.vertices() {
+                    let inside =
+                        v.world.cmpge(lo - DVec3::splat(1e-9)).all() && v.world.cmple(hi + DVec3::splat(1e-9)).all();
+                    assert!(inside, "{:?} outside the view box {lo:?}..{hi:?} at {now}", v.world);
+                }
+            }
+            assert!(now < 60.0, "the demo ends");
+        }
+        assert!(width(p.view_box()) < 0.8, "the bird base is smaller than the sheet: {}", width(p.view_box()));
     }
 
     #[test]

@@ -69,6 +69,8 @@ pub fn run(launch: Launch, page: Option<PageSide>) -> Result<(), String> {
 struct Demo {
     player: Box<DemoPlayer>,
     screenshot: Option<PathBuf>,
+    /// The player's view box the camera framed last.
+    framed: Option<(glam::DVec3, glam::DVec3)>,
 }
 
 /// Time spent per frame, averaged over a second and printed with `KAMIORI_FRAME_STATS=1`.
@@ -129,7 +131,7 @@ impl WindowApp {
         let (doc, file, input_script, demo) = match launch {
             Launch::Document { doc, file, input } => (*doc, file, input, None),
             Launch::Demo { player, screenshot } => {
-                (player.doc().clone(), None, None, Some(Demo { player, screenshot }))
+                (player.doc().clone(), None, None, Some(Demo { player, screenshot, framed: None }))
             }
         };
         let free = [DVec2::ZERO, DVec2::new(WINDOW_SIZE[0], WINDOW_SIZE[1])];
@@ -382,6 +384,13 @@ impl WindowApp {
             if let Some(e) = demo.player.error() {
                 self.state.say(format!("The demo stopped: {e}"));
             }
+        }
+        // The view keeps the paper framed, where it is and where the op being shown takes it.
+        if let Some((lo, hi)) = demo.player.view_box()
+            && demo.framed != Some((lo, hi))
+        {
+            demo.framed = Some((lo, hi));
+            self.state.keep_framed(lo, hi);
         }
     }
 
