@@ -692,11 +692,17 @@ pub fn sheet_box(doc: &Document) -> (DVec2, DVec2) {
 
 /// The box of the model's vertices in the world, or `None` for a model without vertices or not finite.
 fn model_box(doc: &Document) -> Option<(DVec3, DVec3)> {
-    let (lo, hi) = doc
-        .model()
-        .mesh
-        .vertices()
-        .fold((DVec3::MAX, DVec3::MIN), |(lo, hi), (_, v)| (lo.min(v.world), hi.max(v.world)));
+    world_box(doc.model())
+}
+
+/// The box of a model's vertices in the world, or `None` for a model without vertices or not finite.
+pub fn world_box(model: &Model) -> Option<(DVec3, DVec3)> {
+    points_box(model.mesh.vertices().map(|(_, v)| v.world))
+}
+
+/// The box round points in the world, or `None` for none or not finite.
+pub fn points_box(points: impl IntoIterator<Item = DVec3>) -> Option<(DVec3, DVec3)> {
+    let (lo, hi) = kamiori_core::geometry::bounds3(points);
     (lo.cmple(hi).all() && (hi - lo).is_finite()).then_some((lo, hi))
 }
 

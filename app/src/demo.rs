@@ -8,6 +8,7 @@ use glam::DVec3;
 use kamiori_core::{Document, FoldPlan, Model, Op, Script, plan_fold, rotate};
 
 use crate::animation::is_named;
+use crate::app_state::{points_box, world_box};
 
 /// How long one fold takes on screen, in seconds.
 pub const FOLD_ANIM_S: f64 = 0.5;
@@ -45,7 +46,7 @@ impl Motion {
                 union(b, world_box(&turned))
             }),
             Motion::Frames { after, frames } => {
-                frames.iter().fold(world_box(after), |b, frame| union(b, points_box(frame)))
+                frames.iter().fold(world_box(after), |b, frame| union(b, points_box(frame.iter().copied())))
             }
         }
     }
@@ -219,17 +220,6 @@ impl DemoPlayer {
         }
         self.wait_until_s = now_s + OP_PAUSE_S;
     }
-}
-
-/// The box of a model's vertices in the world; `None` when it has none or they are not finite.
-fn world_box(model: &Model) -> Option<(DVec3, DVec3)> {
-    points_box(&model.mesh.world_positions())
-}
-
-/// The box round points; `None` when there are none or they are not finite.
-fn points_box(points: &[DVec3]) -> Option<(DVec3, DVec3)> {
-    let (lo, hi) = points.iter().fold((DVec3::MAX, DVec3::MIN), |(lo, hi), &p| (lo.min(p), hi.max(p)));
-    (lo.cmple(hi).all() && (hi - lo).is_finite()).then_some((lo, hi))
 }
 
 /// The box round two boxes (either alone where the other is missing).
