@@ -127,6 +127,8 @@ pub struct UiState {
     pub edit_text: String,
     pub timeline: instructions::Timeline,
     pub preview: instructions::Preview,
+    /// The panels folded away to a rail of tool icons, leaving the canvas (the corner button over the canvas).
+    pub compact: bool,
 }
 
 impl Default for UiState {
@@ -145,6 +147,7 @@ impl Default for UiState {
             edit_text: String::new(),
             timeline: instructions::Timeline::default(),
             preview: instructions::Preview::default(),
+            compact: false,
         }
     }
 }
@@ -157,12 +160,18 @@ pub fn build(
     caption: Option<&str>,
 ) -> (Vec<UiCommand>, egui::Rect) {
     let mut out = Vec::new();
-    egui::Panel::left("tools").resizable(false).exact_size(panels::PANEL_WIDTH_PT).show(ui, |ui| {
-        egui::ScrollArea::vertical().show(ui, |ui| panels::tools_panel(ui, app, &mut out));
-    });
-    egui::Panel::right("steps").resizable(false).exact_size(panels::PANEL_WIDTH_PT).show(ui, |ui| {
-        panels::steps_panel(ui, app, st, &mut out);
-    });
+    if st.compact {
+        egui::Panel::left("rail").resizable(false).exact_size(panels::RAIL_WIDTH_PT).show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| panels::tool_rail(ui, app, &mut out));
+        });
+    } else {
+        egui::Panel::left("tools").resizable(false).exact_size(panels::PANEL_WIDTH_PT).show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| panels::tools_panel(ui, app, &mut out));
+        });
+        egui::Panel::right("steps").resizable(false).exact_size(panels::PANEL_WIDTH_PT).show(ui, |ui| {
+            panels::steps_panel(ui, app, st, &mut out);
+        });
+    }
     egui::Panel::bottom("timeline").resizable(false).show(ui, |ui| {
         instructions::timeline_bar(ui, app, st, &mut out);
     });
@@ -185,6 +194,7 @@ pub fn build(
             },
         );
     }
+    compact_toggle(&ctx, free, st);
     if let Some(offer) = &app.offer {
         offer_banner(&ctx, free, &offer.name, &mut out);
     }
@@ -201,6 +211,21 @@ pub fn build(
         panels::message_bar(&ctx, &m.text, &mut out);
     }
     (out, free)
+}
+
+/// The corner button over the canvas that folds the panels away to the tool rail, and brings them back.
+fn compact_toggle(ctx: &egui::Context, free: egui::Rect, st: &mut UiState) {
+    let (glyph, hint) = if st.compact { ("»", "Show the panels") } else { ("«", "Fold the panels away") };
+    egui::Area::new(egui::Id::unique("kamiori compact toggle"))
+        .order(egui::Order::Foreground)
+        .fixed_pos(free.right_top() + Vec2::new(-8.0, 8.0))
+        .pivot(egui::Align2::RIGHT_TOP)
+        .show(ctx, |ui| {
+            let button = Button::new(RichText::new(glyph).size(22.0)).min_size(Vec2::splat(panels::TARGET_PT));
+            if ui.add(button).on_hover_text(hint).clicked() {
+                st.compact = !st.compact;
+            }
+        });
 }
 
 /// "Open NAME from the link" above the canvas, beside the work kept (a layer of its own, over the canvas).
@@ -535,5 +560,79 @@ fn file_action(app: &mut AppState, action: FileAction, path: &Path) -> Result<St
             let names: Vec<String> = files.iter().map(|(f, _)| f.display().to_string()).collect();
             Ok(format!("Exported the model to {}.", names.join(" and ")))
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use glam::DVec2;
+    use kamiori_core::{Document, PaperSpec};
+
+    use super::{UiCommand, UiState, build, panels};
+    use crate::app_state::AppState;
+    use crate::tools::ToolKind;
+
+    const SCREEN: [f32; 2] = [1200.0, 760.0];
+
+    /// One egui frame of the whole interface with these pointer events (a press and a release make a click);
+    /// its commands and the canvas rectangle the panels leave.
+    fn frame(
+        ctx: &egui::Context,
+        app: &AppState,
+        st: &mut UiState,
+        events: Vec<egui::Event>,
+    ) -> (Vec<UiCommand>, egui::Rect) {
+        let input = egui::RawInput {
+            screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(SCREEN[0], SCREEN[1]))),
+            events,
+            ..Default::default()
+        };
+        let mut result = (Vec::new(), egui::Rect::NOTHING);
+        let mut output = ctx.run_ui(input, |ui| result = build(ui, app, st, None));
+        output.textures_delta.clear();
+        result
+    }
+
+    /// A tap at `pos`: the press and the release in two frames (egui's click), then a frame to settle.
+    fn tap(ctx: &egui::Context, app: &AppState, st: &mut UiState, pos: egui::Pos2) -> Vec<UiCommand> {
+        let button = |pressed| egui::Event::PointerButton {
+            pos,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::default(),
+        };
+        let mut out = frame(ctx, app, st, vec![egui::Event::PointerMoved(pos), button(true)]).0;
+        out.extend(frame(ctx, app, st, vec![button(false)]).0);
+        out.extend(frame(ctx, app, st, vec![egui::Event::PointerGone]).0);
+        out
+    }
+
+    #[test]
+    fn the_corner_button_folds_the_panels_to_a_tool_rail_and_back() {
+        let doc = Document::new(PaperSpec::default()).expect("a square");
+        let app = AppState::new(doc, [1200, 760], [DVec2::ZERO, DVec2::new(1200.0, 760.0)]);
+        let (ctx, mut st) = (egui::Context::default(), UiState::default());
+        // egui lays a window out in a sizing pass first.
+        frame(&ctx, &app, &mut st, Vec::new());
+        let (_, free) = frame(&ctx, &app, &mut st, Vec::new());
+        assert!((free.width() - (SCREEN[0] - 2.0 * panels::PANEL_WIDTH_PT)).abs() < 8.0, "both panels: {free:?}");
+        // The corner button sits in the canvas's top right corner.
+        let corner = free.right_top() + egui::vec2(-8.0 - panels::TARGET_PT / 2.0, 8.0 + panels::TARGET_PT / 2.0);
+        tap(&ctx, &app, &mut st, corner);
+        assert!(st.compact, "the tap folds the panels away");
+        let (_, free) = frame(&ctx, &app, &mut st, Vec::new());
+        assert!((free.width() - (SCREEN[0] - panels::RAIL_WIDTH_PT)).abs() < 8.0, "only the rail: {free:?}");
+        assert!(free.width() > 0.9 * SCREEN[0], "the canvas takes the window: {free:?}");
+        // The rail's second button is the crease tool, a finger target.
+        let crease = egui::pos2(panels::RAIL_WIDTH_PT / 2.0, 6.0 + 8.0 + (panels::TARGET_PT + 12.0) * 1.5 + 4.0);
+        let commands = tap(&ctx, &app, &mut st, crease);
+        assert!(
+            commands.iter().any(|c| matches!(c, UiCommand::SetTool(ToolKind::Crease))),
+            "the rail chooses the crease tool: {commands:?}"
+        );
+        // And the corner button (now at the rail's side of the window's top right) brings the panels back.
+        let corner = free.right_top() + egui::vec2(-8.0 - panels::TARGET_PT / 2.0, 8.0 + panels::TARGET_PT / 2.0);
+        tap(&ctx, &app, &mut st, corner);
+        assert!(!st.compact, "the panels come back");
     }
 }

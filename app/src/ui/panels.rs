@@ -100,6 +100,130 @@ fn icon_button(ui: &mut Ui, kind: NamedKind, selected: bool, size: Vec2) -> egui
     response
 }
 
+/// Width of the compact tool rail, in points: one finger target and its margins.
+pub const RAIL_WIDTH_PT: f32 = 64.0;
+
+/// What a rail button shows: a drawn icon (the fonts have no such symbols), or the named fold's palette icon.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+enum RailIcon {
+    Tool(ToolKind),
+    Annotate,
+    Undo,
+    Redo,
+}
+
+/// Draws a rail icon in `rect` (square) with lines of `colour`.
+fn paint_rail_icon(painter: &egui::Painter, rect: egui::Rect, icon: RailIcon, named: NamedKind, colour: Color32) {
+    use egui::{Shape, Stroke, pos2};
+    let stroke = Stroke::new(2.0, colour);
+    let at = |x: f32, y: f32| pos2(rect.left() + x * rect.width(), rect.top() + y * rect.height());
+    // An arc round (cx, cy) from angle a0 to a1 (radians, y down) with an arrow head at its end.
+    let arc_arrow = |cx: f32, cy: f32, r: f32, a0: f32, a1: f32| {
+        let points: Vec<egui::Pos2> = (0..=12)
+            .map(|i| {
+                let a = a0 + (a1 - a0) * i as f32 / 12.0;
+                at(cx + r * a.cos(), cy + r * a.sin())
+            })
+            .collect();
+        let (end, before) = (points[12], points[10]);
+        let dir = (end - before).normalized();
+        let side = dir.rot90() * 0.18 * rect.width();
+        let back = end - dir * 0.2 * rect.width();
+        painter.add(Shape::line(points, stroke));
+        painter.add(Shape::line(vec![back + side, end, back - side], stroke));
+    };
+    match icon {
+        RailIcon::Tool(ToolKind::Named) => super::fold_icons::paint(painter, rect, named, colour),
+        // A flap turning over its crease.
+        RailIcon::Tool(ToolKind::Fold) => {
+            painter.line_segment([at(0.1, 0.85), at(0.9, 0.85)], stroke);
+            arc_arrow(0.5, 0.85, 0.32, std::f32::consts::PI * 1.05, std::f32::consts::PI * 1.95);
+        }
+        // A dashed crease line across a sheet's corner.
+        RailIcon::Tool(ToolKind::Crease) => {
+            painter.rect_stroke(
+                egui::Rect::from_min_max(at(0.12, 0.12), at(0.88, 0.88)),
+                0.0,
+                Stroke::new(1.0, colour),
+                egui::StrokeKind::Inside,
+            );
+            painter.add(Shape::dashed_line(&[at(0.12, 0.88), at(0.88, 0.12)], stroke, 4.0, 3.0));
+        }
+        // A pin: its head and its point.
+        RailIcon::Tool(ToolKind::Pin) => {
+            painter.circle_filled(at(0.5, 0.32), 0.18 * rect.width(), colour);
+            painter.line_segment([at(0.5, 0.45), at(0.5, 0.92)], stroke);
+        }
+        // A point pulled: a dot and the arrow it moves along.
+        RailIcon::Tool(ToolKind::Drag) => {
+            painter.circle_filled(at(0.22, 0.78), 0.09 * rect.width(), colour);
+            painter.arrow(at(0.3, 0.7), at(0.88, 0.12) - at(0.3, 0.7), stroke);
+        }
+        // Two points and the line through them (axiom 1).
+        RailIcon::Tool(ToolKind::Axiom) => {
+            painter.line_segment([at(0.05, 0.8), at(0.95, 0.2)], stroke);
+            painter.circle_filled(at(0.3, 0.633), 0.09 * rect.width(), colour);
+            painter.circle_filled(at(0.7, 0.367), 0.09 * rect.width(), colour);
+        }
+        // A pen writing a line.
+        RailIcon::Annotate => {
+            painter.line_segment([at(0.35, 0.65), at(0.85, 0.15)], Stroke::new(4.0, colour));
+            painter.line_segment([at(0.35, 0.65), at(0.25, 0.75)], stroke);
+            painter.add(Shape::line(vec![at(0.1, 0.92), at(0.3, 0.86), at(0.5, 0.92), at(0.7, 0.86)], stroke));
+        }
+        RailIcon::Undo => arc_arrow(0.5, 0.55, 0.32, std::f32::consts::PI * 0.1, -std::f32::consts::PI * 1.0),
+        RailIcon::Redo => arc_arrow(0.5, 0.55, 0.32, std::f32::consts::PI * 0.9, std::f32::consts::PI * 2.0),
+    }
+}
+
+/// One button of the rail: a drawn icon over a short caption, a finger target.
+fn rail_button(ui: &mut Ui, icon: RailIcon, caption: &str, named: NamedKind, selected: bool) -> egui::Response {
+    let side = ui.available_width().max(TARGET_PT);
+    let (rect, response) = ui.allocate_exact_size(Vec2::new(side, TARGET_PT + 12.0), egui::Sense::click());
+    let response = response.on_hover_text(caption);
+    response.widget_info(|| egui::WidgetInfo::selected(egui::Role::Button, ui.is_enabled(), selected, caption));
+    if ui.is_rect_visible(rect) {
+        let visuals = ui.style().interact_selectable(&response, selected);
+        let painter = ui.painter();
+        painter.rect(rect, visuals.corner_radius, visuals.weak_bg_fill, visuals.bg_stroke, egui::StrokeKind::Inside);
+        let colour = if ui.is_enabled() { visuals.fg_stroke.color } else { ui.visuals().weak_text_color() };
+        let icon_rect = egui::Rect::from_center_size(egui::pos2(rect.center().x, rect.top() + 18.0), Vec2::splat(26.0));
+        paint_rail_icon(painter, icon_rect, icon, named, colour);
+        painter.text(
+            egui::pos2(rect.center().x, rect.bottom() - 3.0),
+            egui::Align2::CENTER_BOTTOM,
+            caption,
+            egui::FontId::proportional(10.5),
+            colour,
+        );
+    }
+    response
+}
+
+/// The compact tool rail (the panels folded away to leave the canvas): the tools, Annotate, Undo and Redo as
+/// icon buttons. The full panels come back with the corner button over the canvas.
+pub fn tool_rail(ui: &mut Ui, app: &AppState, out: &mut Vec<UiCommand>) {
+    let named = app.settings.named;
+    ui.add_space(6.0);
+    for kind in [ToolKind::Fold, ToolKind::Crease, ToolKind::Pin, ToolKind::Drag, ToolKind::Axiom, ToolKind::Named] {
+        let caption = if kind == ToolKind::Named { "Named" } else { kind.label() };
+        if rail_button(ui, RailIcon::Tool(kind), caption, named, app.settings.active == kind).clicked() {
+            out.push(UiCommand::SetTool(kind));
+        }
+    }
+    ui.separator();
+    if rail_button(ui, RailIcon::Annotate, "Notes", named, app.annotate.on).clicked() {
+        out.push(UiCommand::Annotate(!app.annotate.on));
+    }
+    ui.separator();
+    if ui.add_enabled_ui(app.can_undo(), |ui| rail_button(ui, RailIcon::Undo, "Undo", named, false)).inner.clicked() {
+        out.push(UiCommand::Undo);
+    }
+    if ui.add_enabled_ui(app.can_redo(), |ui| rail_button(ui, RailIcon::Redo, "Redo", named, false)).inner.clicked() {
+        out.push(UiCommand::Redo);
+    }
+}
+
 /// The left panel: tools, layers, pins, undo, the view and the model's turns, the solver.
 pub fn tools_panel(ui: &mut Ui, app: &AppState, out: &mut Vec<UiCommand>) {
     ui.add_space(6.0);
