@@ -99,7 +99,9 @@ const tests = {
     assert.equal(snap.offer, 'creased.json', `the link's file is offered: ${snap.message}`);
     await frame(t);
     await shot(t, 'reload-link-offer');
-    const offer = (await widgetRows(t, 'Foreground')).find((row) => row.length === 2);
+    // The offer's two buttons side by side (the canvas's corner button is a row of its own, recorded twice:
+    // its area and its button).
+    const offer = (await widgetRows(t, 'Foreground')).find((row) => row.length === 2 && row[0].rect[2] <= row[1].rect[0]);
     if (!offer) throw new Error(`no offer buttons: ${JSON.stringify(snap.widgets)}`);
     await tapWidget(t, offer[0]);
     await t.page.waitForFunction(() => window.kamiori.snapshot().offer === null, null, { timeout: 10000 });
