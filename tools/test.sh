@@ -13,8 +13,9 @@ cargo test --workspace --locked
 
 # ---- The browser build (app/web, issue 6; appended by the web build's owner) ----
 # Debian's Chromium, the wasm32 target and wasm-bindgen-cli (app/web/build.sh installs those two), the site, then
-# the browser tests with real touches, on WebGPU and on WebGL2. Cold cost on 2 cores: about 12 minutes
-# (wasm-bindgen-cli 4, the wasm build 6, Chromium 1, the tests 2); warm: about 3.
+# the browser tests with real touches, on WebGPU and on WebGL2. Measured on 2 cores (2026-12-25, a clean clone,
+# packages already installed): the whole of this script 25-27 minutes, of which this part (the outside checks,
+# the wasm build, 32 browser tests) 12-15; a first install adds wasm-bindgen-cli (about 4) and Chromium (about 1).
 KAMIORI_PACKAGES="chromium"
 command -v npm >/dev/null 2>&1 || KAMIORI_PACKAGES="$KAMIORI_PACKAGES nodejs npm"
 . tools/setup.sh

@@ -31,8 +31,9 @@ struct Anim {
 enum Motion {
     /// A fold: its flap turns about its axis.
     Turn { plan: FoldPlan, angle_rad: f64 },
-    /// A named fold: the model after it, and its vertices' positions frame by frame on the way there.
-    Frames { after: Box<Model>, frames: Vec<Vec<DVec3>> },
+    /// A named fold: the document once it has landed (applied once, when the motion is found), and its
+    /// vertices' positions frame by frame on the way there.
+    Frames { after: Box<Document>, frames: Vec<Vec<DVec3>> },
 }
 
 impl Motion {
@@ -46,7 +47,7 @@ impl Motion {
                 union(b, world_box(&turned))
             }),
             Motion::Frames { after, frames } => {
-                frames.iter().fold(world_box(after), |b, frame| union(b, points_box(frame.iter().copied())))
+                frames.iter().fold(world_box(after.model()), |b, frame| union(b, points_box(frame.iter().copied())))
             }
         }
     }
@@ -117,8 +118,14 @@ impl DemoPlayer {
                 if now_s - anim.start_s < anim.motion.duration_s() {
                     return;
                 }
-                self.anim = None;
-                self.apply_next(now_s);
+                // A named fold's document has it applied already; a turn's fold is applied now.
+                match self.anim.take().map(|a| a.motion) {
+                    Some(Motion::Frames { after, .. }) => {
+                        self.doc = *after;
+                        self.next_cursor(now_s);
+                    }
+                    _ => self.apply_next(now_s),
+                }
                 continue;
             }
             if now_s < self.wait_until_s || self.done_at_s.is_some() {
@@ -163,7 +170,7 @@ impl DemoPlayer {
             }
             Motion::Frames { .. } if t <= 0.0 => self.doc.model().clone(),
             Motion::Frames { after, frames } => {
-                let mut model = (**after).clone();
+                let mut model = after.model().clone();
                 let k = ((smoothstep(t) * frames.len() as f64).ceil() as usize).clamp(1, frames.len());
                 model.mesh.set_world_positions(&frames[k - 1]);
                 model
@@ -188,8 +195,7 @@ impl DemoPlayer {
         if is_named(op) {
             let mut after = self.doc.clone();
             after.apply(op.clone()).ok()?;
-            let after = after.model().clone();
-            let frames = kamiori_core::named::fold_frames(&self.doc.model().mesh, &after.mesh, NAMED_FRAMES)?;
+            let frames = kamiori_core::named::fold_frames(&self.doc.model().mesh, &after.model().mesh, NAMED_FRAMES)?;
             return (!frames.is_empty()).then(|| Motion::Frames { after: Box::new(after), frames });
         }
         let (plan, angle_rad) = self.fold_plan(op)?;
@@ -213,6 +219,11 @@ impl DemoPlayer {
             self.done_at_s = Some(now_s);
             return;
         }
+        self.next_cursor(now_s);
+    }
+
+    /// Moves the cursor past the op just applied (and past steps with no ops left), then pauses.
+    fn next_cursor(&mut self, now_s: f64) {
         self.op += 1;
         while self.step < self.script.steps.len() && self.op >= self.script.steps[self.step].ops.len() {
             self.step += 1;

@@ -77,24 +77,40 @@ fn named_palette(ui: &mut Ui, app: &AppState, out: &mut Vec<UiCommand>) {
 
 /// One icon of the palette: the fold's diagram symbol over its caption, highlighted while chosen.
 fn icon_button(ui: &mut Ui, kind: NamedKind, selected: bool, size: Vec2) -> egui::Response {
+    captioned_icon(ui, size, kind.label(), kind.caption(), selected, |painter, icon, colour| {
+        super::fold_icons::paint(painter, icon, kind, colour)
+    })
+}
+
+/// A button of a drawn icon over a small caption (the palette's, the rail's): `name` for its hover text and to
+/// assistive technology, `paint` draws the icon in the square it gets, in the button's text colour.
+fn captioned_icon(
+    ui: &mut Ui,
+    size: Vec2,
+    name: &str,
+    caption: &str,
+    selected: bool,
+    paint: impl FnOnce(&egui::Painter, egui::Rect, Color32),
+) -> egui::Response {
     let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click());
-    let response = response.on_hover_text(kind.label());
-    response.widget_info(|| egui::WidgetInfo::selected(egui::Role::Button, ui.is_enabled(), selected, kind.label()));
+    let response = response.on_hover_text(name);
+    response.widget_info(|| egui::WidgetInfo::selected(egui::Role::Button, ui.is_enabled(), selected, name));
     if ui.is_rect_visible(rect) {
         let visuals = ui.style().interact_selectable(&response, selected);
         let painter = ui.painter();
         painter.rect(rect, visuals.corner_radius, visuals.weak_bg_fill, visuals.bg_stroke, egui::StrokeKind::Inside);
+        let colour = if ui.is_enabled() { visuals.fg_stroke.color } else { ui.visuals().weak_text_color() };
         let caption_h = 14.0;
         let side = (rect.height() - caption_h - 6.0).min(rect.width() - 8.0);
         let icon =
             egui::Rect::from_center_size(egui::pos2(rect.center().x, rect.top() + 3.0 + side / 2.0), Vec2::splat(side));
-        super::fold_icons::paint(painter, icon, kind, visuals.fg_stroke.color);
+        paint(painter, icon, colour);
         painter.text(
             egui::pos2(rect.center().x, rect.bottom() - 2.0),
             egui::Align2::CENTER_BOTTOM,
-            kind.caption(),
+            caption,
             egui::FontId::proportional(10.5),
-            visuals.fg_stroke.color,
+            colour,
         );
     }
     response
@@ -178,26 +194,10 @@ fn paint_rail_icon(painter: &egui::Painter, rect: egui::Rect, icon: RailIcon, na
 
 /// One button of the rail: a drawn icon over a short caption, a finger target.
 fn rail_button(ui: &mut Ui, icon: RailIcon, caption: &str, named: NamedKind, selected: bool) -> egui::Response {
-    let side = ui.available_width().max(TARGET_PT);
-    let (rect, response) = ui.allocate_exact_size(Vec2::new(side, TARGET_PT + 12.0), egui::Sense::click());
-    let response = response.on_hover_text(caption);
-    response.widget_info(|| egui::WidgetInfo::selected(egui::Role::Button, ui.is_enabled(), selected, caption));
-    if ui.is_rect_visible(rect) {
-        let visuals = ui.style().interact_selectable(&response, selected);
-        let painter = ui.painter();
-        painter.rect(rect, visuals.corner_radius, visuals.weak_bg_fill, visuals.bg_stroke, egui::StrokeKind::Inside);
-        let colour = if ui.is_enabled() { visuals.fg_stroke.color } else { ui.visuals().weak_text_color() };
-        let icon_rect = egui::Rect::from_center_size(egui::pos2(rect.center().x, rect.top() + 18.0), Vec2::splat(26.0));
-        paint_rail_icon(painter, icon_rect, icon, named, colour);
-        painter.text(
-            egui::pos2(rect.center().x, rect.bottom() - 3.0),
-            egui::Align2::CENTER_BOTTOM,
-            caption,
-            egui::FontId::proportional(10.5),
-            colour,
-        );
-    }
-    response
+    let size = Vec2::new(ui.available_width().max(TARGET_PT), TARGET_PT + 12.0);
+    captioned_icon(ui, size, caption, caption, selected, |painter, rect, colour| {
+        paint_rail_icon(painter, rect, icon, named, colour)
+    })
 }
 
 /// The compact tool rail (the panels folded away to leave the canvas): the tools, Annotate, Undo and Redo as
